@@ -1,0 +1,1 @@
+//! The universal edge solution 𝓗(ζ) of the paper's eqs. 12–14.
