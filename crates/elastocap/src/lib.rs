@@ -2,10 +2,45 @@
 //!
 //! Adhesive contact between a rigid indenter and a soft elastic solid **with surface tension**,
 //! after S. Karpitschka, L. van Wijngaarden & J. H. Snoeijer, *Surface tension regularizes the
-//! crack singularity of adhesive contacts* (the specification of this crate).
+//! crack singularity of adhesive contacts* (the specification of this crate; equation numbers
+//! refer to it).
 //!
-//! Work in progress: see the modules.
+//! In the dimensionless variables of the paper (`X = x/ℓ`, `H = hR/ℓ²`, `u = H'`), the local
+//! contact equation of the cylinder (eq. 9) reads, outside the contact,
+//!
+//! $$ S\,u'(X) = \int_1^\infty u(T)\Big[\frac{1}{X-T} - \frac{1}{X+T}\Big]dT
+//!    - \Big[2 + X\ln\Big|\frac{X-1}{X+1}\Big|\Big], \qquad u(1^+) = 1 - A, $$
+//!
+//! with the surface tension number `S = πγ/(2μℓ)` and the adhesion number
+//! `A = (2WR²/(γℓ²))^{1/2}` (eq. 8). Given A the solver returns the load F (scaled by the Hertz
+//! load), given F it returns A; with the profile `H(X)`, the slope, the stress and the
+//! indentation, each result with an a-posteriori error estimate.
+//!
+//! ```
+//! use elastocap::{solve_cylinder, Condition};
+//! let sol = solve_cylinder(1e-2, Condition::Load(0.0)).unwrap();
+//! // JKR at zero load: A S^{1/2} → π/2^{3/2} as S → 0 (eq. 11)
+//! assert!((sol.adhesion * 0.1 - std::f64::consts::PI / 8f64.sqrt()).abs() < 0.02);
+//! assert!(sol.error_estimate < 1e-9 * sol.adhesion);
+//! ```
+//!
+//! Modules: [`mesh`] (the sinc grid in `ln(X − 1)`), [`kernel`] (product integration of the
+//! singular kernels), [`problem`] (geometry, condition, load functional), [`solve`] (linear
+//! solves, A ↔ F, error estimate, sweeps), [`asymptotics`] (Hertz, JKR and liquid limits),
+//! [`similarity`] (the universal edge function 𝓗), [`special`] (Si, Ci), [`linalg`] (the dense LU).
 
 #![warn(missing_docs)]
 
+pub mod asymptotics;
+pub mod error;
+pub mod kernel;
+pub mod linalg;
+pub mod mesh;
+pub mod problem;
 pub mod similarity;
+pub mod solve;
+pub mod special;
+
+pub use error::{Error, Result};
+pub use problem::{Condition, Cylinder, Geometry, Problem};
+pub use solve::{solve, solve_cylinder, ProfilePoint, Solution, SolverOptions};

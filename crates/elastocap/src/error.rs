@@ -1,0 +1,41 @@
+//! The one error type of the library.
+
+use thiserror::Error;
+
+/// Everything that can go wrong in elastocap. Messages name the parameter and its valid range.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Error {
+    /// An input is NaN, infinite or outside its supported range.
+    #[error("invalid {name} = {value}: must be {range}")]
+    InvalidParameter {
+        /// The parameter, with its symbol and long name, e.g. `S (surface tension number)`.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+        /// The valid range, in words, e.g. `finite and in [1e-6, 1e6]`.
+        range: String,
+    },
+    /// The inputs are valid one by one but admit no solution (e.g. a load above the
+    /// non-adhesive load would need A < 0).
+    #[error("no solution: {0}")]
+    NoSolution(String),
+    /// The discretised problem could not be solved (singular or non-finite system).
+    #[error("numerical failure: {0}")]
+    Numerical(String),
+}
+
+/// `Result` with [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Checks that `value` is finite and in `[lo, hi]`.
+pub(crate) fn check_range(name: &'static str, value: f64, lo: f64, hi: f64) -> Result<f64> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value,
+            range: format!("finite and in [{lo:e}, {hi:e}]"),
+        })
+    }
+}

@@ -1,0 +1,197 @@
+//! Product integration of the singular kernels in the sinc basis.
+//!
+//! The unknown of the solver is the density `ρ(t) = u'(X) dX/dt` (the surface slope's
+//! derivative, i.e. the stress `S u'` outside the contact, times the Jacobian), expanded in sinc
+//! functions `S_k(t) = sinc((t − t_k)/h)` on the grid of [`crate::mesh`]. Three exact integrals of
+//! the sinc function make the quadrature spectrally accurate despite the singular kernels:
+//!
+//! * logarithmic kernel: $\int S_k(t')\ln|t - t'|\,dt' = h\,[\ln|t - t_k| - \operatorname{Ci}(\pi|t - t_k|/h)]$,
+//!   which with the smooth factor $\ln|(e^{\varphi(t')} - e^{\varphi(t)})/(t' - t)|$ gives the weight
+//!   $h\,[\ln|T_k - X| - \operatorname{Ci}(\pi|t - t_k|/h)]$ for $\int \rho \ln|T - X|\,dt'$;
+//!   at `t = t_k` its limit is $h\,[\tau_k + \ln\varphi'_k - \gamma - \ln(\pi/h)]$.
+//! * indefinite integral: $\int_{-\infty}^{t} S_k = h\,[\tfrac12 + \operatorname{Si}(\pi(t - t_k)/h)/\pi]$.
+//! * smooth kernels: the trapezoidal rule $h\sum_k$, exponentially accurate for integrands analytic in a strip.
+
+use crate::mesh::Grid;
+use crate::special::{sici, EULER_GAMMA};
+use std::f64::consts::PI;
+
+/// Where a quantity is evaluated: inside the contact (`0 ≤ X < 1`) or outside, by its gap.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Abscissa {
+    /// `0 ≤ X < 1`, inside the contact.
+    Inside {
+        /// The position X.
+        x: f64,
+    },
+    /// `X > 1`, given by the gap `ξ = X − 1 > 0` (kept separately, since `X − 1` loses digits).
+    Outside {
+        /// `ξ = X − 1`.
+        gap: f64,
+        /// `τ = ln ξ`.
+        tau: f64,
+        /// The computational coordinate `t = φ⁻¹(τ)`.
+        t: f64,
+        /// The grid node at this point, if it is one.
+        node: Option<usize>,
+    },
+}
+
+impl Abscissa {
+    /// The abscissa at grid node `j`.
+    pub fn node(grid: &Grid, j: usize) -> Abscissa {
+        Abscissa::Outside {
+            gap: grid.gap[j],
+            tau: grid.tau[j],
+            t: grid.t[j],
+            node: Some(j),
+        }
+    }
+
+    /// The abscissa at gap `ξ = X − 1 > 0` on `grid`.
+    pub fn outside(grid: &Grid, gap: f64) -> Abscissa {
+        let tau = gap.ln();
+        let t = grid.map.t_of_tau(tau);
+        let k = (t / grid.step).round() as i64 - grid.first;
+        let node = usize::try_from(k)
+            .ok()
+            .filter(|&k| k < grid.len() && (grid.t[k] - t).abs() <= 1e-12 * grid.step);
+        match node {
+            Some(j) => Abscissa::node(grid, j),
+            None => Abscissa::Outside {
+                gap,
+                tau,
+                t,
+                node: None,
+            },
+        }
+    }
+
+    /// The position X.
+    pub fn x(&self) -> f64 {
+        match *self {
+            Abscissa::Inside { x } => x,
+            Abscissa::Outside { gap, .. } => 1.0 + gap,
+        }
+    }
+}
+
+/// The Toeplitz tables `Ci(πn)` and `Si(πn)` for `n = 0 … N`, shared by all rows.
+#[derive(Clone, Debug)]
+pub struct SincTables {
+    ci: Vec<f64>,
+    si: Vec<f64>,
+}
+
+impl SincTables {
+    /// Tables for a grid of `n` nodes.
+    pub fn new(n: usize) -> SincTables {
+        let mut ci = vec![f64::NEG_INFINITY; n + 1];
+        let mut si = vec![0.0; n + 1];
+        for m in 1..=n {
+            let (s, c) = sici(PI * m as f64);
+            si[m] = s;
+            ci[m] = c;
+        }
+        SincTables { ci, si }
+    }
+
+    /// `Ci(π|t − t_k|/h)` for the target `t` (at node `j` if given) and node `k`.
+    fn ci(&self, grid: &Grid, t: f64, node: Option<usize>, k: usize) -> f64 {
+        match node {
+            Some(j) => self.ci[j.abs_diff(k)],
+            None => sici(PI * (t - grid.t[k]).abs() / grid.step).1,
+        }
+    }
+
+    /// Indefinite-integration weight `h [1/2 + Si(π(t − t_k)/h)/π]` of node k at `t`.
+    pub fn integral_weight(&self, grid: &Grid, t: f64, node: Option<usize>, k: usize) -> f64 {
+        let si = match node {
+            Some(j) => {
+                let s = self.si[j.abs_diff(k)];
+                if j >= k {
+                    s
+                } else {
+                    -s
+                }
+            }
+            None => sici(PI * (t - grid.t[k]) / grid.step).0,
+        };
+        grid.step * (0.5 + si / PI)
+    }
+}
+
+/// The product-integration weight of node `k` for `∫ ρ(t') ln|T(t') − X| dt'` at an outside
+/// abscissa, *plus* `h ln(T_k + X)` (the smooth image term): together the weight of the cylinder
+/// kernel `ln|T² − X²|`.
+///
+/// For `k` off the target: `h [ln|T_k − X| + ln(T_k + X) − Ci(π|t − t_k|/h)]`, with
+/// `ln|T_k − X| = max(τ_k, τ) + ln(1 − e^{−|τ_k − τ|})` formed without cancellation.
+pub fn log_kernel_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
+    let h = grid.step;
+    match *at {
+        Abscissa::Outside { gap, tau, t, node } => {
+            let coincident = match node {
+                Some(j) => j == k,
+                None => (t - grid.t[k]).abs() <= 1e-9 * h,
+            };
+            if coincident {
+                // limit t → t_k; evaluated with the target's own (τ, φ') for an off-grid point
+                let dtau = grid.map.dtau(t);
+                h * (tau + dtau.ln() - EULER_GAMMA - (PI / h).ln() + (2.0 + 2.0 * gap).ln())
+            } else {
+                let dtau = (grid.tau[k] - tau).abs();
+                let near = -(-dtau).exp_m1(); // 1 − e^{−|Δτ|}
+                let log_product = grid.tau[k].max(tau) + (near * (2.0 + grid.gap[k] + gap)).ln();
+                h * (log_product - tables.ci(grid, t, node, k))
+            }
+        }
+        Abscissa::Inside { x } => {
+            // smooth for X < 1: T_k − X = ξ_k + (1 − X), T_k + X = 1 + ξ_k + X
+            h * ((grid.gap[k] + (1.0 - x)) * (1.0 + grid.gap[k] + x)).ln()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::GridOptions;
+
+    /// `∫_1^∞ v(T) ln|T² − X²| dT` for the Hertz slope `u = X − √(X²−1)` is known in closed
+    /// form through the Hertz condition Σ(X) = 0 outside: it equals `−ln(X²−1) + 2 + X ln((X−1)/(X+1))`.
+    #[test]
+    fn log_kernel_integrates_hertz_exactly() {
+        // a grid whose window [ln 1e-10 - 5, 5] holds the targets below 1e2 (the Hertz density
+        // decays only like (X-1)^{1/2} at the edge, slower than any solution with S > 0)
+        let grid = Grid::new(1e-10, &GridOptions::default());
+        let tables = SincTables::new(grid.len());
+        let rho: Vec<f64> = (0..grid.len())
+            .map(|k| {
+                let xi = grid.gap[k];
+                let sq = (xi * (2.0 + xi)).sqrt();
+                -1.0 / (sq * (sq + 1.0 + xi)) * grid.jacobian(k)
+            })
+            .collect();
+        for gap in [1e-9, 1e-4, 0.3, 1.0, 7.5, 1e3, 1e8, 1e12] {
+            for at in [Abscissa::outside(&grid, gap)] {
+                let x = 1.0 + gap;
+                let integral: f64 = (0..grid.len())
+                    .map(|k| rho[k] * log_kernel_weight(&grid, &tables, &at, k))
+                    .sum();
+                let lnr = if gap < 1.0 {
+                    gap.ln() - (2.0 + gap).ln()
+                } else {
+                    (-2.0 / (2.0 + gap)).ln_1p()
+                };
+                let exact = -(gap.ln() + (2.0 + gap).ln()) + 2.0 + x * lnr;
+                // inside the window the rule is spectrally accurate; in the double-exponential
+                // tails (here X - 1 > e^5) a target sees a coarse grid and the near-singular
+                // kernel costs about two digits
+                let tol = if gap < 5f64.exp() { 1e-12 } else { 1e-11 };
+                let err = (integral - exact).abs() / (1.0 + exact.abs());
+                assert!(err < tol, "gap {gap}: {integral} vs {exact}, error {err:e}");
+            }
+        }
+    }
+}

@@ -1,0 +1,229 @@
+//! The local contact problem: geometry (kernel, curvature operator, load functional), surface
+//! tension number `S` and the edge or load condition.
+//!
+//! For every geometry the problem is, outside the contact (`X > 1`),
+//!
+//! $$ S\,\big(u'(X) + \kappa(X)\,u(X)\big) = \Sigma[u](X) = \int_0^\infty u(T)\,k(X,T)\,dT,
+//!    \qquad u = T \ (T<1), \quad u(1^+) = 1 - A, $$
+//!
+//! with `κ = 0`, `k = 1/(X−T) − 1/(X+T)` for the cylinder (paper eq. 9) and `κ = 1/X`,
+//! `k = E(m)/(X−T) − K(m)/(X+T)` for the sphere (THEORY.md). A [`Geometry`] supplies, in the
+//! variables of [`crate::kernel`]: the stress of the contact region, the coefficient of the
+//! edge value `u(1⁺)`, the kernel weights on the density `ρ = u' dX/dt`, `κ`, the load
+//! functional and the far-field law. The solver in [`crate::solve`] is generic over it.
+
+use crate::error::{check_range, Error, Result};
+use crate::kernel::{log_kernel_weight, Abscissa, SincTables};
+use crate::mesh::Grid;
+use std::f64::consts::PI;
+
+/// Supported range of the surface tension number `S` (accuracy is verified over all of it).
+pub const TENSION_RANGE: (f64, f64) = (1e-6, 1e6);
+/// Supported range of the adhesion number `A`.
+pub const ADHESION_RANGE: (f64, f64) = (0.0, 1e9);
+/// Supported range of the load `|F|`.
+pub const LOAD_LIMIT: f64 = 1e12;
+
+/// A linear load functional `F = c₀ [contact] + c₁ u(1⁺) + Σ_k w_k ρ_k`.
+#[derive(Clone, Debug)]
+pub struct LoadFunctional {
+    /// Load of the contact region (`u = T` inside), `c₀`.
+    pub contact: f64,
+    /// Coefficient `c₁` of the edge value `u(1⁺)`.
+    pub edge: f64,
+    /// Weights `w_k` on the density.
+    pub weights: Vec<f64>,
+}
+
+/// The far-field law of a geometry: `u ~ u_∞(X)` and the gauge of `H`.
+#[derive(Clone, Copy, Debug)]
+pub struct FarField {
+    /// `u_∞(X)`.
+    pub slope: f64,
+    /// `u_∞'(X)`.
+    pub slope_derivative: f64,
+    /// `Φ(X)`, the antiderivative of `u_∞` that fixes the gauge `H − Φ → 0` as `X → ∞`.
+    pub height: f64,
+}
+
+/// What distinguishes one indenter geometry from another: kernel, curvature operator, load.
+pub trait Geometry: Copy + Send + Sync + std::fmt::Debug + 'static {
+    /// `"cylinder"` or `"sphere"`.
+    fn name(&self) -> &'static str;
+    /// `κ(X)` in the curvature operator `S(u' + κ u)`.
+    fn curvature_weight(&self, x: f64) -> f64;
+    /// Stress `Σ_c(X) = ∫_0^1 T k(X,T) dT` of the contact region, where `u = T`.
+    fn contact_stress(&self, at: &Abscissa) -> f64;
+    /// Coefficient `E(X)` of the edge value `u(1⁺)` in `Σ(X)` (from integrating by parts).
+    fn edge_stress(&self, at: &Abscissa) -> f64;
+    /// Weight of node `k` in `Σ(X) = Σ_c + u(1⁺) E + Σ_k W_k ρ_k`.
+    fn kernel_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64;
+    /// The load functional at surface tension number `tension`.
+    fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional;
+    /// The far field `u ~ u_∞(X)` for load `load`.
+    fn far_field(&self, load: f64, x: f64) -> FarField;
+    /// The load read off the far field, e.g. `2 X u(X)` for the cylinder (exact as `X → ∞`).
+    fn load_from_far_field(&self, x: f64, slope: f64) -> f64;
+}
+
+/// The cylinder (plane strain), paper eq. 9:
+/// $S u'(X) = -\int_1^\infty \frac{2T u(T)}{T^2 - X^2} dT - [2 + X\ln|\frac{X-1}{X+1}|]$.
+///
+/// Integrated by parts in `T`, with `u(∞) = 0`, the stress is
+/// $\Sigma(X) = -2 - X\ln|\tfrac{X-1}{X+1}| + u(1^+)\ln|X^2 - 1| + \int_1^\infty u'(T)\ln|T^2 - X^2|\,dT$,
+/// valid inside and outside the contact: a logarithmic kernel acting on the stress itself.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Cylinder;
+
+/// `ln((X−1)/(X+1))` outside, by the gap, without cancellation.
+fn log_ratio_outside(gap: f64, tau: f64) -> f64 {
+    if gap < 1.0 {
+        tau - (2.0 + gap).ln()
+    } else {
+        (-2.0 / (2.0 + gap)).ln_1p()
+    }
+}
+
+/// `ln((1−X)/(1+X))` for `0 ≤ X < 1`.
+fn log_ratio_inside(x: f64) -> f64 {
+    if x <= 0.5 {
+        (-2.0 * x / (1.0 + x)).ln_1p()
+    } else {
+        (1.0 - x).ln() - (1.0 + x).ln()
+    }
+}
+
+impl Geometry for Cylinder {
+    fn name(&self) -> &'static str {
+        "cylinder"
+    }
+
+    fn curvature_weight(&self, _x: f64) -> f64 {
+        0.0
+    }
+
+    /// $\Sigma_c(X) = -2 - X \ln|\frac{X-1}{X+1}|$.
+    fn contact_stress(&self, at: &Abscissa) -> f64 {
+        match *at {
+            Abscissa::Inside { x } => -2.0 - x * log_ratio_inside(x),
+            Abscissa::Outside { gap, tau, .. } => -2.0 - (1.0 + gap) * log_ratio_outside(gap, tau),
+        }
+    }
+
+    /// $E(X) = \ln|X^2 - 1|$.
+    fn edge_stress(&self, at: &Abscissa) -> f64 {
+        match *at {
+            Abscissa::Inside { x } => (-x * x).ln_1p(),
+            Abscissa::Outside { gap, tau, .. } => tau + (2.0 + gap).ln(),
+        }
+    }
+
+    fn kernel_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
+        log_kernel_weight(grid, tables, at, k)
+    }
+
+    /// $F = \frac{4S}{\pi^2}u(1^+) + \frac{4}{\pi^2}\big[1 + \int_1^\infty u \ln\frac{T+1}{T-1}dT\big]$
+    /// (THEORY.md), integrated by parts with
+    /// $Q(T) = (T+1)\ln(T+1) - (T-1)\ln(T-1)$ and the decay condition
+    /// $u(1^+) = -\int_1^\infty u'$: $F = \frac{4}{\pi^2}[1 + S u(1^+) - \int_1^\infty u' (Q - 2\ln 2)]$.
+    /// Subtracting $Q(1) = 2\ln 2$ removes a cancellation that costs three digits at S = 10⁻⁶.
+    fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional {
+        let c = 4.0 / (PI * PI);
+        let weights = (0..grid.len())
+            .map(|k| {
+                let xi = grid.gap[k];
+                let tail = if xi < 1.0 {
+                    (2.0 + xi).ln() - grid.tau[k]
+                } else {
+                    (2.0 / xi).ln_1p()
+                };
+                let q_minus = 2.0 * (0.5 * xi).ln_1p() + xi * tail;
+                -c * grid.step * q_minus
+            })
+            .collect();
+        LoadFunctional {
+            contact: c,
+            edge: c * tension,
+            weights,
+        }
+    }
+
+    /// `u ~ F/(2X)`; the 2-D profile grows like `(F/2) ln X`: gauge `H − (F/2) ln X → 0`.
+    fn far_field(&self, load: f64, x: f64) -> FarField {
+        FarField {
+            slope: 0.5 * load / x,
+            slope_derivative: -0.5 * load / (x * x),
+            height: 0.5 * load * x.ln(),
+        }
+    }
+
+    fn load_from_far_field(&self, x: f64, slope: f64) -> f64 {
+        2.0 * x * slope
+    }
+}
+
+/// The condition that closes the problem: the adhesion number or the load.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Condition {
+    /// Given `A ≥ 0` (edge slope `u(1⁺) = 1 − A`), find the load `F`.
+    Adhesion(f64),
+    /// Given the load `F`, find `A`.
+    Load(f64),
+}
+
+/// A validated problem: geometry, `S`, and the condition.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Problem<G: Geometry> {
+    /// The indenter geometry.
+    pub geometry: G,
+    /// Surface tension number `S = πγ/(2μℓ)` (paper eq. 8).
+    pub tension: f64,
+    /// Adhesion number or load.
+    pub condition: Condition,
+}
+
+impl<G: Geometry> Problem<G> {
+    /// Validates and builds a problem. `S` must lie in [`TENSION_RANGE`], `A` in
+    /// [`ADHESION_RANGE`], `|F| ≤` [`LOAD_LIMIT`], all finite.
+    pub fn new(geometry: G, tension: f64, condition: Condition) -> Result<Self> {
+        check_range(
+            "S (surface tension number)",
+            tension,
+            TENSION_RANGE.0,
+            TENSION_RANGE.1,
+        )?;
+        match condition {
+            Condition::Adhesion(a) => {
+                check_range(
+                    "A (adhesion number)",
+                    a,
+                    ADHESION_RANGE.0,
+                    ADHESION_RANGE.1,
+                )?;
+            }
+            Condition::Load(f) => {
+                check_range("F (load)", f, -LOAD_LIMIT, LOAD_LIMIT)?;
+            }
+        }
+        Ok(Problem {
+            geometry,
+            tension,
+            condition,
+        })
+    }
+}
+
+impl Problem<Cylinder> {
+    /// A cylinder problem (paper eq. 9).
+    pub fn cylinder(tension: f64, condition: Condition) -> Result<Self> {
+        Problem::new(Cylinder, tension, condition)
+    }
+}
+
+/// Validation error for an impossible load, naming the valid range.
+pub(crate) fn load_above_nonadhesive(load: f64, limit: f64, tension: f64) -> Error {
+    Error::NoSolution(format!(
+        "F (load) = {load} needs A < 0 at S = {tension}: the load must be at most the \
+         non-adhesive load F(A=0) = {limit:.12}"
+    ))
+}

@@ -1,0 +1,564 @@
+//! Assembly, factorisation and solution of the discretised contact problem; the linear
+//! response `u = u_p + A u_h`; the a-posteriori error estimate; sweeps.
+//!
+//! **Formulation.** The unknown is the density `ρ(t) = u'(X) dX/dt` on the sinc grid of
+//! [`crate::mesh`]. The slope is recovered by integrating from the edge, `u(X) = u(1⁺) + ∫_1^X u'`,
+//! so the edge condition `u(1⁺) = 1 − A` is built in exactly (a formulation in `u` itself leaves a
+//! near-null mode, because the equation has a solution for every edge value). The equation is
+//! collocated at the nodes `X_j`,
+//!
+//! $$ S\Big(\frac{\rho_j}{X'(t_j)} + \kappa_j u_j\Big) - \sum_k W_{jk}\rho_k
+//!    = \Sigma_c(X_j) + u(1^+)\,E(X_j), $$
+//!
+//! a second-kind system for every `S > 0`. Each row is scaled by `max(1, |M_jj|)`.
+//! Because the problem is linear in `(u, A)`, one factorisation and two right-hand sides
+//! (`u(1⁺) = 1` with the contact, and `u(1⁺) = −1` alone) give the load `F = F_p + A F_h` for
+//! every A, hence "given A, find F" and "given F, find A" alike.
+//!
+//! **Error estimate.** The method converges like `exp(−c/h)`. Every solve is repeated on a grid
+//! coarser by [`SolverOptions::coarse_ratio`]; the difference of the two results bounds the error
+//! of the fine one (by a wide margin, since the coarse error is larger by `exp(c(1/h − 1/h_c))`),
+//! and a round-off floor is added.
+
+use crate::error::{Error, Result};
+use crate::kernel::{Abscissa, SincTables};
+use crate::linalg::Lu;
+use crate::mesh::{Grid, GridOptions};
+use crate::problem::{load_above_nonadhesive, Condition, Geometry, Problem};
+use std::f64::consts::PI;
+
+/// Options of the solver.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SolverOptions {
+    /// The fine grid.
+    pub grid: GridOptions,
+    /// Ratio `h_coarse / h` of the grid used for the error estimate.
+    pub coarse_ratio: f64,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        SolverOptions {
+            grid: GridOptions::default(),
+            coarse_ratio: 4.0 / 3.0,
+        }
+    }
+}
+
+impl SolverOptions {
+    /// Options with sinc step `h` (the resolution), other settings default.
+    pub fn with_step(step: f64) -> Self {
+        let mut o = SolverOptions::default();
+        o.grid.step = step;
+        o
+    }
+
+    fn coarse(&self) -> GridOptions {
+        GridOptions {
+            step: self.grid.step * self.coarse_ratio,
+            ..self.grid
+        }
+    }
+}
+
+/// The discretised problem at one `S`, solved for the two right-hand sides:
+/// the particular response `u_p` (`u(1⁺) = 1`, contact `u = T`) and the homogeneous response
+/// `u_h` (`u(1⁺) = −1`, nothing inside), so that `u = u_p + A u_h` and `F = F_p + A F_h`.
+#[derive(Clone, Debug)]
+pub struct Response<G: Geometry> {
+    geometry: G,
+    tension: f64,
+    grid: Grid,
+    tables: SincTables,
+    particular: Vec<f64>,
+    homogeneous: Vec<f64>,
+    load_particular: f64,
+    load_homogeneous: f64,
+    /// Σ |terms| of F_p and F_h, for the round-off floor.
+    load_magnitude: (f64, f64),
+}
+
+impl<G: Geometry> Response<G> {
+    /// Assembles, factors and solves. `tension` is assumed validated.
+    pub fn new(geometry: G, tension: f64, options: &GridOptions) -> Result<Self> {
+        let grid = Grid::new(tension, options);
+        let n = grid.len();
+        let tables = SincTables::new(n);
+        let mut matrix = vec![0.0; n * n];
+        let mut rhs = vec![vec![0.0; n], vec![0.0; n]];
+        for j in 0..n {
+            let at = Abscissa::node(&grid, j);
+            let kappa = geometry.curvature_weight(1.0 + grid.gap[j]);
+            let row = &mut matrix[j * n..(j + 1) * n];
+            for (k, m) in row.iter_mut().enumerate() {
+                *m = -geometry.kernel_weight(&grid, &tables, &at, k);
+                if kappa != 0.0 {
+                    *m += tension * kappa * tables.integral_weight(&grid, grid.t[j], Some(j), k);
+                }
+            }
+            row[j] += tension / grid.jacobian(j);
+            let contact = geometry.contact_stress(&at);
+            let edge = geometry.edge_stress(&at);
+            rhs[0][j] = contact + edge - tension * kappa;
+            rhs[1][j] = -edge + tension * kappa;
+            let scale = 1.0 / row[j].abs().max(1.0);
+            row.iter_mut().for_each(|m| *m *= scale);
+            rhs[0][j] *= scale;
+            rhs[1][j] *= scale;
+        }
+        if matrix.iter().any(|m| !m.is_finite()) {
+            return Err(Error::Numerical(format!(
+                "non-finite matrix entry at S = {tension}"
+            )));
+        }
+        let lu = Lu::factor(n, &matrix);
+        lu.solve_in_place(&mut rhs);
+        let homogeneous = rhs.pop().unwrap_or_default();
+        let particular = rhs.pop().unwrap_or_default();
+        if particular
+            .iter()
+            .chain(homogeneous.iter())
+            .any(|v| !v.is_finite())
+        {
+            return Err(Error::Numerical(format!(
+                "singular or ill-conditioned system at S = {tension}"
+            )));
+        }
+        let functional = geometry.load_functional(tension, &grid);
+        let dot = |rho: &[f64]| -> (f64, f64) {
+            rho.iter()
+                .zip(&functional.weights)
+                .fold((0.0, 0.0), |(s, m), (r, w)| (s + r * w, m + (r * w).abs()))
+        };
+        let (wp, mp) = dot(&particular);
+        let (wh, mh) = dot(&homogeneous);
+        let load_particular = functional.contact + functional.edge + wp;
+        let load_homogeneous = -functional.edge + wh;
+        Ok(Response {
+            geometry,
+            tension,
+            grid,
+            tables,
+            particular,
+            homogeneous,
+            load_particular,
+            load_homogeneous,
+            load_magnitude: (
+                functional.contact.abs() + functional.edge.abs() + mp,
+                functional.edge.abs() + mh,
+            ),
+        })
+    }
+
+    /// Load at adhesion number `A`: `F = F_p + A F_h`.
+    pub fn load(&self, adhesion: f64) -> f64 {
+        self.load_particular + adhesion * self.load_homogeneous
+    }
+
+    /// Adhesion number at load `F`: `A = (F − F_p)/F_h`.
+    pub fn adhesion(&self, load: f64) -> f64 {
+        (load - self.load_particular) / self.load_homogeneous
+    }
+
+    /// The non-adhesive load `F_p = F(A = 0)`.
+    pub fn nonadhesive_load(&self) -> f64 {
+        self.load_particular
+    }
+
+    /// `dF/dA = F_h` (negative: adhesion pulls).
+    pub fn load_per_adhesion(&self) -> f64 {
+        self.load_homogeneous
+    }
+
+    /// Number of unknowns (grid nodes).
+    pub fn unknowns(&self) -> usize {
+        self.grid.len()
+    }
+
+    /// The grid.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    fn roundoff(&self, adhesion: f64) -> f64 {
+        16.0 * f64::EPSILON * (self.load_magnitude.0 + adhesion.abs() * self.load_magnitude.1)
+    }
+}
+
+/// A solved contact: the numbers (`S`, `A`, `F`, error estimate) and the fields `H`, `u`, `σ`.
+#[derive(Clone, Debug)]
+pub struct Solution<G: Geometry> {
+    /// The geometry.
+    pub geometry: G,
+    /// Surface tension number `S`.
+    pub tension: f64,
+    /// Adhesion number `A` (given or computed).
+    pub adhesion: f64,
+    /// Load `F` (given or computed), in units of the Hertz load.
+    pub load: f64,
+    /// What was given.
+    pub given: Condition,
+    /// Estimated absolute error of the computed quantity (`F` when `A` is given, `A` when `F` is).
+    pub error_estimate: f64,
+    /// The discrete solution's `|u(∞)|`, which the exact solution has zero: a check on the
+    /// truncation of the grid (it is not part of the error estimate).
+    pub decay_residual: f64,
+    response: Response<G>,
+    density: Vec<f64>,
+    edge: f64,
+    /// `∫ (T−1)(u' − u_∞') dT` density and total, for the profile `H`.
+    height_density: Vec<f64>,
+    height_total: f64,
+}
+
+/// Solves a validated problem with the given options.
+pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Result<Solution<G>> {
+    let s = problem.tension;
+    let fine = Response::new(problem.geometry, s, &options.grid)?;
+    let coarse = Response::new(problem.geometry, s, &options.coarse())?;
+    let (adhesion, load, error_estimate) = match problem.condition {
+        Condition::Adhesion(a) => {
+            let f = fine.load(a);
+            (a, f, (f - coarse.load(a)).abs() + fine.roundoff(a))
+        }
+        Condition::Load(f) => {
+            let a = fine.adhesion(f);
+            if a < 0.0 {
+                return Err(load_above_nonadhesive(f, fine.nonadhesive_load(), s));
+            }
+            let floor = fine.roundoff(a) / fine.load_homogeneous.abs();
+            (a, f, (a - coarse.adhesion(f)).abs() + floor)
+        }
+    };
+    if !(load.is_finite() && adhesion.is_finite() && error_estimate.is_finite()) {
+        return Err(Error::Numerical(format!("non-finite result at S = {s}")));
+    }
+    Ok(Solution::assemble(fine, problem.condition, adhesion, load, error_estimate))
+}
+
+/// Solves the cylinder problem at surface tension number `tension` with default options.
+pub fn solve_cylinder(
+    tension: f64,
+    condition: Condition,
+) -> Result<Solution<crate::problem::Cylinder>> {
+    solve(
+        &Problem::cylinder(tension, condition)?,
+        &SolverOptions::default(),
+    )
+}
+
+/// One point of a profile. Lengths in units of `ℓ` (`X`), heights in `ℓ²/R` (`H`), stresses in
+/// `μℓ/R`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProfilePoint {
+    /// Position `X = x/ℓ`.
+    pub x: f64,
+    /// `X − 1` (exact for outside points given by their gap; `X − 1` computed otherwise).
+    pub gap: f64,
+    /// Surface height `H(X)` (gauge: see [`Solution::height_gauge`]).
+    pub height: f64,
+    /// Slope `u = H'(X)`.
+    pub slope: f64,
+    /// Curvature `H''(X)` (`= 1` inside the contact, `u'` outside).
+    pub curvature: f64,
+    /// Normal stress `σ` in units of `μℓ/R`: `(2/π)Σ(X)`; outside, `σ = (2S/π)(u' + κu)`.
+    pub stress: f64,
+}
+
+impl<G: Geometry> Solution<G> {
+    fn assemble(
+        response: Response<G>,
+        given: Condition,
+        adhesion: f64,
+        load: f64,
+        error_estimate: f64,
+    ) -> Self {
+        let grid = &response.grid;
+        let density: Vec<f64> = response
+            .particular
+            .iter()
+            .zip(&response.homogeneous)
+            .map(|(p, h)| p + adhesion * h)
+            .collect();
+        let edge = 1.0 - adhesion;
+        let decay_residual = (edge + grid.step * density.iter().sum::<f64>()).abs();
+        let height_density: Vec<f64> = (0..grid.len())
+            .map(|k| {
+                let ff = response.geometry.far_field(load, 1.0 + grid.gap[k]);
+                grid.gap[k] * (density[k] - ff.slope_derivative * grid.jacobian(k))
+            })
+            .collect();
+        let height_total = grid.step * height_density.iter().sum::<f64>();
+        Solution {
+            geometry: response.geometry,
+            tension: response.tension,
+            adhesion,
+            load,
+            given,
+            error_estimate,
+            decay_residual,
+            response,
+            density,
+            edge,
+            height_density,
+            height_total,
+        }
+    }
+
+    /// Edge slope `u(1⁺) = 1 − A`.
+    pub fn edge_slope(&self) -> f64 {
+        self.edge
+    }
+
+    /// Number of unknowns of the (fine) discretisation.
+    pub fn unknowns(&self) -> usize {
+        self.response.unknowns()
+    }
+
+    /// The linear response behind this solution (the same factorisation serves every A).
+    pub fn response(&self) -> &Response<G> {
+        &self.response
+    }
+
+    /// A description of the gauge of `H`.
+    pub fn height_gauge(&self) -> &'static str {
+        match self.geometry.name() {
+            "cylinder" => "H(X) - (F/2) ln X -> 0 as X -> infinity (H -> 0 far away when F = 0)",
+            _ => "H(X) -> 0 as X -> infinity",
+        }
+    }
+
+    /// Height at the contact edge, `H(1) = Φ(1) + ∫_1^∞ (T−1)(u' − u_∞') dT`.
+    pub fn edge_height(&self) -> f64 {
+        self.geometry.far_field(self.load, 1.0).height + self.height_total
+    }
+
+    /// Indentation depth `δ = −H(0) = 1/2 − H(1)` in units of `ℓ²/R`, measured from the
+    /// far-field reference of [`Self::height_gauge`] (for the 2-D cylinder with `F ≠ 0` the
+    /// indentation is defined only relative to such a reference, since `H ~ (F/2) ln X`).
+    pub fn indentation(&self) -> f64 {
+        0.5 - self.edge_height()
+    }
+
+    /// `Σ(X)`, the stress in units of `2μℓ/(πR)`, at any abscissa.
+    pub fn stress_sigma(&self, at: &Abscissa) -> f64 {
+        let g = &self.geometry;
+        let grid = &self.response.grid;
+        let mut sum = g.contact_stress(at) + self.edge * g.edge_stress(at);
+        for (k, rho) in self.density.iter().enumerate() {
+            sum += rho * g.kernel_weight(grid, &self.response.tables, at, k);
+        }
+        sum
+    }
+
+    /// `∫_{−∞}^{t} f` (from the left) or `−∫_t^∞ f` (from the right) for a density `f` on the grid.
+    fn integrate(&self, f: &[f64], t: f64, node: Option<usize>, from_left: bool) -> f64 {
+        let grid = &self.response.grid;
+        let tables = &self.response.tables;
+        let mut sum = 0.0;
+        for (k, fk) in f.iter().enumerate() {
+            let w = tables.integral_weight(grid, t, node, k);
+            sum += fk * if from_left { w } else { w - grid.step };
+        }
+        sum
+    }
+
+    /// The profile at an abscissa.
+    pub fn evaluate_at(&self, at: &Abscissa) -> ProfilePoint {
+        let sigma = self.stress_sigma(at);
+        let stress = 2.0 / PI * sigma;
+        match *at {
+            Abscissa::Inside { x } => ProfilePoint {
+                x,
+                gap: x - 1.0,
+                height: 0.5 * x * x + self.edge_height() - 0.5,
+                slope: x,
+                curvature: 1.0,
+                stress,
+            },
+            Abscissa::Outside { gap, tau, t, node } => {
+                let x = 1.0 + gap;
+                let from_left = tau <= 0.0;
+                let integral = self.integrate(&self.density, t, node, from_left);
+                let slope = if from_left {
+                    self.edge + integral
+                } else {
+                    integral
+                };
+                let curvature = sigma / self.tension - self.geometry.curvature_weight(x) * slope;
+                let g_part = self.integrate(&self.height_density, t, node, from_left);
+                let g = if from_left {
+                    g_part
+                } else {
+                    self.height_total + g_part
+                };
+                let ff = self.geometry.far_field(self.load, x);
+                let ff1 = self.geometry.far_field(self.load, 1.0);
+                let height = self.edge_height() + gap * (slope - ff.slope) + ff.height
+                    - ff1.height
+                    - g;
+                ProfilePoint {
+                    x,
+                    gap,
+                    height,
+                    slope,
+                    curvature,
+                    stress,
+                }
+            }
+        }
+    }
+
+    /// The profile at `X ≥ 0` (`X ≠ 1`; the stress is log-singular at the edge). For points
+    /// just outside the edge prefer [`Self::evaluate_gap`], which keeps `X − 1` exact.
+    pub fn evaluate(&self, x: f64) -> Result<ProfilePoint> {
+        if !(x.is_finite() && x >= 0.0 && x != 1.0) {
+            return Err(Error::InvalidParameter {
+                name: "X (position)",
+                value: x,
+                range: "finite, X >= 0 and X != 1".into(),
+            });
+        }
+        if x < 1.0 {
+            Ok(self.evaluate_at(&Abscissa::Inside { x }))
+        } else {
+            self.evaluate_gap(x - 1.0)
+        }
+    }
+
+    /// The profile outside the contact at gap `ξ = X − 1 > 0`.
+    pub fn evaluate_gap(&self, gap: f64) -> Result<ProfilePoint> {
+        if !(gap.is_finite() && gap > 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "X - 1 (gap)",
+                value: gap,
+                range: "finite and > 0".into(),
+            });
+        }
+        Ok(self.evaluate_at(&Abscissa::outside(&self.response.grid, gap)))
+    }
+
+    /// A default profile of `points` points: a quarter uniformly inside `[0, 1)`, the rest
+    /// log-spaced in the gap `X − 1 ∈ [10⁻⁴ min(S,1), 10³ max(S,1)]`.
+    pub fn profile(&self, points: usize) -> Vec<ProfilePoint> {
+        let inside = (points / 4).max(1).min(points);
+        let outside = points - inside;
+        let mut out = Vec::with_capacity(points);
+        for i in 0..inside {
+            let x = i as f64 / inside as f64;
+            out.push(self.evaluate_at(&Abscissa::Inside { x }));
+        }
+        let lo = (1e-4 * self.tension.min(1.0)).ln();
+        let hi = (1e3 * self.tension.max(1.0)).ln();
+        for i in 0..outside {
+            let f = if outside > 1 {
+                i as f64 / (outside - 1) as f64
+            } else {
+                0.5
+            };
+            let gap = (lo + f * (hi - lo)).exp();
+            out.push(self.evaluate_at(&Abscissa::outside(&self.response.grid, gap)));
+        }
+        out
+    }
+
+    /// The load read off the far field at `X` (e.g. `2 X u(X)` for the cylinder), for checks.
+    pub fn load_from_far_field(&self, x: f64) -> Result<f64> {
+        let p = self.evaluate(x)?;
+        Ok(self.geometry.load_from_far_field(x, p.slope))
+    }
+}
+
+/// One row of a sweep over `S`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweepRow {
+    /// `S`.
+    pub tension: f64,
+    /// `A`.
+    pub adhesion: f64,
+    /// `F`.
+    pub load: f64,
+    /// Error estimate of the computed quantity.
+    pub error_estimate: f64,
+    /// Indentation `δ`.
+    pub indentation: f64,
+    /// Number of unknowns.
+    pub unknowns: usize,
+}
+
+/// `points` log-spaced values of S from `min` to `max` (inclusive).
+pub fn log_space(min: f64, max: f64, points: usize) -> Vec<f64> {
+    match points {
+        0 => vec![],
+        1 => vec![min],
+        _ => {
+            let (a, b) = (min.ln(), max.ln());
+            (0..points)
+                .map(|i| {
+                    if i == 0 {
+                        min
+                    } else if i == points - 1 {
+                        max
+                    } else {
+                        (a + (b - a) * i as f64 / (points - 1) as f64).exp()
+                    }
+                })
+                .collect()
+        }
+    }
+}
+
+/// Solves the problem for each S in `tensions` with the fixed `condition` (validated first,
+/// so a sweep fails before it starts rather than half-way). `threads > 1` splits the work over
+/// scoped threads; the rows and their order do not depend on it. `progress` is called after
+/// each point with the number done.
+pub fn sweep<G: Geometry>(
+    geometry: G,
+    tensions: &[f64],
+    condition: Condition,
+    options: &SolverOptions,
+    threads: usize,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<SweepRow>> {
+    let problems = tensions
+        .iter()
+        .map(|&s| Problem::new(geometry, s, condition))
+        .collect::<Result<Vec<_>>>()?;
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let run = |p: &Problem<G>| -> Result<SweepRow> {
+        let sol = solve(p, options)?;
+        let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        progress(n);
+        Ok(SweepRow {
+            tension: sol.tension,
+            adhesion: sol.adhesion,
+            load: sol.load,
+            error_estimate: sol.error_estimate,
+            indentation: sol.indentation(),
+            unknowns: sol.unknowns(),
+        })
+    };
+    let threads = threads.clamp(1, problems.len().max(1));
+    if threads == 1 {
+        return problems.iter().map(run).collect();
+    }
+    let chunk = problems.len().div_ceil(threads);
+    let results: Vec<Result<Vec<SweepRow>>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = problems
+            .chunks(chunk)
+            .map(|c| scope.spawn(|| c.iter().map(run).collect::<Result<Vec<_>>>()))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err(Error::Numerical("a sweep thread panicked".into())))
+            })
+            .collect()
+    });
+    let mut rows = Vec::with_capacity(problems.len());
+    for r in results {
+        rows.extend(r?);
+    }
+    Ok(rows)
+}
