@@ -19,10 +19,13 @@ use std::f64::consts::PI;
 /// Where a quantity is evaluated: inside the contact (`0 ≤ X < 1`) or outside, by its gap.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Abscissa {
-    /// `0 ≤ X < 1`, inside the contact.
+    /// `0 ≤ X ≤ 1`, inside the contact (the edge `X = 1` itself only where the quantity is
+    /// finite there, e.g. the kernel and the displacement).
     Inside {
         /// The position X.
         x: f64,
+        /// `1 − X`, kept exactly (the stress is log-singular in it).
+        depth: f64,
     },
     /// `X > 1`, given by the gap `ξ = X − 1 > 0` (kept separately, since `X − 1` loses digits).
     Outside {
@@ -67,10 +70,15 @@ impl Abscissa {
         }
     }
 
+    /// The abscissa `0 ≤ X ≤ 1` inside the contact.
+    pub fn inside(x: f64) -> Abscissa {
+        Abscissa::Inside { x, depth: 1.0 - x }
+    }
+
     /// The position X.
     pub fn x(&self) -> f64 {
         match *self {
-            Abscissa::Inside { x } => x,
+            Abscissa::Inside { x, .. } => x,
             Abscissa::Outside { gap, .. } => 1.0 + gap,
         }
     }
@@ -121,6 +129,40 @@ impl SincTables {
     }
 }
 
+/// A tanh–sinh (double-exponential) rule on `(0, 1)`: nodes `T_i = 1/(1 + e^{−π sinh s_i})`,
+/// `s_i = i δ`, with `1 − T_i` kept exactly, and weights `δ π cosh s_i T_i (1 − T_i)`. It
+/// integrates functions with logarithmic endpoint singularities (the contact stress at the edge)
+/// to double-exponential accuracy.
+#[derive(Clone, Debug)]
+pub struct TanhSinh {
+    /// `(T_i, 1 − T_i, w_i)`.
+    pub nodes: Vec<(f64, f64, f64)>,
+}
+
+impl TanhSinh {
+    /// The rule with step `δ` on `s ∈ [−s_max, s_max]`.
+    pub fn new(step: f64, s_max: f64) -> TanhSinh {
+        let m = (s_max / step).ceil() as i64;
+        let nodes = (-m..=m)
+            .map(|i| {
+                let s = i as f64 * step;
+                let e = PI * s.sinh();
+                let t = 1.0 / (1.0 + (-e).exp());
+                let omt = 1.0 / (1.0 + e.exp());
+                (t, omt, step * PI * s.cosh() * t * omt)
+            })
+            .collect();
+        TanhSinh { nodes }
+    }
+}
+
+impl Default for TanhSinh {
+    /// `δ = 1/10`, `s_max = 3.5` (71 nodes; `1 − T` down to 1e-22).
+    fn default() -> Self {
+        TanhSinh::new(0.1, 3.5)
+    }
+}
+
 /// The product-integration weight of node `k` for `∫ ρ(t') ln|T(t') − X| dt'` at an outside
 /// abscissa, *plus* `h ln(T_k + X)` (the smooth image term): together the weight of the cylinder
 /// kernel `ln|T² − X²|`.
@@ -146,9 +188,9 @@ pub fn log_kernel_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usi
                 h * (log_product - tables.ci(grid, t, node, k))
             }
         }
-        Abscissa::Inside { x } => {
-            // smooth for X < 1: T_k − X = ξ_k + (1 − X), T_k + X = 1 + ξ_k + X
-            h * ((grid.gap[k] + (1.0 - x)) * (1.0 + grid.gap[k] + x)).ln()
+        Abscissa::Inside { x, depth } => {
+            // smooth for X ≤ 1: T_k − X = ξ_k + (1 − X), T_k + X = 1 + ξ_k + X
+            h * ((grid.gap[k] + depth) * (1.0 + grid.gap[k] + x)).ln()
         }
     }
 }
@@ -157,6 +199,14 @@ pub fn log_kernel_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usi
 mod tests {
     use super::*;
     use crate::mesh::GridOptions;
+
+    #[test]
+    fn tanh_sinh_integrates_log_squared_singularity() {
+        // ∫_0^1 ln²(1 − T) dT = 2
+        let rule = TanhSinh::default();
+        let sum: f64 = rule.nodes.iter().map(|&(_, omt, w)| w * omt.ln().powi(2)).sum();
+        assert!((sum - 2.0).abs() < 1e-13, "{sum}");
+    }
 
     /// `∫_1^∞ v(T) ln|T² − X²| dT` for the Hertz slope `u = X − √(X²−1)` is known in closed
     /// form through the Hertz condition Σ(X) = 0 outside: it equals `−ln(X²−1) + 2 + X ln((X−1)/(X+1))`.

@@ -35,17 +35,6 @@ pub struct LoadFunctional {
     pub weights: Vec<f64>,
 }
 
-/// The far-field law of a geometry: `u ~ u_∞(X)` and the gauge of `H`.
-#[derive(Clone, Copy, Debug)]
-pub struct FarField {
-    /// `u_∞(X)`.
-    pub slope: f64,
-    /// `u_∞'(X)`.
-    pub slope_derivative: f64,
-    /// `Φ(X)`, the antiderivative of `u_∞` that fixes the gauge `H − Φ → 0` as `X → ∞`.
-    pub height: f64,
-}
-
 /// What distinguishes one indenter geometry from another: kernel, curvature operator, load.
 pub trait Geometry: Copy + Send + Sync + std::fmt::Debug + 'static {
     /// `"cylinder"` or `"sphere"`.
@@ -60,8 +49,15 @@ pub trait Geometry: Copy + Send + Sync + std::fmt::Debug + 'static {
     fn kernel_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64;
     /// The load functional at surface tension number `tension`.
     fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional;
-    /// The far field `u ~ u_∞(X)` for load `load`.
-    fn far_field(&self, load: f64, x: f64) -> FarField;
+    /// Prefactor `c_H` of the surface displacement `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`
+    /// (Boussinesq–Flamant; it fixes the gauge of `H` at infinity).
+    fn height_prefactor(&self) -> f64;
+    /// Green's function `G(X,T)` for a contact point `0 ≤ T < 1`, given also `1 − T` exactly.
+    /// Used for `X = 1` (as `Abscissa::Inside { x: 1.0 }`) and outside points.
+    fn height_kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64;
+    /// Product-integration weight of node `k` for `∫_1^∞ Σ(T) G(X,T) dT` with the density
+    /// `Σ dX/dt` on the grid.
+    fn height_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64;
     /// The load read off the far field, e.g. `2 X u(X)` for the cylinder (exact as `X → ∞`).
     fn load_from_far_field(&self, x: f64, slope: f64) -> f64;
 }
@@ -84,12 +80,12 @@ fn log_ratio_outside(gap: f64, tau: f64) -> f64 {
     }
 }
 
-/// `ln((1−X)/(1+X))` for `0 ≤ X < 1`.
-fn log_ratio_inside(x: f64) -> f64 {
+/// `ln((1−X)/(1+X))` for `0 ≤ X < 1`, given `1 − X` too.
+fn log_ratio_inside(x: f64, depth: f64) -> f64 {
     if x <= 0.5 {
         (-2.0 * x / (1.0 + x)).ln_1p()
     } else {
-        (1.0 - x).ln() - (1.0 + x).ln()
+        depth.ln() - (1.0 + x).ln()
     }
 }
 
@@ -105,7 +101,7 @@ impl Geometry for Cylinder {
     /// $\Sigma_c(X) = -2 - X \ln|\frac{X-1}{X+1}|$.
     fn contact_stress(&self, at: &Abscissa) -> f64 {
         match *at {
-            Abscissa::Inside { x } => -2.0 - x * log_ratio_inside(x),
+            Abscissa::Inside { x, depth } => -2.0 - x * log_ratio_inside(x, depth),
             Abscissa::Outside { gap, tau, .. } => -2.0 - (1.0 + gap) * log_ratio_outside(gap, tau),
         }
     }
@@ -113,7 +109,13 @@ impl Geometry for Cylinder {
     /// $E(X) = \ln|X^2 - 1|$.
     fn edge_stress(&self, at: &Abscissa) -> f64 {
         match *at {
-            Abscissa::Inside { x } => (-x * x).ln_1p(),
+            Abscissa::Inside { x, depth } => {
+                if x <= 0.5 {
+                    (-x * x).ln_1p()
+                } else {
+                    depth.ln() + (1.0 + x).ln()
+                }
+            }
             Abscissa::Outside { gap, tau, .. } => tau + (2.0 + gap).ln(),
         }
     }
@@ -148,13 +150,26 @@ impl Geometry for Cylinder {
         }
     }
 
-    /// `u ~ F/(2X)`; the 2-D profile grows like `(F/2) ln X`: gauge `H − (F/2) ln X → 0`.
-    fn far_field(&self, load: f64, x: f64) -> FarField {
-        FarField {
-            slope: 0.5 * load / x,
-            slope_derivative: -0.5 * load / (x * x),
-            height: 0.5 * load * x.ln(),
+    /// Flamant: `H(X) = −(1/π²) ∫_{−∞}^{∞} Σ(T) ln|X − T| dT`, from `u = −(1/π²) PV∫ Σ(T)/(X−T) dT`
+    /// (the inverse of `Σ = PV∫ u(T)/(X−T) dT`). Its gauge is `H − (F/2) ln X → 0` as `X → ∞`,
+    /// since `∫Σ dX = −π²F/2`: for `F = 0`, `H → 0` far away.
+    fn height_prefactor(&self) -> f64 {
+        -1.0 / (PI * PI)
+    }
+
+    /// `G(X,T) = ln|X² − T²|`.
+    fn height_kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64 {
+        match *at {
+            Abscissa::Inside { x, depth } => {
+                // |X − T| = |(1 − T) − (1 − X)|, exact near the edge
+                ((one_minus_t - depth).abs() * (x + t)).ln()
+            }
+            Abscissa::Outside { gap, .. } => ((gap + one_minus_t) * (1.0 + gap + t)).ln(),
         }
+    }
+
+    fn height_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
+        log_kernel_weight(grid, tables, at, k)
     }
 
     fn load_from_far_field(&self, x: f64, slope: f64) -> f64 {

@@ -21,7 +21,7 @@
 //! and a round-off floor is added.
 
 use crate::error::{Error, Result};
-use crate::kernel::{Abscissa, SincTables};
+use crate::kernel::{Abscissa, SincTables, TanhSinh};
 use crate::linalg::Lu;
 use crate::mesh::{Grid, GridOptions};
 use crate::problem::{load_above_nonadhesive, Condition, Geometry, Problem};
@@ -206,9 +206,11 @@ pub struct Solution<G: Geometry> {
     response: Response<G>,
     density: Vec<f64>,
     edge: f64,
-    /// `∫ (T−1)(u' − u_∞') dT` density and total, for the profile `H`.
-    height_density: Vec<f64>,
-    height_total: f64,
+    /// Contact quadrature `(T_i, 1 − T_i, w_i Σ(T_i))` for the displacement integral.
+    contact_stress: Vec<(f64, f64, f64)>,
+    /// Outside density `Σ dX/dt = S(ρ + κ u dX/dt)` for the displacement integral.
+    outside_stress: Vec<f64>,
+    edge_height: f64,
 }
 
 /// Solves a validated problem with the given options.
@@ -282,14 +284,7 @@ impl<G: Geometry> Solution<G> {
             .collect();
         let edge = 1.0 - adhesion;
         let decay_residual = (edge + grid.step * density.iter().sum::<f64>()).abs();
-        let height_density: Vec<f64> = (0..grid.len())
-            .map(|k| {
-                let ff = response.geometry.far_field(load, 1.0 + grid.gap[k]);
-                grid.gap[k] * (density[k] - ff.slope_derivative * grid.jacobian(k))
-            })
-            .collect();
-        let height_total = grid.step * height_density.iter().sum::<f64>();
-        Solution {
+        let mut solution = Solution {
             geometry: response.geometry,
             tension: response.tension,
             adhesion,
@@ -297,12 +292,71 @@ impl<G: Geometry> Solution<G> {
             given,
             error_estimate,
             decay_residual,
-            response,
             density,
             edge,
-            height_density,
-            height_total,
+            contact_stress: Vec::new(),
+            outside_stress: Vec::new(),
+            edge_height: 0.0,
+            response,
+        };
+        solution.prepare_height();
+        solution
+    }
+
+    /// Precomputes the stress on the contact quadrature and outside, and `H(1)`.
+    fn prepare_height(&mut self) {
+        let g = self.geometry;
+        let grid = &self.response.grid;
+        self.contact_stress = TanhSinh::default()
+            .nodes
+            .iter()
+            .map(|&(t, omt, w)| {
+                let at = Abscissa::Inside { x: t, depth: omt };
+                (t, omt, w * self.stress_sigma(&at))
+            })
+            .collect();
+        self.outside_stress = (0..grid.len())
+            .map(|k| {
+                let kappa = g.curvature_weight(1.0 + grid.gap[k]);
+                let mut d = self.density[k];
+                if kappa != 0.0 {
+                    let u = self.slope_at_node(k);
+                    d += kappa * u * grid.jacobian(k);
+                }
+                self.tension * d
+            })
+            .collect();
+        self.edge_height = self.displacement(&Abscissa::inside(1.0));
+    }
+
+    /// `u` at node `k`, by sinc indefinite integration from the nearer end.
+    fn slope_at_node(&self, k: usize) -> f64 {
+        let grid = &self.response.grid;
+        let from_left = grid.tau[k] <= 0.0;
+        let i = self.integrate(&self.density, grid.t[k], Some(k), from_left);
+        if from_left {
+            self.edge + i
+        } else {
+            i
         }
+    }
+
+    /// `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`, for `X = 1` (`Inside { x: 1 }`) or outside.
+    fn displacement(&self, at: &Abscissa) -> f64 {
+        let g = self.geometry;
+        let grid = &self.response.grid;
+        let contact: f64 = self
+            .contact_stress
+            .iter()
+            .map(|&(t, omt, ws)| ws * g.height_kernel_contact(at, t, omt))
+            .sum();
+        let outside: f64 = self
+            .outside_stress
+            .iter()
+            .enumerate()
+            .map(|(k, d)| d * g.height_weight(grid, &self.response.tables, at, k))
+            .sum();
+        g.height_prefactor() * (contact + outside)
     }
 
     /// Edge slope `u(1⁺) = 1 − A`.
@@ -328,9 +382,9 @@ impl<G: Geometry> Solution<G> {
         }
     }
 
-    /// Height at the contact edge, `H(1) = Φ(1) + ∫_1^∞ (T−1)(u' − u_∞') dT`.
+    /// Height at the contact edge, `H(1) = c_H ∫_0^∞ Σ(T) G(1,T) dT`.
     pub fn edge_height(&self) -> f64 {
-        self.geometry.far_field(self.load, 1.0).height + self.height_total
+        self.edge_height
     }
 
     /// Indentation depth `δ = −H(0) = 1/2 − H(1)` in units of `ℓ²/R`, measured from the
@@ -368,7 +422,7 @@ impl<G: Geometry> Solution<G> {
         let sigma = self.stress_sigma(at);
         let stress = 2.0 / PI * sigma;
         match *at {
-            Abscissa::Inside { x } => ProfilePoint {
+            Abscissa::Inside { x, .. } => ProfilePoint {
                 x,
                 gap: x - 1.0,
                 height: 0.5 * x * x + self.edge_height() - 0.5,
@@ -386,17 +440,7 @@ impl<G: Geometry> Solution<G> {
                     integral
                 };
                 let curvature = sigma / self.tension - self.geometry.curvature_weight(x) * slope;
-                let g_part = self.integrate(&self.height_density, t, node, from_left);
-                let g = if from_left {
-                    g_part
-                } else {
-                    self.height_total + g_part
-                };
-                let ff = self.geometry.far_field(self.load, x);
-                let ff1 = self.geometry.far_field(self.load, 1.0);
-                let height = self.edge_height() + gap * (slope - ff.slope) + ff.height
-                    - ff1.height
-                    - g;
+                let height = self.displacement(at);
                 ProfilePoint {
                     x,
                     gap,
@@ -420,7 +464,7 @@ impl<G: Geometry> Solution<G> {
             });
         }
         if x < 1.0 {
-            Ok(self.evaluate_at(&Abscissa::Inside { x }))
+            Ok(self.evaluate_at(&Abscissa::inside(x)))
         } else {
             self.evaluate_gap(x - 1.0)
         }
@@ -446,7 +490,7 @@ impl<G: Geometry> Solution<G> {
         let mut out = Vec::with_capacity(points);
         for i in 0..inside {
             let x = i as f64 / inside as f64;
-            out.push(self.evaluate_at(&Abscissa::Inside { x }));
+            out.push(self.evaluate_at(&Abscissa::inside(x)));
         }
         let lo = (1e-4 * self.tension.min(1.0)).ln();
         let hi = (1e3 * self.tension.max(1.0)).ln();
