@@ -204,7 +204,11 @@ mod tests {
     fn tanh_sinh_integrates_log_squared_singularity() {
         // ∫_0^1 ln²(1 − T) dT = 2
         let rule = TanhSinh::default();
-        let sum: f64 = rule.nodes.iter().map(|&(_, omt, w)| w * omt.ln().powi(2)).sum();
+        let sum: f64 = rule
+            .nodes
+            .iter()
+            .map(|&(_, omt, w)| w * omt.ln().powi(2))
+            .sum();
         assert!((sum - 2.0).abs() < 1e-13, "{sum}");
     }
 

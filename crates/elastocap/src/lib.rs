@@ -43,4 +43,7 @@ pub mod special;
 
 pub use error::{Error, Result};
 pub use problem::{Condition, Cylinder, Geometry, Problem};
-pub use solve::{solve, solve_cylinder, ProfilePoint, Solution, SolverOptions};
+pub use solve::{
+    log_space, solve, solve_cylinder, sweep, ProfileError, ProfilePoint, Solution, SolverOptions,
+    SweepRow,
+};

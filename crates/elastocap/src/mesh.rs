@@ -152,6 +152,11 @@ impl Grid {
         self.t.is_empty()
     }
 
+    /// Jacobian `dX/dt = e^{φ(t)} φ'(t)` at any `t`.
+    pub fn map_jacobian(&self, t: f64) -> f64 {
+        self.map.tau(t).exp() * self.map.dtau(t)
+    }
+
     /// Jacobian `dX/dt = e^{τ_k} φ'(t_k)` at node k.
     pub fn jacobian(&self, k: usize) -> f64 {
         self.gap[k] * self.dtau[k]
@@ -167,7 +172,10 @@ mod tests {
         let g = Grid::new(1e-3, &GridOptions::default());
         for tau in [-80.0, -20.0, -6.9, 0.0, 3.0, 12.0, 60.0] {
             let t = g.map.t_of_tau(tau);
-            assert!((g.map.tau(t) - tau).abs() < 1e-12 * (1.0 + tau.abs()), "{tau}");
+            assert!(
+                (g.map.tau(t) - tau).abs() < 1e-12 * (1.0 + tau.abs()),
+                "{tau}"
+            );
         }
     }
 

@@ -209,12 +209,7 @@ impl<G: Geometry> Problem<G> {
         )?;
         match condition {
             Condition::Adhesion(a) => {
-                check_range(
-                    "A (adhesion number)",
-                    a,
-                    ADHESION_RANGE.0,
-                    ADHESION_RANGE.1,
-                )?;
+                check_range("A (adhesion number)", a, ADHESION_RANGE.0, ADHESION_RANGE.1)?;
             }
             Condition::Load(f) => {
                 check_range("F (load)", f, -LOAD_LIMIT, LOAD_LIMIT)?;

@@ -211,6 +211,22 @@ pub struct Solution<G: Geometry> {
     /// Outside density `Σ dX/dt = S(ρ + κ u dX/dt)` for the displacement integral.
     outside_stress: Vec<f64>,
     edge_height: f64,
+    /// The same solution on the coarse grid, for pointwise error estimates.
+    reference: Option<Box<Solution<G>>>,
+}
+
+/// Estimated absolute errors of a [`ProfilePoint`]: the difference between the fine and the
+/// coarse solution at the same point (as for the scalar error estimate).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProfileError {
+    /// Error of `H`.
+    pub height: f64,
+    /// Error of `u`.
+    pub slope: f64,
+    /// Error of `H''`.
+    pub curvature: f64,
+    /// Error of `σ`.
+    pub stress: f64,
 }
 
 /// Solves a validated problem with the given options.
@@ -235,7 +251,10 @@ pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Resu
     if !(load.is_finite() && adhesion.is_finite() && error_estimate.is_finite()) {
         return Err(Error::Numerical(format!("non-finite result at S = {s}")));
     }
-    Ok(Solution::assemble(fine, problem.condition, adhesion, load, error_estimate))
+    let reference = Solution::assemble(coarse, problem.condition, adhesion, load, error_estimate);
+    let mut solution = Solution::assemble(fine, problem.condition, adhesion, load, error_estimate);
+    solution.reference = Some(Box::new(reference));
+    Ok(solution)
 }
 
 /// Solves the cylinder problem at surface tension number `tension` with default options.
@@ -255,7 +274,7 @@ pub fn solve_cylinder(
 pub struct ProfilePoint {
     /// Position `X = x/ℓ`.
     pub x: f64,
-    /// `X − 1` (exact for outside points given by their gap; `X − 1` computed otherwise).
+    /// `X − 1`, kept exactly (negative inside the contact).
     pub gap: f64,
     /// Surface height `H(X)` (gauge: see [`Solution::height_gauge`]).
     pub height: f64,
@@ -297,6 +316,7 @@ impl<G: Geometry> Solution<G> {
             contact_stress: Vec::new(),
             outside_stress: Vec::new(),
             edge_height: 0.0,
+            reference: None,
             response,
         };
         solution.prepare_height();
@@ -417,14 +437,37 @@ impl<G: Geometry> Solution<G> {
         sum
     }
 
+    /// Sinc interpolant `Σ_k f_k sinc((t − t_k)/h)` of a density on the grid.
+    fn interpolate(&self, f: &[f64], t: f64, node: Option<usize>) -> f64 {
+        if let Some(j) = node {
+            return f[j];
+        }
+        let grid = &self.response.grid;
+        let x = t / grid.step;
+        let s = (PI * x).sin();
+        f.iter()
+            .enumerate()
+            .map(|(k, fk)| {
+                let m = (grid.first + k as i64) as f64;
+                let sign = if (grid.first + k as i64) % 2 == 0 {
+                    1.0
+                } else {
+                    -1.0
+                };
+                // sin(π(x − m)) = (−1)^m sin(πx)
+                fk * sign * s / (PI * (x - m))
+            })
+            .sum()
+    }
+
     /// The profile at an abscissa.
     pub fn evaluate_at(&self, at: &Abscissa) -> ProfilePoint {
         let sigma = self.stress_sigma(at);
         let stress = 2.0 / PI * sigma;
         match *at {
-            Abscissa::Inside { x, .. } => ProfilePoint {
+            Abscissa::Inside { x, depth } => ProfilePoint {
                 x,
-                gap: x - 1.0,
+                gap: -depth,
                 height: 0.5 * x * x + self.edge_height() - 0.5,
                 slope: x,
                 curvature: 1.0,
@@ -439,7 +482,17 @@ impl<G: Geometry> Solution<G> {
                 } else {
                     integral
                 };
-                let curvature = sigma / self.tension - self.geometry.curvature_weight(x) * slope;
+                let kappa = self.geometry.curvature_weight(x);
+                // Near the edge (τ ≤ 0) the Nyström value Σ/S is the accurate one; far out,
+                // where Σ is a small difference of O(ln X) terms, the sinc interpolant of the
+                // density is (its absolute error is divided by the Jacobian).
+                let (curvature, stress) = if tau <= 0.0 {
+                    (sigma / self.tension - kappa * slope, stress)
+                } else {
+                    let v = self.interpolate(&self.density, t, node)
+                        / self.response.grid.map_jacobian(t);
+                    (v, 2.0 / PI * self.tension * (v + kappa * slope))
+                };
                 let height = self.displacement(at);
                 ProfilePoint {
                     x,
@@ -450,6 +503,36 @@ impl<G: Geometry> Solution<G> {
                     stress,
                 }
             }
+        }
+    }
+
+    /// Estimated errors of [`Self::evaluate_at`] at the same abscissa (zero if this solution has
+    /// no coarse reference).
+    pub fn evaluate_error(&self, point: &ProfilePoint) -> ProfileError {
+        let zero = ProfileError {
+            height: 0.0,
+            slope: 0.0,
+            curvature: 0.0,
+            stress: 0.0,
+        };
+        let Some(reference) = &self.reference else {
+            return zero;
+        };
+        let at = if point.x < 1.0 {
+            Abscissa::Inside {
+                x: point.x,
+                depth: -point.gap,
+            }
+        } else {
+            Abscissa::outside(&reference.response.grid, point.gap)
+        };
+        let r = reference.evaluate_at(&at);
+        let floor = |v: f64| 64.0 * f64::EPSILON * v.abs();
+        ProfileError {
+            height: (point.height - r.height).abs() + floor(point.height),
+            slope: (point.slope - r.slope).abs() + floor(point.slope),
+            curvature: (point.curvature - r.curvature).abs() + floor(point.curvature),
+            stress: (point.stress - r.stress).abs() + floor(point.stress),
         }
     }
 
