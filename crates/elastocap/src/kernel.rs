@@ -228,7 +228,8 @@ mod tests {
             })
             .collect();
         for gap in [1e-9, 1e-4, 0.3, 1.0, 7.5, 1e3, 1e8, 1e12] {
-            for at in [Abscissa::outside(&grid, gap)] {
+            {
+                let at = Abscissa::outside(&grid, gap);
                 let x = 1.0 + gap;
                 let integral: f64 = (0..grid.len())
                     .map(|k| rho[k] * log_kernel_weight(&grid, &tables, &at, k))
