@@ -1,1 +1,44 @@
-fn main() {}
+//! Benchmarks: `cargo bench -p elastocap --features bench`.
+//!
+//! One zero-load cylinder solve (fine + coarse grid, i.e. with its error estimate, as a user
+//! gets it) for S ∈ {1e-6, 1e-3, 1, 1e3}, and a 1000-point sweep over S ∈ [1e-6, 1e6].
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use elastocap::{solve, sweep, Condition, Cylinder, Problem, SolverOptions};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn single_solve(c: &mut Criterion) {
+    let mut group = c.benchmark_group("cylinder_zero_load_solve");
+    for s in [1e-6, 1e-3, 1.0, 1e3] {
+        let problem = Problem::cylinder(s, Condition::Load(0.0)).unwrap();
+        group.bench_with_input(BenchmarkId::from_parameter(s), &problem, |b, p| {
+            b.iter(|| solve(black_box(p), &SolverOptions::default()).unwrap().adhesion)
+        });
+    }
+    group.finish();
+}
+
+fn sweep_1000(c: &mut Criterion) {
+    let tensions = elastocap::log_space(1e-6, 1e6, 1000);
+    let mut group = c.benchmark_group("cylinder_sweep");
+    group.sample_size(10).measurement_time(Duration::from_secs(20));
+    group.bench_function("1000_points_F0", |b| {
+        b.iter(|| {
+            sweep(
+                Cylinder,
+                black_box(&tensions),
+                Condition::Load(0.0),
+                &SolverOptions::default(),
+                1,
+                &|_| {},
+            )
+            .unwrap()
+            .len()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, single_solve, sweep_1000);
+criterion_main!(benches);
