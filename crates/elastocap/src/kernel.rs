@@ -163,36 +163,47 @@ impl Default for TanhSinh {
     }
 }
 
-/// The product-integration weight of node `k` for `∫ ρ(t') ln|T(t') − X| dt'` at an outside
-/// abscissa, *plus* `h ln(T_k + X)` (the smooth image term): together the weight of the cylinder
-/// kernel `ln|T² − X²|`.
+/// The product-integration weight of node `k` for `∫ w(t') ln|T(t') − X| dt'` (a density `w`
+/// on the grid) at any abscissa.
 ///
-/// For `k` off the target: `h [ln|T_k − X| + ln(T_k + X) − Ci(π|t − t_k|/h)]`, with
-/// `ln|T_k − X| = max(τ_k, τ) + ln(1 − e^{−|τ_k − τ|})` formed without cancellation.
-pub fn log_kernel_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
+/// Outside and off the node: `h [ln|T_k − X| − Ci(π|t − t_k|/h)]`, with
+/// `ln|T_k − X| = max(τ_k, τ) + ln(1 − e^{−|τ_k − τ|})` formed without cancellation; on the node,
+/// the limit `h [τ_k + ln φ'_k − γ − ln(π/h)]`. Inside the contact the integrand is smooth and the
+/// weight is the trapezoidal `h ln(T_k − X)`.
+pub fn log_gap_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
     let h = grid.step;
     match *at {
-        Abscissa::Outside { gap, tau, t, node } => {
+        Abscissa::Outside { tau, t, node, .. } => {
             let coincident = match node {
                 Some(j) => j == k,
                 None => (t - grid.t[k]).abs() <= 1e-9 * h,
             };
             if coincident {
                 // limit t → t_k; evaluated with the target's own (τ, φ') for an off-grid point
-                let dtau = grid.map.dtau(t);
-                h * (tau + dtau.ln() - EULER_GAMMA - (PI / h).ln() + (2.0 + 2.0 * gap).ln())
+                h * (tau + grid.map.dtau(t).ln() - EULER_GAMMA - (PI / h).ln())
             } else {
                 let dtau = (grid.tau[k] - tau).abs();
-                let near = -(-dtau).exp_m1(); // 1 − e^{−|Δτ|}
-                let log_product = grid.tau[k].max(tau) + (near * (2.0 + grid.gap[k] + gap)).ln();
-                h * (log_product - tables.ci(grid, t, node, k))
+                let log_gap = grid.tau[k].max(tau) + (-(-dtau).exp_m1()).ln();
+                h * (log_gap - tables.ci(grid, t, node, k))
             }
         }
-        Abscissa::Inside { x, depth } => {
-            // smooth for X ≤ 1: T_k − X = ξ_k + (1 − X), T_k + X = 1 + ξ_k + X
-            h * ((grid.gap[k] + depth) * (1.0 + grid.gap[k] + x)).ln()
-        }
+        Abscissa::Inside { depth, .. } => h * (grid.gap[k] + depth).ln(),
     }
+}
+
+/// `T_k + X` and `T_k − X` for node `k` and an abscissa, without cancellation.
+pub fn sum_and_difference(grid: &Grid, at: &Abscissa, k: usize) -> (f64, f64) {
+    match *at {
+        Abscissa::Outside { gap, .. } => (2.0 + grid.gap[k] + gap, grid.gap[k] - gap),
+        Abscissa::Inside { x, depth } => (1.0 + grid.gap[k] + x, grid.gap[k] + depth),
+    }
+}
+
+/// The weight of node `k` for the cylinder kernel `∫ ρ ln|T² − X²| dt`: [`log_gap_weight`] plus
+/// the smooth image term `h ln(T_k + X)`.
+pub fn log_kernel_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
+    let (sum, _) = sum_and_difference(grid, at, k);
+    log_gap_weight(grid, tables, at, k) + grid.step * sum.ln()
 }
 
 #[cfg(test)]

@@ -32,6 +32,7 @@
 #![warn(missing_docs)]
 
 pub mod asymptotics;
+pub mod elliptic;
 pub mod error;
 pub mod kernel;
 pub mod linalg;

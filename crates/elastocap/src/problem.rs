@@ -24,7 +24,7 @@ pub const ADHESION_RANGE: (f64, f64) = (0.0, 1e9);
 /// Supported range of the load `|F|`.
 pub const LOAD_LIMIT: f64 = 1e12;
 
-/// A linear load functional `F = c₀ [contact] + c₁ u(1⁺) + Σ_k w_k ρ_k`.
+/// A linear load functional `F = c₀ [contact] + c₁ u(1⁺) + Σ_k (w_k ρ_k + v_k u_k)`.
 #[derive(Clone, Debug)]
 pub struct LoadFunctional {
     /// Load of the contact region (`u = T` inside), `c₀`.
@@ -33,6 +33,8 @@ pub struct LoadFunctional {
     pub edge: f64,
     /// Weights `w_k` on the density.
     pub weights: Vec<f64>,
+    /// Weights `v_k` on the slope at the nodes (empty when there are none).
+    pub slope_weights: Vec<f64>,
 }
 
 /// What distinguishes one indenter geometry from another: kernel, curvature operator, load.
@@ -45,8 +47,15 @@ pub trait Geometry: Copy + Send + Sync + std::fmt::Debug + 'static {
     fn contact_stress(&self, at: &Abscissa) -> f64;
     /// Coefficient `E(X)` of the edge value `u(1⁺)` in `Σ(X)` (from integrating by parts).
     fn edge_stress(&self, at: &Abscissa) -> f64;
-    /// Weight of node `k` in `Σ(X) = Σ_c + u(1⁺) E + Σ_k W_k ρ_k`.
-    fn kernel_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64;
+    /// Weights `(W_k, V_k)` of node `k` in `Σ(X) = Σ_c + u(1⁺) E + Σ_k (W_k ρ_k + V_k u_k)`, on
+    /// the density and on the slope at the nodes (`V = 0` for the cylinder).
+    fn kernel_weights(
+        &self,
+        grid: &Grid,
+        tables: &SincTables,
+        at: &Abscissa,
+        k: usize,
+    ) -> (f64, f64);
     /// The load functional at surface tension number `tension`.
     fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional;
     /// Prefactor `c_H` of the surface displacement `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`
@@ -120,8 +129,14 @@ impl Geometry for Cylinder {
         }
     }
 
-    fn kernel_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
-        log_kernel_weight(grid, tables, at, k)
+    fn kernel_weights(
+        &self,
+        grid: &Grid,
+        tables: &SincTables,
+        at: &Abscissa,
+        k: usize,
+    ) -> (f64, f64) {
+        (log_kernel_weight(grid, tables, at, k), 0.0)
     }
 
     /// $F = \frac{4S}{\pi^2}u(1^+) + \frac{4}{\pi^2}\big[1 + \int_1^\infty u \ln\frac{T+1}{T-1}dT\big]$
@@ -147,6 +162,7 @@ impl Geometry for Cylinder {
             contact: c,
             edge: c * tension,
             weights,
+            slope_weights: Vec::new(),
         }
     }
 

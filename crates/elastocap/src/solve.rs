@@ -76,6 +76,8 @@ pub struct Response<G: Geometry> {
     load_homogeneous: f64,
     /// Σ |terms| of F_p and F_h, for the round-off floor.
     load_magnitude: (f64, f64),
+    /// The sinc indefinite-integration matrix `I` (row-major), `u = u(1⁺) + I ρ` at the nodes.
+    integration: Vec<f64>,
 }
 
 impl<G: Geometry> Response<G> {
@@ -84,23 +86,41 @@ impl<G: Geometry> Response<G> {
         let grid = Grid::new(tension, options);
         let n = grid.len();
         let tables = SincTables::new(n);
+        // u_k = u(1⁺) + Σ_l I_kl ρ_l, the sinc indefinite integral from the edge
+        let integration: Vec<f64> = (0..n * n)
+            .map(|jk| tables.integral_weight(&grid, grid.t[jk / n], Some(jk / n), jk % n))
+            .collect();
         let mut matrix = vec![0.0; n * n];
         let mut rhs = vec![vec![0.0; n], vec![0.0; n]];
+        let mut slope_row = vec![0.0; n];
         for j in 0..n {
             let at = Abscissa::node(&grid, j);
             let kappa = geometry.curvature_weight(1.0 + grid.gap[j]);
             let row = &mut matrix[j * n..(j + 1) * n];
+            let mut any_slope = kappa != 0.0;
             for (k, m) in row.iter_mut().enumerate() {
-                *m = -geometry.kernel_weight(&grid, &tables, &at, k);
-                if kappa != 0.0 {
-                    *m += tension * kappa * tables.integral_weight(&grid, grid.t[j], Some(j), k);
+                let (w, v) = geometry.kernel_weights(&grid, &tables, &at, k);
+                *m = -w;
+                slope_row[k] = -v;
+                any_slope |= v != 0.0;
+            }
+            slope_row[j] += tension * kappa;
+            // the slope acts through u = u(1⁺) + I ρ
+            let mut slope_edge = 0.0;
+            if any_slope {
+                for (l, &c) in slope_row.iter().enumerate() {
+                    if c != 0.0 {
+                        slope_edge += c;
+                        let irow = &integration[l * n..(l + 1) * n];
+                        row.iter_mut().zip(irow).for_each(|(m, i)| *m += c * i);
+                    }
                 }
             }
             row[j] += tension / grid.jacobian(j);
             let contact = geometry.contact_stress(&at);
             let edge = geometry.edge_stress(&at);
-            rhs[0][j] = contact + edge - tension * kappa;
-            rhs[1][j] = -edge + tension * kappa;
+            rhs[0][j] = contact + edge - slope_edge;
+            rhs[1][j] = -(edge - slope_edge);
             let scale = 1.0 / row[j].abs().max(1.0);
             row.iter_mut().for_each(|m| *m *= scale);
             rhs[0][j] *= scale;
@@ -125,15 +145,23 @@ impl<G: Geometry> Response<G> {
             )));
         }
         let functional = geometry.load_functional(tension, &grid);
+        // fold the slope weights into density weights: v·u = u(1⁺) Σv + (vᵀ I) ρ
+        let mut weights = functional.weights.clone();
+        let mut edge_coefficient = functional.edge;
+        for (l, &v) in functional.slope_weights.iter().enumerate() {
+            edge_coefficient += v;
+            let irow = &integration[l * n..(l + 1) * n];
+            weights.iter_mut().zip(irow).for_each(|(w, i)| *w += v * i);
+        }
         let dot = |rho: &[f64]| -> (f64, f64) {
             rho.iter()
-                .zip(&functional.weights)
+                .zip(&weights)
                 .fold((0.0, 0.0), |(s, m), (r, w)| (s + r * w, m + (r * w).abs()))
         };
         let (wp, mp) = dot(&particular);
         let (wh, mh) = dot(&homogeneous);
-        let load_particular = functional.contact + functional.edge + wp;
-        let load_homogeneous = -functional.edge + wh;
+        let load_particular = functional.contact + edge_coefficient + wp;
+        let load_homogeneous = -edge_coefficient + wh;
         Ok(Response {
             geometry,
             tension,
@@ -144,9 +172,10 @@ impl<G: Geometry> Response<G> {
             load_particular,
             load_homogeneous,
             load_magnitude: (
-                functional.contact.abs() + functional.edge.abs() + mp,
-                functional.edge.abs() + mh,
+                functional.contact.abs() + edge_coefficient.abs() + mp,
+                edge_coefficient.abs() + mh,
             ),
+            integration,
         })
     }
 
@@ -206,6 +235,8 @@ pub struct Solution<G: Geometry> {
     response: Response<G>,
     density: Vec<f64>,
     edge: f64,
+    /// `u_k = u(1⁺) + (I ρ)_k` at the nodes (as in the discrete equations).
+    node_slopes: Vec<f64>,
     /// Contact quadrature `(T_i, 1 − T_i, w_i Σ(T_i))` for the displacement integral.
     contact_stress: Vec<(f64, f64, f64)>,
     /// Outside density `Σ dX/dt = S(ρ + κ u dX/dt)` for the displacement integral.
@@ -311,6 +342,7 @@ impl<G: Geometry> Solution<G> {
             given,
             error_estimate,
             decay_residual,
+            node_slopes: Vec::new(),
             density,
             edge,
             contact_stress: Vec::new(),
@@ -326,6 +358,18 @@ impl<G: Geometry> Solution<G> {
     /// Precomputes the stress on the contact quadrature and outside, and `H(1)`.
     fn prepare_height(&mut self) {
         let g = self.geometry;
+        let n = self.density.len();
+        self.node_slopes = (0..n)
+            .map(|j| {
+                let irow = &self.response.integration[j * n..(j + 1) * n];
+                self.edge
+                    + irow
+                        .iter()
+                        .zip(&self.density)
+                        .map(|(i, r)| i * r)
+                        .sum::<f64>()
+            })
+            .collect();
         let grid = &self.response.grid;
         self.contact_stress = TanhSinh::default()
             .nodes
@@ -340,25 +384,12 @@ impl<G: Geometry> Solution<G> {
                 let kappa = g.curvature_weight(1.0 + grid.gap[k]);
                 let mut d = self.density[k];
                 if kappa != 0.0 {
-                    let u = self.slope_at_node(k);
-                    d += kappa * u * grid.jacobian(k);
+                    d += kappa * self.node_slopes[k] * grid.jacobian(k);
                 }
                 self.tension * d
             })
             .collect();
         self.edge_height = self.displacement(&Abscissa::inside(1.0));
-    }
-
-    /// `u` at node `k`, by sinc indefinite integration from the nearer end.
-    fn slope_at_node(&self, k: usize) -> f64 {
-        let grid = &self.response.grid;
-        let from_left = grid.tau[k] <= 0.0;
-        let i = self.integrate(&self.density, grid.t[k], Some(k), from_left);
-        if from_left {
-            self.edge + i
-        } else {
-            i
-        }
     }
 
     /// `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`, for `X = 1` (`Inside { x: 1 }`) or outside.
@@ -419,8 +450,9 @@ impl<G: Geometry> Solution<G> {
         let g = &self.geometry;
         let grid = &self.response.grid;
         let mut sum = g.contact_stress(at) + self.edge * g.edge_stress(at);
-        for (k, rho) in self.density.iter().enumerate() {
-            sum += rho * g.kernel_weight(grid, &self.response.tables, at, k);
+        for (k, (rho, u)) in self.density.iter().zip(&self.node_slopes).enumerate() {
+            let (w, v) = g.kernel_weights(grid, &self.response.tables, at, k);
+            sum += rho * w + if v != 0.0 { u * v } else { 0.0 };
         }
         sum
     }
