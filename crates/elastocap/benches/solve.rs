@@ -13,7 +13,11 @@ fn single_solve(c: &mut Criterion) {
     for s in [1e-6, 1e-3, 1.0, 1e3] {
         let problem = Problem::cylinder(s, Condition::Load(0.0)).unwrap();
         group.bench_with_input(BenchmarkId::from_parameter(s), &problem, |b, p| {
-            b.iter(|| solve(black_box(p), &SolverOptions::default()).unwrap().adhesion)
+            b.iter(|| {
+                solve(black_box(p), &SolverOptions::default())
+                    .unwrap()
+                    .adhesion
+            })
         });
     }
     group.finish();
@@ -22,7 +26,9 @@ fn single_solve(c: &mut Criterion) {
 fn sweep_1000(c: &mut Criterion) {
     let tensions = elastocap::log_space(1e-6, 1e6, 1000);
     let mut group = c.benchmark_group("cylinder_sweep");
-    group.sample_size(10).measurement_time(Duration::from_secs(20));
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(20));
     group.bench_function("1000_points_F0", |b| {
         b.iter(|| {
             sweep(

@@ -56,7 +56,10 @@ fn converges_exponentially_in_the_step() {
                 "S = {s}: error in {what} fell only from {coarse:e} to {fine:e}"
             );
         }
-        assert!(e3.0 < 1e-11 && e3.1 < 1e-11, "S = {s}: default errors {e3:?}");
+        assert!(
+            e3.0 < 1e-11 && e3.1 < 1e-11,
+            "S = {s}: default errors {e3:?}"
+        );
     }
 }
 
@@ -117,7 +120,11 @@ fn hertz_stress_and_indentation() {
     for x in [0.0, 0.3, 0.6, 0.9] {
         let p = sol.evaluate(x).unwrap();
         let exact = -2.0 * (1.0 - x * x).sqrt();
-        assert!((p.stress - exact).abs() < 1e-5, "X = {x}: {} vs {exact}", p.stress);
+        assert!(
+            (p.stress - exact).abs() < 1e-5,
+            "X = {x}: {} vs {exact}",
+            p.stress
+        );
     }
     let exact = 0.25 + 0.5 * LN_2;
     assert!((sol.indentation() - exact).abs() < 2e-6);
@@ -135,8 +142,14 @@ fn jkr_limit_at_zero_load_with_its_rate() {
     assert!((d6 * 1e-6).abs() < 3e-6);
     let exact = 3.0 / (2.0 * PI * PI);
     let (slope_6, slope_5) = ((d6 - d5) / LN_10, (d5 - d4) / LN_10);
-    assert!((slope_6 - exact).abs() < 1e-4 * exact, "{slope_6} vs {exact}");
-    assert!((slope_5 - exact).abs() < 1e-3 * exact, "{slope_5} vs {exact}");
+    assert!(
+        (slope_6 - exact).abs() < 1e-4 * exact,
+        "{slope_6} vs {exact}"
+    );
+    assert!(
+        (slope_5 - exact).abs() < 1e-3 * exact,
+        "{slope_5} vs {exact}"
+    );
 }
 
 /// The JKR law at finite load (eq. 15): 1 − F = 2^{3/2} A S^{1/2}/π as S → 0.
@@ -249,9 +262,12 @@ fn height_profile_is_consistent() {
     let sol = solve_cylinder(0.1, Condition::Adhesion(1.0)).unwrap();
     for x in [0.5, 2.0, 10.0] {
         let d = 1e-4;
-        let fd = (sol.evaluate(x + d).unwrap().height - sol.evaluate(x - d).unwrap().height)
-            / (2.0 * d);
-        assert!((fd - sol.evaluate(x).unwrap().slope).abs() < 1e-8, "X = {x}");
+        let fd =
+            (sol.evaluate(x + d).unwrap().height - sol.evaluate(x - d).unwrap().height) / (2.0 * d);
+        assert!(
+            (fd - sol.evaluate(x).unwrap().slope).abs() < 1e-8,
+            "X = {x}"
+        );
     }
     assert!((sol.evaluate_gap(1e-12).unwrap().height - sol.edge_height()).abs() < 1e-12);
     let far = sol.evaluate(1e4).unwrap();
@@ -267,7 +283,10 @@ fn adhesion_and_load_round_trip() {
         for a in [0.0, 0.7, 12.0] {
             let f = solve_cylinder(s, Condition::Adhesion(a)).unwrap().load;
             let back = solve_cylinder(s, Condition::Load(f)).unwrap().adhesion;
-            assert!((back - a).abs() < 1e-12 * a.max(1.0), "S = {s}: {a} -> {f} -> {back}");
+            assert!(
+                (back - a).abs() < 1e-12 * a.max(1.0),
+                "S = {s}: {a} -> {f} -> {back}"
+            );
         }
     }
 }
