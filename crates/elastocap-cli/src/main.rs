@@ -48,11 +48,11 @@ enum SweepGeometry {
 #[group(required = true, multiple = false)]
 struct GivenArgs {
     /// Adhesion number A = (2WR²/(γℓ²))^{1/2} ≥ 0 (edge slope u(1⁺) = 1 − A); the load F is computed.
-    #[arg(short = 'A', long = "adhesion", value_name = "A", allow_negative_numbers = true,
+    #[arg(short = 'A', long = "adhesion", value_name = "A", allow_hyphen_values = true,
           value_parser = parse_adhesion)]
     adhesion: Option<f64>,
     /// Load F = f R/(πμℓ²) in units of the Hertz load (negative = tensile); A is computed.
-    #[arg(short = 'F', long = "load", value_name = "F", allow_negative_numbers = true,
+    #[arg(short = 'F', long = "load", value_name = "F", allow_hyphen_values = true,
           value_parser = parse_load)]
     load: Option<f64>,
 }
@@ -78,7 +78,7 @@ struct ResolutionArgs {
 #[derive(Args, Debug)]
 struct CylinderArgs {
     /// Surface tension number S = πγ/(2μℓ), in [1e-6, 1e6].
-    #[arg(short = 'S', long = "tension", value_name = "S", allow_negative_numbers = true,
+    #[arg(short = 'S', long = "tension", value_name = "S", allow_hyphen_values = true,
           value_parser = parse_tension)]
     tension: f64,
     #[command(flatten)]
@@ -90,7 +90,7 @@ struct CylinderArgs {
     #[arg(long, value_name = "FILE.csv")]
     profile: Option<PathBuf>,
     /// Number of profile points (does not change the solver's resolution).
-    #[arg(long, value_name = "N", default_value_t = 401,
+    #[arg(long, value_name = "N", default_value_t = 401, allow_hyphen_values = true,
           value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
     points: u32,
     /// Overwrite existing output files.
@@ -105,15 +105,15 @@ struct SweepArgs {
     #[command(flatten)]
     given: GivenArgs,
     /// Smallest S, in [1e-6, 1e6].
-    #[arg(long = "tension-min", value_name = "S", allow_negative_numbers = true,
+    #[arg(long = "tension-min", value_name = "S", allow_hyphen_values = true,
           value_parser = parse_tension)]
     tension_min: f64,
     /// Largest S, in [1e-6, 1e6] and ≥ --tension-min.
-    #[arg(long = "tension-max", value_name = "S", allow_negative_numbers = true,
+    #[arg(long = "tension-max", value_name = "S", allow_hyphen_values = true,
           value_parser = parse_tension)]
     tension_max: f64,
     /// Number of log-spaced values of S.
-    #[arg(long, value_name = "N",
+    #[arg(long, value_name = "N", allow_hyphen_values = true,
           value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     points: u32,
     /// Write the CSV here (default: standard output).

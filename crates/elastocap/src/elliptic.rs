@@ -31,46 +31,59 @@ pub struct LogSplit {
 /// Splits `K(m)` and `E(m)` for `0 ≤ m₁ = 1 − m ≤ 1` (both given, consistent).
 pub fn log_split(m: f64, m1: f64) -> LogSplit {
     if m1 < 0.3 {
-        let (mut c2, mut e, mut alpha) = (1.0f64, 1.0f64, 0.0f64);
-        let (mut bk, mut ak, mut be, mut ae) = (0.5, 0.0, 0.25, 0.5 * (alpha - 0.5));
-        let mut p = 1.0; // m1^n
-        for n in 1..40 {
-            let nf = f64::from(n);
-            c2 *= ((nf - 0.5) / nf).powi(2);
-            e *= (nf - 0.5) * (nf + 0.5) / (nf * (nf + 1.0));
-            alpha -= 1.0 / (nf * (2.0 * nf - 1.0));
-            let beta = alpha - 1.0 / ((2.0 * nf + 1.0) * (2.0 * nf + 2.0));
-            p *= m1;
-            bk += 0.5 * c2 * p;
-            ak += c2 * alpha * p;
-            be += 0.25 * e * p;
-            ae += 0.5 * e * beta * p;
-            if p < 1e-19 {
-                break;
-            }
-        }
-        LogSplit {
-            bk,
-            ak,
-            be_over_m1: be,
-            ae_over_m1: ae,
-        }
+        return series(m1);
+    }
+    let (k, e) = ellip::ellipke(m).unwrap_or((f64::NAN, f64::NAN));
+    // K(m₁), E(m₁) with m₁ → 1 (m → 0, far from the diagonal): from the split in m itself,
+    // since m₁ = 1 − m rounds to 1 and K(1) = ∞.
+    let (kc, ec) = if m < 0.3 {
+        let c = series(m);
+        let l = (16.0 / m).ln();
+        (c.bk * l + c.ak, 1.0 + m * (c.be_over_m1 * l + c.ae_over_m1))
     } else {
-        let (k, e) = ellip::ellipke(m).unwrap_or((f64::NAN, f64::NAN));
-        let (kc, ec) = ellip::ellipke(m1).unwrap_or((f64::NAN, f64::NAN));
-        let l = (16.0 / m1).ln();
-        let bk = kc / std::f64::consts::PI;
-        let be = (kc - ec) / std::f64::consts::PI;
-        LogSplit {
-            bk,
-            ak: k - bk * l,
-            be_over_m1: be / m1,
-            ae_over_m1: (e - 1.0 - be * l) / m1,
+        ellip::ellipke(m1).unwrap_or((f64::NAN, f64::NAN))
+    };
+    let l = (16.0 / m1).ln();
+    let bk = kc / std::f64::consts::PI;
+    let be = (kc - ec) / std::f64::consts::PI;
+    LogSplit {
+        bk,
+        ak: k - bk * l,
+        be_over_m1: be / m1,
+        ae_over_m1: (e - 1.0 - be * l) / m1,
+    }
+}
+
+/// The series of the split, for `m₁ < 0.3`.
+fn series(m1: f64) -> LogSplit {
+    let (mut c2, mut e, mut alpha) = (1.0f64, 1.0f64, 0.0f64);
+    let (mut bk, mut ak, mut be, mut ae) = (0.5, 0.0, 0.25, -0.25);
+    let mut p = 1.0; // m1^n
+    for n in 1..48 {
+        let nf = f64::from(n);
+        c2 *= ((nf - 0.5) / nf).powi(2);
+        e *= (nf - 0.5) * (nf + 0.5) / (nf * (nf + 1.0));
+        alpha -= 1.0 / (nf * (2.0 * nf - 1.0));
+        let beta = alpha - 1.0 / ((2.0 * nf + 1.0) * (2.0 * nf + 2.0));
+        p *= m1;
+        bk += 0.5 * c2 * p;
+        ak += c2 * alpha * p;
+        be += 0.25 * e * p;
+        ae += 0.5 * e * beta * p;
+        if p < 1e-19 {
+            break;
         }
+    }
+    LogSplit {
+        bk,
+        ak,
+        be_over_m1: be,
+        ae_over_m1: ae,
     }
 }
 
 #[cfg(test)]
+#[allow(clippy::excessive_precision)] // reference values as mpmath printed them
 mod tests {
     use super::*;
 
@@ -126,6 +139,24 @@ mod tests {
             -1.824_858_435_735_242_3,
         ),
     ];
+
+    /// Far from the diagonal (m → 0) the split stays finite and consistent with K(m), E(m).
+    #[test]
+    fn consistent_as_m_vanishes() {
+        for m in [1e-30, 1e-12, 1e-3, 0.2, 0.31] {
+            let m1 = 1.0 - m;
+            let s = log_split(m, m1);
+            let l = (16.0 / m1).ln();
+            let (k, e) = ellip::ellipke(m).unwrap();
+            assert!((s.bk * l + s.ak - k).abs() < 1e-14 * k, "K at m = {m}");
+            let e_split = 1.0 + m1 * (s.be_over_m1 * l + s.ae_over_m1);
+            assert!(
+                (e_split - e).abs() < 1e-13 * e,
+                "E at m = {m}: {e_split} vs {e}"
+            );
+            assert!(s.bk.is_finite() && s.ak.is_finite());
+        }
+    }
 
     #[test]
     fn matches_mpmath() {

@@ -41,10 +41,12 @@ pub mod problem;
 pub mod similarity;
 pub mod solve;
 pub mod special;
+pub mod sphere;
 
 pub use error::{Error, Result};
 pub use problem::{Condition, Cylinder, Geometry, Problem};
 pub use solve::{
-    log_space, solve, solve_cylinder, sweep, ProfileError, ProfilePoint, Solution, SolverOptions,
-    SweepRow,
+    log_space, solve, solve_cylinder, solve_sphere, sweep, ProfileError, ProfilePoint, Solution,
+    SolverOptions, SweepRow,
 };
+pub use sphere::Sphere;

@@ -41,6 +41,11 @@ pub struct LoadFunctional {
 pub trait Geometry: Copy + Send + Sync + std::fmt::Debug + 'static {
     /// `"cylinder"` or `"sphere"`.
     fn name(&self) -> &'static str;
+    /// The default sinc step for this geometry: the largest that meets the accuracy floor with
+    /// an error estimate that shows it (cylinder 1e-9, sphere 1e-8, relative, over all S).
+    fn default_step(&self) -> f64 {
+        0.3
+    }
     /// `κ(X)` in the curvature operator `S(u' + κ u)`.
     fn curvature_weight(&self, x: f64) -> f64;
     /// Stress `Σ_c(X) = ∫_0^1 T k(X,T) dT` of the contact region, where `u = T`.
@@ -243,6 +248,13 @@ impl Problem<Cylinder> {
     /// A cylinder problem (paper eq. 9).
     pub fn cylinder(tension: f64, condition: Condition) -> Result<Self> {
         Problem::new(Cylinder, tension, condition)
+    }
+}
+
+impl Problem<crate::sphere::Sphere> {
+    /// A sphere problem (THEORY.md).
+    pub fn sphere(tension: f64, condition: Condition) -> Result<Self> {
+        Problem::new(crate::sphere::Sphere, tension, condition)
     }
 }
 

@@ -39,10 +39,10 @@
 //!
 //! # Asymptotes
 //! * far field ([`far_field_series`]):
-//!   $\mathcal H'(\zeta) = -\dfrac{1}{\pi\sqrt\zeta}
-//!    - \dfrac{\ln(4\pi\zeta)+\gamma-1}{2\pi^3\zeta^{3/2}} + O(\zeta^{-5/2}\ln^2\zeta)$ and
-//!   $\mathcal H(\zeta) = -\dfrac{2\sqrt\zeta}{\pi} + \dfrac{\ln(4\pi\zeta)+\gamma+1}{\pi^3\sqrt\zeta}
-//!    + \dots$ (no constant term);
+//!   $\mathcal H'(\zeta) = -\dfrac{1}{\pi\sqrt\zeta} -
+//!   \dfrac{\ln(4\pi\zeta)+\gamma-1}{2\pi^3\zeta^{3/2}} + O(\zeta^{-5/2}\ln^2\zeta)$ and
+//!   $\mathcal H(\zeta) = -\dfrac{2\sqrt\zeta}{\pi} +
+//!   \dfrac{\ln(4\pi\zeta)+\gamma+1}{\pi^3\sqrt\zeta} + \dots$ (no constant term);
 //! * near edge ([`near_edge_series`]): $\mathcal H''(\zeta) = -\ln\zeta + c + O(\zeta\ln^2\zeta)$
 //!   with $c = 1-\gamma-\ln\pi$ ([`log_constant`] computes it by quadrature).
 
@@ -148,7 +148,7 @@ pub struct Evaluation {
     /// The values of 𝓗, 𝓗', 𝓗''.
     pub values: SimilarityValues,
     /// Absolute error estimates. For quadrature: |S_h − S_2h| (the difference to the embedded
-    /// rule of twice the step, which bounds the error of S_2h and hence, generously, of S_h)
+    /// rule of twice the step, which estimates the error of S_2h and hence, generously, that of S_h)
     /// plus a rounding and tail-truncation allowance. For the series: the size of the last
     /// term kept.
     pub error: ErrorEstimate,
@@ -161,7 +161,7 @@ pub struct Evaluation {
 /// Trapezoidal rule in the variable $y = \ln\tan\varphi$.
 ///
 /// The integrands are analytic in $|\operatorname{Im} y| < \pi/2$, so the discretisation error
-/// decays like $e^{-\pi^2/h}$ (≈ 7e-18 relative for the default h = 1/8 ... 1/4). The line is
+/// decays like $e^{-\pi^2/h}$ (≈ 7e-18 already at h = 1/4; the default h = 1/8 is a safety factor of 2). The line is
 /// truncated to $y \in [-2L - \ln(1+\pi\zeta),\ \max(L, \ln(1.5L/(\pi\zeta)))]$ with
 /// $L = \ln(1/\text{tail\_tolerance})$; the neglected tails are then below
 /// ≈ `tail_tolerance` relative.
@@ -320,8 +320,8 @@ fn reduce_two_pi(theta: f64) -> f64 {
 /// $\mathrm{Cl}_2(\pi/3) = 1.01494160640965\ldots$, $\mathrm{Cl}_2(\pi/2) = G$ Catalan's constant).
 ///
 /// Method: reduction to [0, π] by periodicity and oddness; there the Bernoulli series
-/// $\mathrm{Cl}_2(\theta) = \theta - \theta\ln\theta
-///  + \sum_{k\ge1} \frac{|B_{2k}|}{2k\,(2k+1)!}\theta^{2k+1}$ on [0, 2π/3] and the duplication
+/// $\mathrm{Cl}_2(\theta) = \theta - \theta\ln\theta +
+/// \sum_{k\ge1} \frac{|B_{2k}|}{2k\,(2k+1)!}\theta^{2k+1}$ on [0, 2π/3] and the duplication
 /// formula $\mathrm{Cl}_2(2\theta) = 2\mathrm{Cl}_2(\theta) - 2\mathrm{Cl}_2(\pi-\theta)$ to reach
 /// (2π/3, π]. Absolute accuracy ≈ 1e-16 for |θ| ≤ π; the argument reduction adds ≈ 2e-16 for
 /// |θ| up to ~1e17 and about 4e-33·|θ| beyond. Returns NaN for non-finite θ (like `f64::sin`).
@@ -386,6 +386,30 @@ fn node_table() -> &'static NodeTable {
     })
 }
 
+/// Neumaier (compensated) summation: the rounding error of a sum of ~10³ terms stays at the
+/// level of the individual terms' errors instead of growing with the number of terms.
+#[derive(Default, Clone, Copy)]
+struct CompensatedSum {
+    sum: f64,
+    comp: f64,
+}
+
+impl CompensatedSum {
+    fn add(&mut self, x: f64) {
+        let t = self.sum + x;
+        if self.sum.abs() >= x.abs() {
+            self.comp += (self.sum - t) + x;
+        } else {
+            self.comp += (x - t) + self.sum;
+        }
+        self.sum = t;
+    }
+
+    fn value(self) -> f64 {
+        self.sum + self.comp
+    }
+}
+
 /// Trapezoid sums over nodes k_lo..=k_hi (y_k = k h), fine rule and embedded 2h rule.
 fn trapezoid(
     zeta: f64,
@@ -394,25 +418,25 @@ fn trapezoid(
 ) -> (SimilarityValues, ErrorEstimate, usize) {
     let (k_lo, k_hi) = rule.window(zeta);
     let a = PI * zeta;
-    let (mut s0, mut s1, mut s2) = (0.0, 0.0, 0.0);
-    let (mut c0, mut c1, mut c2) = (0.0, 0.0, 0.0);
+    let mut fine = [CompensatedSum::default(); 3];
+    let mut coarse = [CompensatedSum::default(); 3];
     for k in k_lo..=k_hi {
         let (x, f) = node(k);
         let t = a * x;
         let e = (-t).exp();
         let one_minus_e = if t < 0.5 { -(-t).exp_m1() } else { 1.0 - e };
-        let t0 = f / x * one_minus_e;
-        let t1 = f * e;
-        let t2 = f * x * e;
-        s0 += t0;
-        s1 += t1;
-        s2 += t2;
+        let terms = [f / x * one_minus_e, f * e, f * x * e];
+        for (acc, term) in fine.iter_mut().zip(terms) {
+            acc.add(term);
+        }
         if k % 2 == 0 {
-            c0 += t0;
-            c1 += t1;
-            c2 += t2;
+            for (acc, term) in coarse.iter_mut().zip(terms) {
+                acc.add(term);
+            }
         }
     }
+    let [s0, s1, s2] = fine.map(CompensatedSum::value);
+    let [c0, c1, c2] = coarse.map(CompensatedSum::value);
     let h = rule.step;
     let nodes = (k_hi - k_lo + 1).max(0) as usize;
     let h0 = -h / (PI * PI) * s0;
@@ -429,7 +453,12 @@ fn trapezoid(
         },
     };
     (
-        SimilarityValues { zeta, h: h0, h1, h2 },
+        SimilarityValues {
+            zeta,
+            h: h0,
+            h1,
+            h2,
+        },
         err,
         nodes,
     )
@@ -458,8 +487,9 @@ fn exact_at_zero() -> SimilarityValues {
 /// 𝓗, 𝓗', 𝓗'' at ζ with an error estimate.
 ///
 /// For 1e-100 ≤ ζ ≤ 1e100 ([`QUADRATURE_RANGE`]) the closed form is integrated with the
-/// default [`TrapezoidRule`] (h = 1/8 in y = ln tan φ, ≈ 500–1300 nodes); demonstrated accuracy
-/// ≈ 1e-15 relative for 1e-10 ≤ ζ ≤ 1e10 (see `tests/similarity.rs`). ζ = 0 gives the exact
+/// default [`TrapezoidRule`] (h = 1/8 in y = ln tan φ, ≈ 1000–1200 nodes for
+/// 1e-10 ≤ ζ ≤ 1e10, ≈ 14 µs); demonstrated accuracy ≈ 1.5e-15 relative for
+/// 1e-10 ≤ ζ ≤ 1e10 (see `tests/similarity.rs`). ζ = 0 gives the exact
 /// values 𝓗 = 0, 𝓗' = −1, 𝓗'' = +∞; below and above the quadrature range the three-term
 /// series are used.
 ///
@@ -533,8 +563,8 @@ pub fn h0(zeta: f64) -> Result<f64, SimilarityError> {
 }
 
 /// $\mathcal H'(\zeta) = -\frac1\pi\int_0^{\pi/2} \exp[-\pi\zeta\tan\varphi + E(\varphi)]
-/// \frac{d\varphi}{\sqrt{\sin\varphi}}$, $E(\varphi) = [\mathrm{Cl}_2(2\varphi)
-/// + \mathrm{Cl}_2(\pi-2\varphi)]/(2\pi)$; $\mathcal H'(0) = -1$.
+/// \frac{d\varphi}{\sqrt{\sin\varphi}}$, $E(\varphi) = [\mathrm{Cl}_2(2\varphi) +
+/// \mathrm{Cl}_2(\pi-2\varphi)]/(2\pi)$; $\mathcal H'(0) = -1$.
 ///
 /// # Errors
 /// [`SimilarityError::InvalidZeta`] unless ζ is finite and ≥ 0.
@@ -687,14 +717,14 @@ fn check_terms(terms: usize) -> Result<(), SimilarityError> {
 }
 
 /// Near-edge (ζ → 0) expansion, from the large-p expansion of [`laplace_h1`],
-/// $\tilde u(p) = -\frac1p + \frac{a+\ln p}{p^2} + \frac{\pi^2/4 - (a+\ln p)^2/2}{p^3}
-/// + O(p^{-4}\ln^3 p)$, $a = 1 - \ln\pi$, keeping `terms` (1..=3) of these. Term by term:
+/// $\tilde u(p) = -\frac1p + \frac{a+\ln p}{p^2} + \frac{\pi^2/4 - (a+\ln p)^2/2}{p^3} +
+/// O(p^{-4}\ln^3 p)$, $a = 1 - \ln\pi$, keeping `terms` (1..=3) of these. Term by term:
 ///
-/// * 𝓗' $= -1 + \zeta(1 + c - \ln\zeta) + \frac{\zeta^2}2\big[\frac{\pi^2}4 - \frac{a^2}2
-///   - a(\psi_3 - \ln\zeta) - \frac12((\psi_3-\ln\zeta)^2 - \psi_3')\big]$, error
+/// * 𝓗' $= -1 + \zeta(1 + c - \ln\zeta) + \frac{\zeta^2}2\big[\frac{\pi^2}4 - \frac{a^2}2 -
+///   a(\psi_3 - \ln\zeta) - \frac12((\psi_3-\ln\zeta)^2 - \psi_3')\big]$, error
 ///   $O(\zeta^3\ln^3\zeta)$;
-/// * 𝓗'' $= [\,0\,] + [-\ln\zeta + c] + \zeta\big[\frac{\pi^2}4 - \frac{a^2}2 - a(\psi_2-\ln\zeta)
-///   - \frac12((\psi_2-\ln\zeta)^2-\psi_2')\big]$ (one term fewer: `terms = 2` is the log law,
+/// * 𝓗'' $= [\,0\,] + [-\ln\zeta + c] + \zeta\big[\frac{\pi^2}4 - \frac{a^2}2 - a(\psi_2-\ln\zeta) -
+///   \frac12((\psi_2-\ln\zeta)^2-\psi_2')\big]$ (one term fewer: `terms = 2` is the log law,
 ///   `terms = 1` gives 0), error $O(\zeta^2\ln^3\zeta)$;
 /// * 𝓗 $= -\zeta + \frac{\zeta^2}2(a + \psi_3 - \ln\zeta) + \frac{\zeta^3}6[\dots]_{\psi_4}$,
 ///   error $O(\zeta^4\ln^3\zeta)$,
@@ -738,8 +768,8 @@ pub fn near_edge_series(zeta: f64, terms: usize) -> Result<SimilarityValues, Sim
 }
 
 /// Far-field (ζ → ∞) expansion, from the small-p expansion of [`laplace_h1`],
-/// $\tilde u(p) = -\pi^{-1/2}p^{-1/2}\big[1 - \frac{p}{\pi^2}(b - \ln p)
-/// + p^2\big(\frac{(b-\ln p)^2}{2\pi^4} - \frac1{4\pi^2}\big)\big] + O(p^{5/2}\ln^3p)$,
+/// $\tilde u(p) = -\pi^{-1/2}p^{-1/2}\big[1 - \frac{p}{\pi^2}(b - \ln p) +
+/// p^2\big(\frac{(b-\ln p)^2}{2\pi^4} - \frac1{4\pi^2}\big)\big] + O(p^{5/2}\ln^3p)$,
 /// $b = 1 + \ln\pi$, keeping `terms` (1..=3) of these. The first two terms are
 ///
 /// * 𝓗' $= -\frac1{\pi\sqrt\zeta} - \frac{\ln(4\pi\zeta)+\gamma-1}{2\pi^3\zeta^{3/2}}$
@@ -770,7 +800,11 @@ pub fn far_field_series(zeta: f64, terms: usize) -> Result<SimilarityValues, Sim
     let r = [
         [-s, 0.0, 0.0],
         [s * b / p2, -s / p2, 0.0],
-        [-s * (b * b / (2.0 * p4) - 1.0 / (4.0 * p2)), s * b / p4, -s / (2.0 * p4)],
+        [
+            -s * (b * b / (2.0 * p4) - 1.0 / (4.0 * p2)),
+            s * b / p4,
+            -s / (2.0 * p4),
+        ],
     ];
     let mut v = SimilarityValues {
         zeta,

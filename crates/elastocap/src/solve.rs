@@ -46,6 +46,11 @@ impl Default for SolverOptions {
 }
 
 impl SolverOptions {
+    /// The default options of a geometry (its [`Geometry::default_step`]).
+    pub fn for_geometry<G: Geometry>(geometry: &G) -> Self {
+        SolverOptions::with_step(geometry.default_step())
+    }
+
     /// Options with sinc step `h` (the resolution), other settings default.
     pub fn with_step(step: f64) -> Self {
         let mut o = SolverOptions::default();
@@ -76,8 +81,10 @@ pub struct Response<G: Geometry> {
     load_homogeneous: f64,
     /// Σ |terms| of F_p and F_h, for the round-off floor.
     load_magnitude: (f64, f64),
-    /// The sinc indefinite-integration matrix `I` (row-major), `u = u(1⁺) + I ρ` at the nodes.
+    /// The sinc indefinite-integration matrix `U` (row-major): `u_k = e_k u(1⁺) + (U ρ)_k`.
     integration: Vec<f64>,
+    /// `e_k`: 1 where the slope is integrated from the edge, 0 where from infinity.
+    edge_indicator: Vec<f64>,
 }
 
 impl<G: Geometry> Response<G> {
@@ -86,9 +93,25 @@ impl<G: Geometry> Response<G> {
         let grid = Grid::new(tension, options);
         let n = grid.len();
         let tables = SincTables::new(n);
-        // u_k = u(1⁺) + Σ_l I_kl ρ_l, the sinc indefinite integral from the edge
+        // The slope at the nodes, u_k = e_k u(1⁺) + Σ_l U_kl ρ_l, by sinc indefinite integration
+        // from the edge (e_k = 1) where X_k − 1 ≤ 1, and from infinity (e_k = 0, U = I − h)
+        // beyond: far out u is tiny and multiplied by large Jacobians, so it must not carry the
+        // (tiny) decay residual u(1⁺) + ∫ρ of the discrete solution.
+        let edge_indicator: Vec<f64> = grid
+            .tau
+            .iter()
+            .map(|&t| if t <= 0.0 { 1.0 } else { 0.0 })
+            .collect();
         let integration: Vec<f64> = (0..n * n)
-            .map(|jk| tables.integral_weight(&grid, grid.t[jk / n], Some(jk / n), jk % n))
+            .map(|jk| {
+                let (j, k) = (jk / n, jk % n);
+                let w = tables.integral_weight(&grid, grid.t[j], Some(j), k);
+                if edge_indicator[j] == 1.0 {
+                    w
+                } else {
+                    w - grid.step
+                }
+            })
             .collect();
         let mut matrix = vec![0.0; n * n];
         let mut rhs = vec![vec![0.0; n], vec![0.0; n]];
@@ -110,7 +133,7 @@ impl<G: Geometry> Response<G> {
             if any_slope {
                 for (l, &c) in slope_row.iter().enumerate() {
                     if c != 0.0 {
-                        slope_edge += c;
+                        slope_edge += c * edge_indicator[l];
                         let irow = &integration[l * n..(l + 1) * n];
                         row.iter_mut().zip(irow).for_each(|(m, i)| *m += c * i);
                     }
@@ -149,7 +172,7 @@ impl<G: Geometry> Response<G> {
         let mut weights = functional.weights.clone();
         let mut edge_coefficient = functional.edge;
         for (l, &v) in functional.slope_weights.iter().enumerate() {
-            edge_coefficient += v;
+            edge_coefficient += v * edge_indicator[l];
             let irow = &integration[l * n..(l + 1) * n];
             weights.iter_mut().zip(irow).for_each(|(w, i)| *w += v * i);
         }
@@ -176,6 +199,7 @@ impl<G: Geometry> Response<G> {
                 edge_coefficient.abs() + mh,
             ),
             integration,
+            edge_indicator,
         })
     }
 
@@ -209,8 +233,10 @@ impl<G: Geometry> Response<G> {
         &self.grid
     }
 
+    /// Round-off floor of `F`: the functional's terms times `1000 ε`, which covers the
+    /// rounding of the (row-scaled, condition number ≲ 1e4) solve as well.
     fn roundoff(&self, adhesion: f64) -> f64 {
-        16.0 * f64::EPSILON * (self.load_magnitude.0 + adhesion.abs() * self.load_magnitude.1)
+        1000.0 * f64::EPSILON * (self.load_magnitude.0 + adhesion.abs() * self.load_magnitude.1)
     }
 }
 
@@ -235,7 +261,7 @@ pub struct Solution<G: Geometry> {
     response: Response<G>,
     density: Vec<f64>,
     edge: f64,
-    /// `u_k = u(1⁺) + (I ρ)_k` at the nodes (as in the discrete equations).
+    /// `u_k = e_k u(1⁺) + (U ρ)_k` at the nodes (as in the discrete equations).
     node_slopes: Vec<f64>,
     /// Contact quadrature `(T_i, 1 − T_i, w_i Σ(T_i))` for the displacement integral.
     contact_stress: Vec<(f64, f64, f64)>,
@@ -296,6 +322,14 @@ pub fn solve_cylinder(
     solve(
         &Problem::cylinder(tension, condition)?,
         &SolverOptions::default(),
+    )
+}
+
+/// Solves the sphere problem at surface tension number `tension` with default options.
+pub fn solve_sphere(tension: f64, condition: Condition) -> Result<Solution<crate::sphere::Sphere>> {
+    solve(
+        &Problem::sphere(tension, condition)?,
+        &SolverOptions::for_geometry(&crate::sphere::Sphere),
     )
 }
 
@@ -362,7 +396,7 @@ impl<G: Geometry> Solution<G> {
         self.node_slopes = (0..n)
             .map(|j| {
                 let irow = &self.response.integration[j * n..(j + 1) * n];
-                self.edge
+                self.edge * self.response.edge_indicator[j]
                     + irow
                         .iter()
                         .zip(&self.density)

@@ -1,0 +1,283 @@
+//! The sphere (axisymmetric contact), THEORY.md: outside the contact
+//!
+//! $$ S\Big(u' + \frac{u}{X}\Big) = \int_0^\infty u(T)\Big[\frac{E(m)}{X-T} - \frac{K(m)}{X+T}\Big]dT,
+//!    \qquad m = \frac{4XT}{(X+T)^2}, \quad 1 - m = \Big(\frac{X-T}{X+T}\Big)^2. $$
+//!
+//! The kernel is split as `k = k_cyl + k_r`: the cylinder kernel `1/(X−T) − 1/(X+T)` (handled
+//! exactly as for the cylinder, integrated by parts into a log kernel on the density) and a
+//! remainder that is only logarithmically singular,
+//! `k_r = a(X,T) ln|X − T| + b(X,T)` with `a`, `b` smooth, from the split of
+//! [`crate::elliptic`]:
+//!
+//! $$ a = -2\Big(\frac{b_E}{X-T} - \frac{b_K}{X+T}\Big), \quad
+//!    b = \frac{b_E L + a_E}{X-T} - \frac{b_K L + a_K - 1}{X+T}, \quad L = \ln 16 + 2\ln(X+T). $$
+//!
+//! The remainder acts on the slope `u` itself (not on its derivative), so the sphere uses the
+//! slope weights of [`Geometry::kernel_weights`]; its log singularity is integrated with the same
+//! sinc product rule.
+
+use crate::elliptic::log_split;
+use crate::kernel::{log_gap_weight, log_kernel_weight, sum_and_difference, Abscissa, SincTables};
+use crate::mesh::Grid;
+use crate::problem::{Geometry, LoadFunctional};
+use std::f64::consts::PI;
+
+/// The sphere (axisymmetric), with the linearised Laplace pressure `γ∇²h`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Sphere;
+
+/// `(a, b)` of the remainder kernel `k_r(X,T) = a ln|X − T| + b`, from `X`, `T`, `d = X − T`
+/// and `s = X + T` (the last two formed without cancellation by the caller).
+pub fn remainder_parts(x: f64, t: f64, d: f64, s: f64) -> (f64, f64) {
+    let m1 = (d / s).powi(2);
+    let m = 4.0 * x * t / (s * s);
+    let split = log_split(m, m1);
+    let l = 16f64.ln() + 2.0 * s.ln();
+    let ds2 = d / (s * s);
+    let a = -2.0 * (split.be_over_m1 * ds2 - split.bk / s);
+    let b = (split.be_over_m1 * l + split.ae_over_m1) * ds2 - (split.bk * l + split.ak - 1.0) / s;
+    (a, b)
+}
+
+/// `k_r(X,T)`, away from `T = X`.
+#[cfg(test)]
+fn remainder(x: f64, t: f64, d: f64, s: f64) -> f64 {
+    let (a, b) = remainder_parts(x, t, d, s);
+    a * d.abs().ln() + b
+}
+
+/// A fine tanh–sinh rule on `(0, 1)` for the contact integrals: `(y, 1 − y, w)`.
+fn contact_rule() -> &'static [(f64, f64, f64)] {
+    use std::sync::OnceLock;
+    static RULE: OnceLock<Vec<(f64, f64, f64)>> = OnceLock::new();
+    RULE.get_or_init(|| crate::kernel::TanhSinh::new(1.0 / 12.0, 3.6).nodes)
+}
+
+/// `∫_0^1 f(T) k_r(X,T) dT` for an abscissa `X`, with `f` smooth on `[0,1]`: the logarithmic
+/// singularity (at `T = X` inside, near `T = 1` just outside) is subtracted and integrated in
+/// closed form, the rest by tanh–sinh rules (split at `T = X` inside).
+pub fn contact_remainder(at: &Abscissa, f: &dyn Fn(f64) -> f64) -> f64 {
+    let rule = contact_rule();
+    match *at {
+        Abscissa::Outside { gap, .. } => {
+            let x = 1.0 + gap;
+            // subtract a(X,1) f(1) ln(X − T)
+            let (a1, _) = remainder_parts(x, 1.0, gap, 2.0 + gap);
+            let c = a1 * f(1.0);
+            let mut sum = 0.0;
+            for &(t, omt, w) in rule {
+                let d = gap + omt;
+                let (a, b) = remainder_parts(x, t, d, x + t);
+                sum += w * ((f(t) * a - c) * d.ln() + f(t) * b);
+            }
+            sum + c * log_integral_outside(gap)
+        }
+        Abscissa::Inside { x, depth } => {
+            if x == 0.0 {
+                // k_r(0,T) = (2 − π)/T: ∫ f k_r = (2 − π) ∫ f(T)/T dT, finite only if f(0) = 0
+                let mut sum = 0.0;
+                for &(t, _, w) in rule {
+                    sum += w * f(t) / t;
+                }
+                return (2.0 - PI) * sum;
+            }
+            let (ax, _) = remainder_parts(x, x, 0.0, 2.0 * x);
+            let c = ax * f(x);
+            let mut sum = 0.0;
+            // (0, X): T = X y, X − T = X (1 − y)
+            for &(y, omy, w) in rule {
+                let t = x * y;
+                let d = x * omy;
+                let (a, b) = remainder_parts(x, t, d, x + t);
+                sum += x * w * ((f(t) * a - c) * d.ln() + f(t) * b);
+            }
+            // (X, 1): T = X + (1 − X) y, T − X = (1 − X) y, 1 − T = (1 − X)(1 − y)
+            for &(y, _, w) in rule {
+                let d = depth * y;
+                let t = x + d;
+                let (a, b) = remainder_parts(x, t, -d, x + t);
+                sum += depth * w * ((f(t) * a - c) * d.ln() + f(t) * b);
+            }
+            let log_integral = x * x.ln() + depth * depth.ln() - 1.0;
+            sum + c * log_integral
+        }
+    }
+}
+
+/// `∫_0^1 ln(1 + ξ − y) dy = (1+ξ) ln(1+ξ) − ξ ln ξ − 1`, without cancellation for large ξ.
+fn log_integral_outside(gap: f64) -> f64 {
+    if gap < 1.0 {
+        (1.0 + gap) * gap.ln_1p() - gap * gap.ln() - 1.0
+    } else {
+        gap.ln() + (1.0 + gap) * (1.0 / gap).ln_1p() - 1.0
+    }
+}
+
+/// The cylinder part of the contact stress, `−2 − X ln|(X−1)/(X+1)|`.
+fn cylinder_contact(at: &Abscissa) -> f64 {
+    crate::problem::Cylinder.contact_stress(at)
+}
+
+/// `M(T) = ∫_0^1 X k(X,T) dX` for `T = 1 + ξ > 1`: the stress inside the contact, weighted by X,
+/// produced by a unit slope at T; `∫_0^1 Σ X dX = −2/3 + ∫_1^∞ u M dT`.
+pub fn contact_moment(gap: f64) -> f64 {
+    let t = 1.0 + gap;
+    let tau = gap.ln();
+    // ∫_0^1 X k_cyl dX = T ln(1 − 1/T²)
+    let cyl = if gap < 1.0 {
+        t * (tau + (2.0 + gap).ln() - 2.0 * gap.ln_1p())
+    } else {
+        t * (-1.0 / (t * t)).ln_1p()
+    };
+    // remainder: ∫_0^1 X k_r(X,T) dX, log singular at X → 1 as T → 1
+    let (a1, _) = remainder_parts(1.0, t, -gap, 2.0 + gap);
+    let mut sum = 0.0;
+    for &(x, omx, w) in contact_rule() {
+        let d = -(gap + omx);
+        let (a, b) = remainder_parts(x, t, d, x + t);
+        sum += w * ((x * a - a1) * (-d).ln() + x * b);
+    }
+    cyl + sum + a1 * log_integral_outside(gap)
+}
+
+impl Geometry for Sphere {
+    fn name(&self) -> &'static str {
+        "sphere"
+    }
+
+    /// 0.2: at 0.3 the sphere is accurate to ~3e-9 at S = 1e-6, but the coarse grid of the
+    /// error estimate (0.4) is not, and the estimate would show only 5e-7.
+    fn default_step(&self) -> f64 {
+        0.2
+    }
+
+    /// `κ = 1/X`: the curvature operator `S(u' + u/X)` of the linearised Laplace pressure.
+    fn curvature_weight(&self, x: f64) -> f64 {
+        1.0 / x
+    }
+
+    /// `Σ_c(X) = ∫_0^1 T k(X,T) dT`: the cylinder's closed form plus the remainder.
+    fn contact_stress(&self, at: &Abscissa) -> f64 {
+        cylinder_contact(at) + contact_remainder(at, &|t| t)
+    }
+
+    /// `ln|X² − 1|`, from integrating the cylinder part of the kernel by parts.
+    fn edge_stress(&self, at: &Abscissa) -> f64 {
+        crate::problem::Cylinder.edge_stress(at)
+    }
+
+    /// `W_k` as for the cylinder; `V_k = X'(t_k) [a ω_k + h b]` with `ω_k` the log weight of
+    /// [`log_gap_weight`] (outside) or the trapezoidal weight of the smooth `k_r` (inside).
+    fn kernel_weights(
+        &self,
+        grid: &Grid,
+        tables: &SincTables,
+        at: &Abscissa,
+        k: usize,
+    ) -> (f64, f64) {
+        let w = log_kernel_weight(grid, tables, at, k);
+        let (s, d) = sum_and_difference(grid, at, k); // T_k + X, T_k − X
+        let x = at.x();
+        let t = 1.0 + grid.gap[k];
+        let (a, b) = remainder_parts(x, t, -d, s);
+        let v = match at {
+            Abscissa::Outside { .. } => a * log_gap_weight(grid, tables, at, k) + grid.step * b,
+            Abscissa::Inside { .. } => grid.step * (a * d.abs().ln() + b),
+        };
+        (w, v * grid.jacobian(k))
+    }
+
+    /// `F = (3/4) S u(1⁺) − (3/4)∫_0^1 Σ X dX = (3/4) S u(1⁺) + 1/2 − (3/4)∫_1^∞ u M dT`
+    /// (THEORY.md, with `∫∫ X T k = −2/3` for the contact), `M` from [`contact_moment`].
+    fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional {
+        let slope_weights = (0..grid.len())
+            .map(|k| -0.75 * grid.step * grid.jacobian(k) * contact_moment(grid.gap[k]))
+            .collect();
+        LoadFunctional {
+            contact: 0.5,
+            edge: 0.75 * tension,
+            weights: vec![0.0; grid.len()],
+            slope_weights,
+        }
+    }
+
+    /// Boussinesq: `h = (1/(4πμ)) ∫∫ σ/|x − y| dA`, i.e. `H(X) = (2/π²) ∫_0^∞ Σ(T) T K(m)/(X+T) dT`;
+    /// gauge `H → 0` far away.
+    fn height_prefactor(&self) -> f64 {
+        2.0 / (PI * PI)
+    }
+
+    /// `G(X,T) = T K(m)/(X + T)`.
+    fn height_kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64 {
+        let (x, d) = match *at {
+            Abscissa::Inside { x, depth } => (x, one_minus_t - depth),
+            Abscissa::Outside { gap, .. } => (1.0 + gap, gap + one_minus_t),
+        };
+        let s = x + t;
+        let m1 = (d / s).powi(2);
+        let split = log_split(4.0 * x * t / (s * s), m1);
+        t / s * (split.bk * (16.0 / m1).ln() + split.ak)
+    }
+
+    /// `T_k K(m)/(X+T_k)` split as `−(2 T_k b_K/(X+T_k)) ln|T_k − X| + smooth`.
+    fn height_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
+        let (s, d) = sum_and_difference(grid, at, k);
+        let x = at.x();
+        let t = 1.0 + grid.gap[k];
+        let split = log_split(4.0 * x * t / (s * s), (d / s).powi(2));
+        let smooth = t / s * (split.bk * (16f64.ln() + 2.0 * s.ln()) + split.ak);
+        let log_coefficient = -2.0 * t * split.bk / s;
+        match at {
+            Abscissa::Outside { .. } => {
+                log_coefficient * log_gap_weight(grid, tables, at, k) + grid.step * smooth
+            }
+            Abscissa::Inside { .. } => grid.step * (log_coefficient * d.abs().ln() + smooth),
+        }
+    }
+
+    /// `F = (3π/4) lim X² u(X)`.
+    fn load_from_far_field(&self, x: f64, slope: f64) -> f64 {
+        0.75 * PI * x * x * slope
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The remainder split reproduces the full kernel away from the diagonal.
+    #[test]
+    fn remainder_matches_the_full_kernel() {
+        for (x, t) in [
+            (1.3, 0.2),
+            (0.4, 2.5),
+            (1.01, 1.0),
+            (5.0, 4.9),
+            (0.7, 0.69),
+            (1e-9, 0.5),
+        ] {
+            let (d, s) = (x - t, x + t);
+            let m = 4.0 * x * t / (s * s);
+            let (k, e) = ellip::ellipke(m).unwrap();
+            let full = e / d - k / s;
+            let cyl = 1.0 / d - 1.0 / s;
+            let r = remainder(x, t, d, s);
+            assert!(
+                (cyl + r - full).abs() < 1e-12 * full.abs().max(1.0),
+                "({x},{t}): {} vs {full}",
+                cyl + r
+            );
+        }
+    }
+
+    /// ∫_0^1 ∫_0^1 X T k dT dX = −2/3 (THEORY.md): the contact stress and its moment agree.
+    #[test]
+    fn contact_stress_moment_is_minus_two_thirds() {
+        let rule = crate::kernel::TanhSinh::new(1.0 / 16.0, 3.6);
+        let mut sum = 0.0;
+        for &(x, omx, w) in &rule.nodes {
+            sum += w * x * Sphere.contact_stress(&Abscissa::Inside { x, depth: omx });
+        }
+        assert!((sum + 2.0 / 3.0).abs() < 1e-10, "{sum}");
+    }
+}
