@@ -6,7 +6,7 @@ mod output;
 use anyhow::{bail, Result};
 use clap::{Args, Parser, Subcommand};
 use elastocap::problem::{ADHESION_RANGE, LOAD_LIMIT, TENSION_RANGE};
-use elastocap::{Condition, Cylinder, Problem, Solution, SolverOptions};
+use elastocap::{Condition, Cylinder, Geometry, Problem, Solution, SolverOptions, Sphere};
 use output::{csv_document, num, write_atomic};
 use serde_json::json;
 use std::io::IsTerminal;
@@ -30,17 +30,34 @@ struct Cli {
 enum Command {
     /// Solve the cylinder contact (paper eq. 9) for one S, given A or F.
     Cylinder(CylinderArgs),
+    /// Solve the sphere contact (axisymmetric, THEORY.md) for one S, given A or F.
+    Sphere(CylinderArgs),
     /// Solve over log-spaced S at fixed A or F and write a CSV table.
     Sweep {
         #[command(subcommand)]
         geometry: SweepGeometry,
     },
+    /// The universal edge function 𝓗(ζ) of eqs. 12–14: 𝓗, 𝓗', 𝓗'' at given ζ.
+    Similarity(SimilarityArgs),
 }
 
 #[derive(Subcommand, Debug)]
 enum SweepGeometry {
     /// Sweep the cylinder.
     Cylinder(SweepArgs),
+    /// Sweep the sphere.
+    Sphere(SweepArgs),
+}
+
+#[derive(Args, Debug)]
+struct SimilarityArgs {
+    /// Comma-separated ζ ≥ 0 (default: 1e-6, 1e-5, …, 1e6).
+    #[arg(long, value_name = "Z1,Z2,...", value_delimiter = ',', allow_hyphen_values = true,
+          value_parser = parse_zeta)]
+    at: Vec<f64>,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
 }
 
 /// Given A or F: exactly one.
@@ -71,8 +88,9 @@ impl GivenArgs {
 #[derive(Args, Debug, Clone, Copy)]
 struct ResolutionArgs {
     /// Sinc step h of the solver (smaller = more accurate; the error falls like exp(−c/h)).
-    #[arg(long = "step", value_name = "H", default_value_t = 0.3, value_parser = parse_step)]
-    step: f64,
+    /// Default: 0.3 for the cylinder, 0.2 for the sphere.
+    #[arg(long = "step", value_name = "H", value_parser = parse_step)]
+    step: Option<f64>,
 }
 
 #[derive(Args, Debug)]
@@ -163,6 +181,9 @@ fn parse_load(s: &str) -> Result<f64, String> {
 fn parse_step(s: &str) -> Result<f64, String> {
     in_range(s, 0.05, 0.6)
 }
+fn parse_zeta(s: &str) -> Result<f64, String> {
+    in_range(s, 0.0, 1e300)
+}
 
 fn main() {
     let cli = match Cli::try_parse() {
@@ -198,30 +219,34 @@ fn main() {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Cylinder(args) => cylinder(args),
+        Command::Cylinder(args) => contact(Cylinder, args),
+        Command::Sphere(args) => contact(Sphere, args),
         Command::Sweep {
             geometry: SweepGeometry::Cylinder(args),
-        } => sweep(args),
+        } => sweep(Cylinder, args),
+        Command::Sweep {
+            geometry: SweepGeometry::Sphere(args),
+        } => sweep(Sphere, args),
+        Command::Similarity(args) => similarity(args),
     }
 }
 
-fn options(r: &ResolutionArgs) -> SolverOptions {
-    SolverOptions::with_step(r.step)
+fn options<G: Geometry>(geometry: &G, r: &ResolutionArgs) -> SolverOptions {
+    SolverOptions::with_step(r.step.unwrap_or_else(|| geometry.default_step()))
 }
 
-fn cylinder(args: CylinderArgs) -> Result<()> {
+fn contact<G: Geometry>(geometry: G, args: CylinderArgs) -> Result<()> {
     let condition = args.given.condition();
-    let problem = Problem::cylinder(args.tension, condition)?;
-    let sol = elastocap::solve(&problem, &options(&args.resolution))?;
+    let problem = Problem::new(geometry, args.tension, condition)?;
+    let opts = options(&geometry, &args.resolution);
+    let sol = elastocap::solve(&problem, &opts)?;
     if let Some(path) = &args.profile {
         let doc = profile_csv(&sol, args.points as usize)?;
         write_atomic(path, "--profile", args.force, &doc)?;
     }
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&solution_json(&sol, &args))?
-        );
+        let doc = solution_json(&sol, &args, opts.grid.step);
+        println!("{}", serde_json::to_string_pretty(&doc)?);
     } else {
         print_table(&sol);
     }
@@ -235,13 +260,21 @@ fn given_name(c: Condition) -> &'static str {
     }
 }
 
-fn solution_json(sol: &Solution<Cylinder>, args: &CylinderArgs) -> serde_json::Value {
+fn solution_json<G: Geometry>(
+    sol: &Solution<G>,
+    args: &CylinderArgs,
+    step: f64,
+) -> serde_json::Value {
     let computed = match sol.given {
         Condition::Adhesion(_) => sol.load,
         Condition::Load(_) => sol.adhesion,
     };
+    let load_unit = match sol.geometry.name() {
+        "cylinder" => "f_2D R/(pi mu l^2)",
+        _ => "3 f_3D R/(16 mu l^3)",
+    };
     json!({
-        "geometry": "cylinder",
+        "geometry": sol.geometry.name(),
         "S": sol.tension,
         "A": sol.adhesion,
         "F": sol.load,
@@ -253,10 +286,10 @@ fn solution_json(sol: &Solution<Cylinder>, args: &CylinderArgs) -> serde_json::V
         "relative_error_estimate": sol.error_estimate / computed.abs().max(f64::MIN_POSITIVE),
         "decay_residual": sol.decay_residual,
         "unknowns": sol.unknowns(),
-        "step": args.resolution.step,
+        "step": step,
         "height_gauge": sol.height_gauge(),
         "units": {
-            "X": "x/l", "H": "h R/l^2", "F": "f_2D R/(pi mu l^2)", "stress": "mu l/R",
+            "X": "x/l", "H": "h R/l^2", "F": load_unit, "stress": "mu l/R",
             "indentation": "l^2/R"
         },
         "profile": args.profile.as_ref().map(|p| p.display().to_string()),
@@ -264,12 +297,16 @@ fn solution_json(sol: &Solution<Cylinder>, args: &CylinderArgs) -> serde_json::V
     })
 }
 
-fn print_table(sol: &Solution<Cylinder>) {
+fn print_table<G: Geometry>(sol: &Solution<G>) {
     let (a_note, f_note) = match sol.given {
         Condition::Adhesion(_) => ("(given)", "(computed)"),
         Condition::Load(_) => ("(computed)", "(given)"),
     };
-    println!("elastocap: cylinder, local contact equation (paper eq. 9)");
+    let equation = match sol.geometry.name() {
+        "cylinder" => "local contact equation (paper eq. 9)",
+        _ => "axisymmetric local contact equation (THEORY.md)",
+    };
+    println!("elastocap: {}, {equation}", sol.geometry.name());
     println!("  S  surface tension number   {:<22} (given)", sol.tension);
     println!(
         "  A  adhesion number          {:<22} {a_note}",
@@ -289,7 +326,7 @@ fn print_table(sol: &Solution<Cylinder>) {
     println!("  unknowns                    {}", sol.unknowns());
 }
 
-fn profile_csv(sol: &Solution<Cylinder>, points: usize) -> Result<Vec<u8>> {
+fn profile_csv<G: Geometry>(sol: &Solution<G>, points: usize) -> Result<Vec<u8>> {
     let header = [
         "X",
         "X_minus_1",
@@ -326,7 +363,7 @@ fn profile_csv(sol: &Solution<Cylinder>, points: usize) -> Result<Vec<u8>> {
     csv_document(&header, &rows)
 }
 
-fn sweep(args: SweepArgs) -> Result<()> {
+fn sweep<G: Geometry>(geometry: G, args: SweepArgs) -> Result<()> {
     if args.tension_min > args.tension_max {
         bail!(
             "invalid --tension-min {} > --tension-max {}: need tension-min <= tension-max",
@@ -360,10 +397,10 @@ fn sweep(args: SweepArgs) -> Result<()> {
         }
     };
     let rows = elastocap::sweep(
-        Cylinder,
+        geometry,
         &tensions,
         args.given.condition(),
-        &options(&args.resolution),
+        &options(&geometry, &args.resolution),
         args.threads as usize,
         &progress,
     )?;
@@ -399,6 +436,52 @@ fn sweep(args: SweepArgs) -> Result<()> {
         None => {
             use std::io::Write;
             std::io::stdout().write_all(&doc)?;
+        }
+    }
+    Ok(())
+}
+
+fn similarity(args: SimilarityArgs) -> Result<()> {
+    let zetas: Vec<f64> = if args.at.is_empty() {
+        (-6..=6).map(|e| 10f64.powi(e)).collect()
+    } else {
+        args.at.clone()
+    };
+    let values = zetas
+        .iter()
+        .map(|&z| elastocap::similarity::evaluate(z))
+        .collect::<std::result::Result<Vec<_>, _>>()?;
+    let c = elastocap::similarity::log_constant();
+    let k = elastocap::similarity::asymptote_coefficient();
+    if args.json {
+        // 𝓗''(0) = +∞ is not a JSON number: written as null
+        let h2: Vec<Option<f64>> = values
+            .iter()
+            .map(|v| v.h2.is_finite().then_some(v.h2))
+            .collect();
+        let doc = json!({
+            "zeta": values.iter().map(|v| v.zeta).collect::<Vec<_>>(),
+            "H": values.iter().map(|v| v.h).collect::<Vec<_>>(),
+            "H1": values.iter().map(|v| v.h1).collect::<Vec<_>>(),
+            "H2": h2,
+            "log_constant": c,
+            "asymptote_coefficient": k,
+            "equation": "H''(zeta) = -PV int_0^inf H'(z)/(z - zeta) dz, H'(0) = -1 (paper eq. 13)",
+        });
+        println!("{}", serde_json::to_string_pretty(&doc)?);
+    } else {
+        println!("elastocap: universal edge function H(zeta), paper eqs. 12-14");
+        println!("  near the edge H''(zeta) ~ -ln zeta + c,  c = {c:.16} (= 1 - gamma - ln pi)");
+        println!("  far field     H'(zeta) ~ -k/(pi zeta^(1/2)),  k = {k:.16}");
+        println!(
+            "{:>14} {:>24} {:>24} {:>24}",
+            "zeta", "H", "H1 = H'", "H2 = H''"
+        );
+        for v in &values {
+            println!(
+                "{:>14e} {:>24.16e} {:>24.16e} {:>24.16e}",
+                v.zeta, v.h, v.h1, v.h2
+            );
         }
     }
     Ok(())

@@ -233,10 +233,12 @@ impl<G: Geometry> Response<G> {
         &self.grid
     }
 
-    /// Round-off floor of `F`: the functional's terms times `1000 ε`, which covers the
-    /// rounding of the (row-scaled, condition number ≲ 1e4) solve as well.
-    fn roundoff(&self, adhesion: f64) -> f64 {
-        1000.0 * f64::EPSILON * (self.load_magnitude.0 + adhesion.abs() * self.load_magnitude.1)
+    /// Round-off floor of `F`: `256 ε` times the sum of the magnitudes of the functional's
+    /// terms, which covers the rounding of the (row-scaled, condition number ≲ 1e4) solve too.
+    /// Where `F = F_p + A F_h` cancels (A ≈ 1 at S ≫ 1, the liquid limit), this floor is what
+    /// limits the relative accuracy of F: its condition number is `(|F_p| + A|F_h|)/|F|`.
+    pub fn roundoff(&self, adhesion: f64) -> f64 {
+        256.0 * f64::EPSILON * (self.load_magnitude.0 + adhesion.abs() * self.load_magnitude.1)
     }
 }
 

@@ -29,6 +29,13 @@ pub struct Sphere;
 /// `(a, b)` of the remainder kernel `k_r(X,T) = a ln|X − T| + b`, from `X`, `T`, `d = X − T`
 /// and `s = X + T` (the last two formed without cancellation by the caller).
 pub fn remainder_parts(x: f64, t: f64, d: f64, s: f64) -> (f64, f64) {
+    // m = 0: k(0,T) = E(0)/(−T) − K(0)/T = −π/T, so k_r(0,T) = (2 − π)/T; k_r(X,0) = 0
+    if x == 0.0 {
+        return (0.0, (2.0 - PI) / t);
+    }
+    if t == 0.0 {
+        return (0.0, 0.0);
+    }
     let m1 = (d / s).powi(2);
     let m = 4.0 * x * t / (s * s);
     let split = log_split(m, m1);
@@ -244,6 +251,53 @@ impl Geometry for Sphere {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// THEORY.md's test of the kernel: `h = (1 + r²)^{−1/2}` has `(−Δ)^{1/2} h = (1 + r²)^{−3/2}`,
+    /// i.e. `∫_0^∞ h'(T) k(X,T) dT = π (1 + X²)^{−3/2}`. The slope `u = h'` is put on the grid
+    /// (ρ_k = u'(T_k) X'(t_k), u_k = u(T_k)) and on the contact quadrature; the sum of all
+    /// parts is checked at nodes and between them.
+    #[test]
+    fn kernel_reproduces_the_half_laplacian_of_a_known_function() {
+        let g = Grid::new(
+            1e-3,
+            &crate::mesh::GridOptions {
+                step: Sphere.default_step(),
+                ..Default::default()
+            },
+        );
+        let tables = SincTables::new(g.len());
+        let u = |t: f64| -t * (1.0 + t * t).powf(-1.5);
+        let du = |t: f64| (2.0 * t * t - 1.0) * (1.0 + t * t).powf(-2.5);
+        let rule = crate::kernel::TanhSinh::new(1.0 / 64.0, 4.0);
+        for gap in [1e-8f64, 1e-4, 0.01, 0.5, 1.0, 3.0, 20.0, 1e3] {
+            let j = g.tau.iter().position(|&t| t > gap.ln()).unwrap();
+            for (at, tol) in [
+                (Abscissa::outside(&g, gap), 1e-11),
+                (Abscissa::node(&g, j), 1e-12),
+            ] {
+                let x = at.x();
+                let Abscissa::Outside { gap: xi, .. } = at else {
+                    unreachable!()
+                };
+                // ∫_0^1 u k_cyl dT, with u(1) ∫_0^1 k_cyl = u(1) [ln(X/ξ) − ln((X+1)/X)] subtracted
+                let mut contact: f64 = rule
+                    .nodes
+                    .iter()
+                    .map(|&(t, omt, w)| w * (u(t) - u(1.0)) * (1.0 / (xi + omt) - 1.0 / (x + t)))
+                    .sum();
+                contact += u(1.0) * ((x / xi).ln() - ((x + 1.0) / x).ln());
+                contact += contact_remainder(&at, &u);
+                let mut sum = contact + u(1.0) * Sphere.edge_stress(&at);
+                for k in 0..g.len() {
+                    let t = 1.0 + g.gap[k];
+                    let (w, v) = Sphere.kernel_weights(&g, &tables, &at, k);
+                    sum += w * du(t) * g.jacobian(k) + v * u(t);
+                }
+                let exact = PI * (1.0 + x * x).powf(-1.5);
+                assert!((sum - exact).abs() < tol, "X − 1 = {xi}: {sum} vs {exact}");
+            }
+        }
+    }
 
     /// The remainder split reproduces the full kernel away from the diagonal.
     #[test]

@@ -78,6 +78,8 @@ fn error_estimate_bounds_the_true_error() {
                 sol.error_estimate
             );
             assert!(sol.error_estimate <= 1e-9 * sol.load.abs().max(1.0));
+            // and never below the round-off of the load's terms
+            assert!(sol.error_estimate >= sol.response().roundoff(a));
         }
         for f in [-3.0, 0.0, 0.5] {
             let Ok(sol) = solve_cylinder(s, Condition::Load(f)) else {
