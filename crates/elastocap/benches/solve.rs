@@ -1,10 +1,11 @@
 //! Benchmarks: `cargo bench -p elastocap --features bench`.
 //!
 //! One zero-load cylinder solve (fine + coarse grid, i.e. with its error estimate, as a user
-//! gets it) for S ∈ {1e-6, 1e-3, 1, 1e3}, and a 1000-point sweep over S ∈ [1e-6, 1e6].
+//! gets it) for S ∈ {1e-6, 1e-3, 1, 1e3}, the same for the sphere, and a 1000-point cylinder
+//! sweep over S ∈ [1e-6, 1e6].
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use elastocap::{solve, sweep, Condition, Cylinder, Problem, SolverOptions};
+use elastocap::{solve, sweep, Condition, Cylinder, Problem, SolverOptions, Sphere};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -18,6 +19,18 @@ fn single_solve(c: &mut Criterion) {
                     .unwrap()
                     .adhesion
             })
+        });
+    }
+    group.finish();
+}
+
+fn sphere_solve(c: &mut Criterion) {
+    let mut group = c.benchmark_group("sphere_zero_load_solve");
+    let options = SolverOptions::for_geometry(&Sphere);
+    for s in [1e-6, 1e-3, 1.0, 1e3] {
+        let problem = Problem::sphere(s, Condition::Load(0.0)).unwrap();
+        group.bench_with_input(BenchmarkId::from_parameter(s), &problem, |b, p| {
+            b.iter(|| solve(black_box(p), &options).unwrap().adhesion)
         });
     }
     group.finish();
@@ -46,5 +59,5 @@ fn sweep_1000(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, single_solve, sweep_1000);
+criterion_group!(benches, single_solve, sphere_solve, sweep_1000);
 criterion_main!(benches);
