@@ -24,7 +24,7 @@ pub enum Error {
     Numerical(String),
 }
 
-/// `Result` with [`Error`].
+/// `Result` with [`Error`](enum@Error).
 pub type Result<T> = std::result::Result<T, Error>;
 
 /// Checks that `value` is finite and in `[lo, hi]`.

@@ -3,14 +3,14 @@
 //!
 //! For every geometry the problem is, outside the contact (`X > 1`),
 //!
-//! $$ S\,\big(u'(X) + \kappa(X)\,u(X)\big) = \Sigma[u](X) = \int_0^\infty u(T)\,k(X,T)\,dT,
+//! $$ S\,\big(u'(X) + \kappa(X)\,u(X)\big) = \Sigma\{u\}(X) = \int_0^\infty u(T)\,k(X,T)\,dT,
 //!    \qquad u = T \ (T<1), \quad u(1^+) = 1 - A, $$
 //!
 //! with `κ = 0`, `k = 1/(X−T) − 1/(X+T)` for the cylinder (paper eq. 9) and `κ = 1/X`,
 //! `k = E(m)/(X−T) − K(m)/(X+T)` for the sphere (THEORY.md). A [`Geometry`] supplies, in the
 //! variables of [`crate::kernel`]: the stress of the contact region, the coefficient of the
 //! edge value `u(1⁺)`, the kernel weights on the density `ρ = u' dX/dt`, `κ`, the load
-//! functional and the far-field law. The solver in [`crate::solve`] is generic over it.
+//! functional and the far-field law. The solver in [`crate::solve`](mod@crate::solve) is generic over it.
 
 use crate::error::{check_range, Error, Result};
 use crate::kernel::{log_kernel_weight, Abscissa, SincTables};
