@@ -39,6 +39,50 @@ enum Command {
     },
     /// The universal edge function 𝓗(ζ) of eqs. 12–14: 𝓗, 𝓗', 𝓗'' at given ζ.
     Similarity(SimilarityArgs),
+    /// The collapse of a full solution onto 𝓗: S(u' − 1)/A and (u − X)/A against ζ = (X − 1)/S.
+    Collapse(CollapseArgs),
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+enum GeometryName {
+    Cylinder,
+    Sphere,
+}
+
+#[derive(Args, Debug)]
+struct CollapseArgs {
+    /// Surface tension number S = πγ/(2μℓ), in [1e-6, 1e6] (the collapse is exact as S → 0).
+    #[arg(short = 'S', long = "tension", value_name = "S", allow_hyphen_values = true,
+          value_parser = parse_tension)]
+    tension: f64,
+    /// The load F (default 0, the paper's Fig. 4).
+    #[arg(short = 'F', long = "load", value_name = "F", allow_hyphen_values = true,
+          default_value_t = 0.0, value_parser = parse_load)]
+    load: f64,
+    /// Geometry.
+    #[arg(long, value_enum, default_value_t = GeometryName::Cylinder)]
+    geometry: GeometryName,
+    /// Smallest ζ.
+    #[arg(long = "zeta-min", value_name = "Z", default_value_t = 1e-3, allow_hyphen_values = true,
+          value_parser = parse_zeta)]
+    zeta_min: f64,
+    /// Largest ζ.
+    #[arg(long = "zeta-max", value_name = "Z", default_value_t = 1e3, allow_hyphen_values = true,
+          value_parser = parse_zeta)]
+    zeta_max: f64,
+    /// Number of log-spaced ζ.
+    #[arg(long, value_name = "N", default_value_t = 121, allow_hyphen_values = true,
+          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    points: u32,
+    /// Write the CSV here (default: standard output).
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// Overwrite an existing output file.
+    #[arg(long)]
+    force: bool,
+    /// Print a JSON summary (S, A, F, the maximum deviations) instead of the CSV on stdout.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Subcommand, Debug)]
@@ -228,6 +272,7 @@ fn run(cli: Cli) -> Result<()> {
             geometry: SweepGeometry::Sphere(args),
         } => sweep(Sphere, args),
         Command::Similarity(args) => similarity(args),
+        Command::Collapse(args) => collapse(args),
     }
 }
 
@@ -483,6 +528,84 @@ fn similarity(args: SimilarityArgs) -> Result<()> {
                 v.zeta, v.h, v.h1, v.h2
             );
         }
+    }
+    Ok(())
+}
+
+fn collapse(args: CollapseArgs) -> Result<()> {
+    if let Some(path) = &args.out {
+        if path.exists() && !args.force {
+            bail!(
+                "invalid --out {}: file exists (pass --force to overwrite)",
+                path.display()
+            );
+        }
+    }
+    let options = elastocap::CollapseOptions {
+        condition: Condition::Load(args.load),
+        zeta_min: args.zeta_min,
+        zeta_max: args.zeta_max,
+        points: args.points as usize,
+    };
+    let data = match args.geometry {
+        GeometryName::Cylinder => {
+            elastocap::collapse::collapse_with(Cylinder, args.tension, &options)?
+        }
+        GeometryName::Sphere => elastocap::collapse::collapse_with(Sphere, args.tension, &options)?,
+    };
+    let header = [
+        "zeta",
+        "X_minus_1",
+        "scaled_stress",
+        "paper_scaled_stress",
+        "H2",
+        "scaled_slope",
+        "H1",
+        "scaled_stress_error",
+        "scaled_slope_error",
+    ];
+    let rows: Vec<Vec<String>> = data
+        .points
+        .iter()
+        .map(|p| {
+            [
+                p.zeta,
+                p.gap,
+                p.stress,
+                p.paper_stress,
+                p.h2,
+                p.slope,
+                p.h1,
+                p.stress_error,
+                p.slope_error,
+            ]
+            .iter()
+            .map(|&v| num(v))
+            .collect()
+        })
+        .collect();
+    let doc = csv_document(&header, &rows)?;
+    if let Some(path) = &args.out {
+        write_atomic(path, "--out", args.force, &doc)?;
+    }
+    if args.json {
+        let summary = json!({
+            "geometry": data.geometry,
+            "S": data.tension,
+            "A": data.adhesion,
+            "F": data.load,
+            "points": data.points.len(),
+            "max_stress_deviation": data.max_stress_deviation,
+            "max_paper_stress_deviation": data.max_paper_stress_deviation,
+            "max_slope_deviation": data.max_slope_deviation,
+            "max_stress_error": data.max_stress_error,
+            "max_slope_error": data.max_slope_error,
+            "out": args.out.as_ref().map(|p| p.display().to_string()),
+        });
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+    } else if args.out.is_none() {
+        use std::io::Write;
+        std::io::stdout().write_all(&doc)?;
     }
     Ok(())
 }

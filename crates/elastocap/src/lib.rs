@@ -25,13 +25,15 @@
 //! ```
 //!
 //! Modules: [`mesh`] (the sinc grid in `ln(X − 1)`), [`kernel`] (product integration of the
-//! singular kernels), [`problem`] (geometry, condition, load functional), [`solve`] (linear
+//! singular kernels), [`problem`] (geometry, condition, load functional), [`solve`](mod@solve) (linear
 //! solves, A ↔ F, error estimate, sweeps), [`asymptotics`] (Hertz, JKR and liquid limits),
 //! [`similarity`] (the universal edge function 𝓗), [`special`] (Si, Ci), [`linalg`] (the dense LU).
 
 #![warn(missing_docs)]
 
 pub mod asymptotics;
+pub mod collapse;
+pub mod edge;
 pub mod elliptic;
 pub mod error;
 pub mod kernel;
@@ -43,6 +45,8 @@ pub mod solve;
 pub mod special;
 pub mod sphere;
 
+pub use collapse::{CollapseData, CollapseOptions, OuterSolution};
+pub use edge::EdgeLayer;
 pub use error::{Error, Result};
 pub use problem::{Condition, Cylinder, Geometry, Problem};
 pub use solve::{
