@@ -41,6 +41,15 @@ enum Command {
     Similarity(SimilarityArgs),
     /// The collapse of a full solution onto 𝓗: S(u' − 1)/A and (u − X)/A against ζ = (X − 1)/S.
     Collapse(CollapseArgs),
+    /// Reproduce the paper's Figures 1–5: SVG, PNG, CSV and a gallery page.
+    Figures {
+        /// Output directory.
+        #[arg(long, value_name = "DIR", default_value = "figures")]
+        out: PathBuf,
+        /// Overwrite existing figure files.
+        #[arg(long)]
+        force: bool,
+    },
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
@@ -273,6 +282,12 @@ fn run(cli: Cli) -> Result<()> {
         } => sweep(Sphere, args),
         Command::Similarity(args) => similarity(args),
         Command::Collapse(args) => collapse(args),
+        Command::Figures { out, force } => {
+            for path in elastocap_figures::write_all(&out, force)? {
+                println!("{}", path.display());
+            }
+            Ok(())
+        }
     }
 }
 
