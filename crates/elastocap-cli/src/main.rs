@@ -2,6 +2,7 @@
 //! writes JSON, CSV or a readable table.
 
 mod output;
+mod physical_cli;
 
 use anyhow::{bail, Result};
 use clap::{Args, Parser, Subcommand};
@@ -41,6 +42,8 @@ enum Command {
     Similarity(SimilarityArgs),
     /// The collapse of a full solution onto 𝓗: S(u' − 1)/A and (u − X)/A against ζ = (X − 1)/S.
     Collapse(CollapseArgs),
+    #[command(flatten)]
+    Physical(physical_cli::PhysicalCommand),
     /// Reproduce the paper's Figures 1–5: SVG, PNG, CSV and a gallery page.
     Figures {
         /// Output directory.
@@ -282,6 +285,7 @@ fn run(cli: Cli) -> Result<()> {
         } => sweep(Sphere, args),
         Command::Similarity(args) => similarity(args),
         Command::Collapse(args) => collapse(args),
+        Command::Physical(cmd) => physical_cli::run(cmd),
         Command::Figures { out, force } => {
             for path in elastocap_figures::write_all(&out, force)? {
                 println!("{}", path.display());

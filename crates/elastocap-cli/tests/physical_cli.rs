@@ -1,0 +1,400 @@
+//! The commands in SI units: `contact`, `curve`, `pulloff`, `pulloff-sweep`, `fit` (their JSON
+//! keys, branches, JKR limits, one-line errors, no-clobber writes, the CSV checks of `fit`).
+
+use serde_json::Value;
+use std::f64::consts::PI;
+use std::fs;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new(tag: &str) -> TempDir {
+        static COUNTER: AtomicUsize = AtomicUsize::new(0);
+        let n = COUNTER.fetch_add(1, Ordering::SeqCst);
+        let dir = std::env::temp_dir().join(format!(
+            "elastocap-physical-cli-{}-{n}-{tag}",
+            std::process::id()
+        ));
+        let _ = fs::remove_dir_all(&dir);
+        fs::create_dir_all(&dir).expect("create temp dir");
+        TempDir(dir)
+    }
+    fn path(&self, name: &str) -> PathBuf {
+        self.0.join(name)
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.0);
+    }
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_elastocap"))
+        .args(args)
+        .output()
+        .expect("run elastocap")
+}
+
+fn ok_json(args: &[&str]) -> Value {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON")
+}
+
+/// A failure with a one-line message on stderr containing `needle`.
+fn fails_with(args: &[&str], needle: &str) {
+    let out = run(args);
+    assert!(!out.status.success(), "{args:?} succeeded");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    assert!(err.contains(needle), "{args:?}: {err}");
+}
+
+const SPHERE: &[&str] = &[
+    "--geometry",
+    "sphere",
+    "--radius",
+    "1e-3",
+    "--shear-modulus",
+    "1e4",
+    "--surface-tension",
+    "0.05",
+    "--work-of-adhesion",
+    "0.002",
+];
+
+fn with(base: &[&'static str], extra: &[&'static str]) -> Vec<&'static str> {
+    base.iter().chain(extra).copied().collect()
+}
+
+fn num(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} missing in {v}"))
+}
+
+#[test]
+fn contact_reports_all_branches_with_stability() {
+    let v = ok_json(&with(
+        &["contact"],
+        &with(SPHERE, &["--load", "-4e-6", "--json"]),
+    ));
+    for key in [
+        "contact_size",
+        "indentation",
+        "S",
+        "A",
+        "F",
+        "omega",
+        "wetting_angle",
+        "regime",
+    ] {
+        assert!(!v[key].is_null(), "{key}");
+    }
+    let branches = v["branches"].as_array().unwrap();
+    assert_eq!(branches.len(), 2);
+    assert_eq!(v["multiple_solutions"], Value::Bool(true));
+    assert_eq!(branches[0]["stable_load_control"], Value::Bool(false));
+    assert_eq!(branches[1]["stable_load_control"], Value::Bool(true));
+    // the top level is the stable branch with the larger contact
+    assert_eq!(num(&v, "contact_size"), num(&branches[1], "contact_size"));
+    assert!((num(&v, "load") + 4e-6).abs() < 1e-15);
+    // S and A from the contact size
+    let l = num(&v, "contact_size");
+    assert!((num(&v, "S") - PI * 0.05 / (2.0 * 1e4 * l)).abs() < 1e-12 * num(&v, "S"));
+    assert!((num(&v, "A") - (2.0 * 0.002 / 0.05f64).sqrt() * 1e-3 / l).abs() < 1e-12);
+    let theta = num(&v, "wetting_angle");
+    assert!((0.05 * (1.0 + theta.cos()) - 0.002).abs() < 1e-15);
+    // given the size, one branch
+    let v = ok_json(&with(
+        &["contact"],
+        &with(SPHERE, &["--contact-size", "1e-4", "--json"]),
+    ));
+    assert_eq!(v["branches"].as_array().unwrap().len(), 1);
+    assert_eq!(num(&v, "contact_size"), 1e-4);
+}
+
+#[test]
+fn youngs_modulus_and_small_slope_warning() {
+    let base = [
+        "contact",
+        "--geometry",
+        "cylinder",
+        "--radius",
+        "1e-3",
+        "--youngs-modulus",
+        "3e4",
+        "--surface-tension",
+        "0.05",
+        "--work-of-adhesion",
+        "0.02",
+        "--contact-size",
+        "1e-4",
+        "--json",
+    ];
+    let out = run(&base);
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("warning") && err.contains("not small"),
+        "{err}"
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!((v["material"]["shear_modulus"].as_f64().unwrap() - 1e4).abs() < 1e-9);
+    assert!(v["stable_displacement_control"].is_null());
+}
+
+#[test]
+fn bad_input_is_one_line_naming_the_parameter() {
+    let mut bad_w = with(&["contact"], SPHERE);
+    let last = bad_w.len() - 1;
+    bad_w[last] = "0.2";
+    bad_w.extend(["--load", "0"]);
+    fails_with(&bad_w, "W (work of adhesion");
+    let mut neg = with(&["contact"], SPHERE);
+    neg[4] = "-1e-3";
+    neg.extend(["--load", "0"]);
+    fails_with(&neg, "--radius");
+    fails_with(
+        &with(&["contact"], &with(SPHERE, &["--load", "nan"])),
+        "--load",
+    );
+    fails_with(
+        &with(&["contact"], &with(SPHERE, &["--contact-size", "1e3"])),
+        "contact size",
+    );
+    fails_with(
+        &with(&["contact"], &with(SPHERE, &["--load", "-1"])),
+        "below the pull-off force",
+    );
+    fails_with(
+        &[
+            "pulloff",
+            "--geometry",
+            "cylinder",
+            "--radius",
+            "1e-3",
+            "--shear-modulus",
+            "1e4",
+            "--surface-tension",
+            "0.05",
+            "--work-of-adhesion",
+            "0.002",
+            "--control",
+            "displacement",
+        ],
+        "reference length",
+    );
+}
+
+#[test]
+fn pulloff_reaches_jkr_and_has_the_contract_keys() {
+    // a stiff cylinder: omega ~ 1e-4
+    let args = [
+        "pulloff",
+        "--geometry",
+        "cylinder",
+        "--radius",
+        "1e-2",
+        "--shear-modulus",
+        "1e6",
+        "--surface-tension",
+        "0.002",
+        "--work-of-adhesion",
+        "0.0002",
+        "--json",
+    ];
+    let v = ok_json(&args);
+    for key in ["pull_off_force", "contact_size_at_pull_off", "omega"] {
+        assert!(v[key].is_number(), "{key}");
+    }
+    let f = num(&v, "pull_off_force");
+    let jkr = -3.0 * (PI * 1e6 * 0.0002f64.powi(2) * 1e-2 / 4.0).cbrt();
+    assert!(num(&v, "omega") < 1e-3);
+    assert!((f / jkr - 1.0).abs() < 1e-3, "{f} vs {jkr}");
+    assert!(num(&v, "pull_off_force_error") < 1e-8 * f.abs());
+    assert_eq!(v["control"], "load");
+}
+
+#[test]
+fn curve_writes_branches_and_never_clobbers() {
+    let dir = TempDir::new("curve");
+    let out = dir.path("curve.csv");
+    let p = out.to_str().unwrap();
+    let args = [
+        "curve",
+        "--geometry",
+        "cylinder",
+        "--radius",
+        "1e-3",
+        "--shear-modulus",
+        "1e4",
+        "--surface-tension",
+        "0.05",
+        "--work-of-adhesion",
+        "0.002",
+        "--reference-length",
+        "0.05",
+        "--points",
+        "40",
+        "--out",
+        p,
+    ];
+    let o = run(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(
+        &header[..6],
+        &["contact_size", "indentation", "load", "S", "A", "F"]
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert!(rows.len() >= 40);
+    assert!(rows.iter().any(|r| r[8] == "unstable") && rows.iter().any(|r| r[8] == "stable"));
+    assert!(rows.iter().any(|r| r[11] == "pull_off_load"));
+    assert!(rows.iter().any(|r| r[11] == "pull_off_displacement"));
+    // the minimum load is the pull-off point
+    let min = rows
+        .iter()
+        .min_by(|a, b| {
+            a[2].parse::<f64>()
+                .unwrap()
+                .total_cmp(&b[2].parse::<f64>().unwrap())
+        })
+        .unwrap();
+    assert_eq!(min[11], "pull_off_load");
+    // no clobbering
+    let again = run(&args);
+    assert!(!again.status.success());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("--force"));
+    let mut forced = args.to_vec();
+    forced.push("--force");
+    assert!(run(&forced).status.success());
+}
+
+#[test]
+fn pulloff_sweep_writes_the_universal_curve() {
+    let o = run(&[
+        "pulloff-sweep",
+        "--geometry",
+        "cylinder",
+        "--omega-min",
+        "1e-4",
+        "--omega-max",
+        "1e4",
+        "--points",
+        "5",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 5);
+    let first: f64 = rows[0][1].parse().unwrap();
+    assert!((first + 1.0).abs() < 1e-3);
+    // the liquid limit grows like omega^{1/2}
+    let last: f64 = rows[4][1].parse().unwrap();
+    assert!(last < -100.0);
+    assert_eq!(rows[4][6], "true");
+}
+
+/// Synthetic data from the library, written as CSV; and the malformed variants.
+#[test]
+fn fit_recovers_parameters_and_checks_the_csv() {
+    use elastocap::fit::model_curve;
+    use elastocap::physical::{Indenter, Material};
+    let dir = TempDir::new("fit");
+    let truth = Material::new(2e-3, 5e4, 0.03, 0.001).unwrap();
+    let sizes = elastocap::log_space(3e-6, 4e-4, 12);
+    let model = model_curve(Indenter::Cylinder, &truth, &sizes, false, None).unwrap();
+    let mut text = String::from("# synthetic\ncontact_size,load,comment\n");
+    for (i, (l, (f, _))) in sizes.iter().zip(&model).enumerate() {
+        // a deterministic ±0.1% scatter of the largest load
+        let noise = if i % 2 == 0 { 1.0 } else { -1.0 } * 1e-3 * 0.2;
+        text.push_str(&format!("{l:e},{:e},x\n", f + noise * 0.4));
+    }
+    let data = dir.path("data.csv");
+    fs::write(&data, &text).unwrap();
+    let d = data.to_str().unwrap();
+    let base = [
+        "fit",
+        d,
+        "--geometry",
+        "cylinder",
+        "--radius",
+        "2e-3",
+        "--surface-tension",
+        "0.03",
+        "--json",
+    ];
+    let v = ok_json(&base);
+    let mu = num(&v, "shear_modulus");
+    let mu_err = num(&v, "shear_modulus_error");
+    assert!((mu - 5e4).abs() < 4.0 * mu_err, "{mu} ± {mu_err}");
+    let w = num(&v, "work_of_adhesion");
+    assert!((w - 0.001).abs() < 4.0 * num(&v, "work_of_adhesion_error"));
+    assert_eq!(v["correlation"].as_array().unwrap().len(), 2);
+    // residual table
+    let out = dir.path("res.csv");
+    let mut with_out = base.to_vec();
+    with_out.extend(["--out", out.to_str().unwrap()]);
+    assert!(run(&with_out).status.success());
+    assert!(fs::read_to_string(&out)
+        .unwrap()
+        .starts_with("contact_size,load,model_load,load_residual"));
+    // malformed: missing column, non-numeric cell, too few points
+    let write = |name: &str, body: &str| {
+        let p = dir.path(name);
+        fs::write(&p, body).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let cases = [
+        (
+            write("nocol.csv", "contact_size,force\n1e-4,1\n"),
+            "missing column load",
+        ),
+        (
+            write(
+                "nan.csv",
+                "load,contact_size\n1,1e-4\n2,abc\n3,3e-4\n4,4e-4\n",
+            ),
+            "line 3, column contact_size: 'abc' is not a number",
+        ),
+        (
+            write("short.csv", "load,contact_size\n1,1e-4\n2\n"),
+            "line 3",
+        ),
+        (
+            write("few.csv", "load,contact_size\n1,1e-4\n2,2e-4\n"),
+            "at least 3",
+        ),
+    ];
+    for (path, needle) in &cases {
+        fails_with(
+            &[
+                "fit",
+                path,
+                "--geometry",
+                "cylinder",
+                "--radius",
+                "2e-3",
+                "--surface-tension",
+                "0.03",
+            ],
+            needle,
+        );
+    }
+}
