@@ -1,0 +1,320 @@
+"""Physical (SI) units: :func:`contact`, :func:`pulloff` and :func:`fit`.
+
+Thin wrappers of ``elastocap.physical`` and ``elastocap.fit`` (the Rust library): the results
+carry the keys of the CLI's ``contact --json``, ``pulloff --json`` and ``fit --json`` as
+attributes, and the warnings the CLI prints on stderr are issued as :class:`ElastocapWarning`.
+Lengths in m, loads in N (sphere) or N/m (cylinder), moduli in Pa, γ in N/m, W in J/m².
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, fields
+from typing import Any, Dict, Iterable, List, Optional, Tuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _elastocap as _core
+
+__all__ = ["Branch", "Contact", "ElastocapWarning", "Fit", "PullOff", "contact", "fit", "pulloff"]
+
+
+class ElastocapWarning(UserWarning):
+    """A warning of the physical layer (the CLI's ``warning:`` lines), e.g. that (W/γ)^(1/2) is
+    not small, or that no stable branch carries the load."""
+
+
+def _warn(messages: Iterable[str]) -> None:
+    for m in messages:
+        warnings.warn(m, ElastocapWarning, stacklevel=3)
+
+
+def _plain(value: Any) -> Any:
+    """JSON-like value: tuples and arrays to lists, records to dicts."""
+    if isinstance(value, (Branch, PullOff, Fit)):
+        return value.as_dict()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, (tuple, list)):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    return value
+
+
+class _Record:
+    def as_dict(self) -> Dict[str, Any]:
+        """The keys and values of the CLI's ``--json`` output (without ``version``)."""
+        return {
+            f.name: _plain(getattr(self, f.name))
+            for f in fields(self)  # type: ignore[arg-type]
+            if not f.name.startswith("_")
+        }
+
+
+@dataclass(frozen=True)
+class Branch(_Record):
+    """One contact that carries the load: the CLI's ``branches`` entries."""
+
+    contact_size: float
+    """Contact size ℓ (m): radius (sphere) or half-width (cylinder)."""
+    indentation: float
+    """Indentation δ (m), into the solid (gauge: :attr:`Contact.indentation_gauge`)."""
+    indentation_error: float
+    load: float
+    """Load f (N, or N/m for the cylinder); negative = tensile."""
+    load_error: float
+    S: float
+    """Surface tension number πγ/(2μℓ)."""
+    A: float
+    """Adhesion number (2WR²/(γℓ²))^(1/2)."""
+    F: float
+    """Load in units of the Hertz load."""
+    indentation_number: float
+    """δ in units of ℓ²/R."""
+    load_slope: float
+    """df/dℓ."""
+    indentation_slope: Optional[float]
+    """dδ/dℓ (None for the cylinder without a reference length)."""
+    stable_load_control: bool
+    stable_displacement_control: Optional[bool]
+    branch: str
+    """"stable" or "unstable" under load control."""
+    regime: str
+    """"hertz", "jkr", "crossover" or "liquid"."""
+    unknowns: int
+
+
+@dataclass(frozen=True)
+class Contact(Branch):
+    """The result of :func:`contact`: the selected contact (the stable one with the largest
+    contact size) and every branch, with the material's ω, wetting angle and regime."""
+
+    geometry: str
+    given: str
+    """"load" or "contact_size"."""
+    omega: float
+    """Elastocapillary number γ/(μℓ_*)."""
+    wetting_angle: float
+    """θ (rad), W = γ(1 + cos θ)."""
+    wetting_angle_degrees: float
+    regime_description: str
+    slope_parameter: float
+    """(W/γ)^(1/2), assumed small by the theory."""
+    small_slope_warning: Optional[str]
+    indentation_gauge: str
+    multiple_solutions: bool
+    branches: Tuple[Branch, ...]
+    notes: Tuple[str, ...]
+    material: Dict[str, Optional[float]]
+    reference_length: Optional[float]
+    units: Dict[str, str]
+
+    @classmethod
+    def _from_json(cls, doc: Dict[str, Any]) -> "Contact":
+        doc = dict(doc)
+        doc["branches"] = tuple(Branch(**b) for b in doc["branches"])
+        doc["notes"] = tuple(doc["notes"])
+        return cls(**doc)
+
+
+@dataclass(frozen=True)
+class PullOff(_Record):
+    """The result of :func:`pulloff`."""
+
+    control: str
+    """"load" or "displacement"."""
+    pull_off_force: float
+    """The pull-off force (N, or N/m); negative = tensile."""
+    pull_off_force_error: float
+    relative_error: float
+    contact_size_at_pull_off: float
+    contact_size_error: float
+    indentation_at_pull_off: Optional[float]
+    S: float
+    A: float
+    F: Optional[float]
+    omega: float
+    jkr_pull_off_force: float
+    """JKR value under load control: sphere −(3/2)πWR, cylinder −3(πμW²R/4)^(1/3)."""
+    ratio_to_jkr: float
+    liquid_asymptote: bool
+    """Whether the pull-off lies beyond S = 1e6 (load from the liquid asymptote)."""
+    load_unit: str
+    geometry: str
+    liquid_pull_off_force: float
+    wetting_angle: float
+    material: Dict[str, Optional[float]]
+    reference_length: Optional[float]
+
+
+@dataclass(frozen=True, eq=False)
+class Fit(_Record):
+    """The result of :func:`fit`: the fitted μ, W (and γ) with standard errors, the
+    correlation matrix and the residuals (NumPy arrays)."""
+
+    geometry: str
+    radius: float
+    points: int
+    shear_modulus: float
+    shear_modulus_error: Optional[float]
+    work_of_adhesion: float
+    work_of_adhesion_error: Optional[float]
+    surface_tension: float
+    surface_tension_error: Optional[float]
+    """None when γ was fixed."""
+    surface_tension_fixed: bool
+    parameters: Tuple[str, ...]
+    correlation: np.ndarray
+    load_rms: float
+    indentation_rms: Optional[float]
+    load_residuals: np.ndarray
+    """f(ℓ_i) − P_i."""
+    indentation_residuals: Optional[np.ndarray]
+    omega: float
+    wetting_angle: float
+    evaluations: int
+    warnings: Tuple[str, ...]
+    model_load: np.ndarray
+    """Model loads at the measured contact sizes (the CLI's ``--out`` column)."""
+    model_indentation: Optional[np.ndarray]
+    _step: Optional[float] = None
+
+    def curve(self, contact_size: ArrayLike) -> Tuple[NDArray[np.float64], Optional[NDArray[np.float64]]]:
+        """The fitted model's load (and, if indentations were fitted, indentation) at the
+        contact sizes ``contact_size`` (m, array_like): the CLI's ``--curve-out``."""
+        sizes = np.asarray(contact_size, dtype=float)
+        load, ind = _core._model_curve(
+            self.geometry, self.radius, self.shear_modulus, self.surface_tension,
+            self.work_of_adhesion, sizes.ravel().tolist(), self.model_indentation is not None,
+            self._step,
+        )
+        shape = sizes.shape
+        model_load = np.array(load, dtype=float).reshape(shape)
+        return model_load, None if ind is None else np.array(ind, dtype=float).reshape(shape)
+
+
+def contact(
+    geometry: str,
+    *,
+    radius: float,
+    surface_tension: float,
+    work_of_adhesion: float,
+    shear_modulus: Optional[float] = None,
+    youngs_modulus: Optional[float] = None,
+    poisson: Optional[float] = None,
+    load: Optional[float] = None,
+    contact_size: Optional[float] = None,
+    reference_length: Optional[float] = None,
+    step: Optional[float] = None,
+) -> Contact:
+    """A contact in SI units (the CLI's ``contact``): given the load ``load`` (N, or N/m for
+    the cylinder) or the contact size ``contact_size`` (m), every solution with its stability,
+    the indentation, S, A, F, ω, the wetting angle and the regime.
+
+    Parameters
+    ----------
+    geometry : {"sphere", "cylinder"}
+    radius : float
+        Indenter radius R (m).
+    surface_tension, work_of_adhesion : float
+        γ (N/m) and W = γ(1 + cos θ) (J/m²), 0 < W ≤ 2γ.
+    shear_modulus, youngs_modulus : float
+        Exactly one: μ (Pa), or Young's modulus E (Pa) mapped to μ = E/(4(1 − ν²)).
+    poisson : float, optional
+        ν in (−1, 0.5] with ``youngs_modulus`` (default 0.5).
+    load, contact_size : float
+        Exactly one.
+    reference_length : float, optional
+        Cylinder: distance L (m) of the far-field reference point of the indentation.
+    step : float, optional
+        Sinc step h of the solver, in [0.05, 0.6].
+
+    Raises
+    ------
+    ValueError
+        Bad input (the library's message, as the CLI's) or no contact carries the load.
+    """
+    doc, warns = _core._contact(
+        geometry, radius, surface_tension, work_of_adhesion, shear_modulus, youngs_modulus,
+        poisson, load, contact_size, reference_length, step,
+    )
+    _warn(warns)
+    return Contact._from_json(doc)
+
+
+def pulloff(
+    geometry: str,
+    *,
+    radius: float,
+    surface_tension: float,
+    work_of_adhesion: float,
+    shear_modulus: Optional[float] = None,
+    youngs_modulus: Optional[float] = None,
+    poisson: Optional[float] = None,
+    control: str = "load",
+    reference_length: Optional[float] = None,
+    step: Optional[float] = None,
+) -> PullOff:
+    """The pull-off force (the CLI's ``pulloff``) under ``control`` = "load" (minimum of the
+    load over the family of contacts) or "displacement" (load at the minimum of the
+    indentation; the cylinder needs ``reference_length``). Material arguments as for
+    :func:`contact`.
+
+    Raises
+    ------
+    ValueError
+        Bad input (the library's message, as the CLI's) or no pull-off in the solver's range.
+    """
+    doc, warns = _core._pulloff(
+        geometry, radius, surface_tension, work_of_adhesion, shear_modulus, youngs_modulus,
+        poisson, control, reference_length, step,
+    )
+    _warn(warns)
+    return PullOff(**doc)
+
+
+def _column(name: str, values: ArrayLike) -> List[float]:
+    a = np.asarray(values, dtype=float)
+    if a.ndim != 1:
+        raise ValueError(f"invalid {name}: must be a 1-D array of numbers, got shape {a.shape}")
+    return [float(v) for v in a]
+
+
+def fit(
+    geometry: str,
+    load: ArrayLike,
+    contact_size: ArrayLike,
+    indentation: Optional[ArrayLike] = None,
+    *,
+    radius: float,
+    surface_tension: Optional[float] = None,
+    step: Optional[float] = None,
+) -> Fit:
+    """Least-squares fit of measured loads ``load`` (N, or N/m) at contact sizes
+    ``contact_size`` (m), and optionally indentations (m, sphere), for μ, W and, unless
+    ``surface_tension`` is given, γ (the CLI's ``fit``).
+
+    Raises
+    ------
+    ValueError
+        Bad input (the library's message, as the CLI's) or a failed fit.
+    """
+    doc = _core._fit(
+        geometry, radius, _column("load (data)", load),
+        _column("contact_size (data, m)", contact_size),
+        None if indentation is None else _column("indentation (data)", indentation),
+        surface_tension, step,
+    )
+    _warn(doc["warnings"])
+    doc = dict(doc)
+    for key in ["load_residuals", "model_load"]:
+        doc[key] = np.array(doc[key], dtype=float)
+    for key in ["indentation_residuals", "model_indentation"]:
+        if doc[key] is not None:
+            doc[key] = np.array(doc[key], dtype=float)
+    doc["correlation"] = np.array(doc["correlation"], dtype=float)
+    doc["parameters"] = tuple(doc["parameters"])
+    doc["warnings"] = tuple(doc["warnings"])
+    return Fit(**doc, _step=step)
