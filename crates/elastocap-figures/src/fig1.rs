@@ -2,7 +2,7 @@
 //! with a zoom of the edge showing the wetting angle, (b) a soft contact (S ~ 1).
 
 use crate::plot::{
-    draw_svg, Anchor, Axes, AxisSpec, Canvas, Corner, Glyph, LineStyle, Scale, BLACK_,
+    draw_svg, Anchor, Axes, AxisSpec, Canvas, Corner, Glyph, LineStyle, Scale, BLACK,
 };
 use crate::{pretty, short, Figure, Series};
 use anyhow::Result;
@@ -147,7 +147,7 @@ fn draw_contact(
     }
     axes.fill(c, &body, INDENTER, 1.0)?;
     axes.curve(c, indenter, &LineStyle::solid(INDENTER_EDGE, 1.2))?;
-    axes.curve(c, surface, &LineStyle::solid(BLACK_, surface_width))?;
+    axes.curve(c, surface, &LineStyle::solid(BLACK, surface_width))?;
     Ok(())
 }
 
@@ -190,7 +190,7 @@ fn wetting_angle(c: &Canvas<'_>, axes: &Axes, p: &ProfilePanel) -> Result<()> {
             (p0.0 + r * t.cos(), p0.1 + r * t.sin())
         })
         .collect();
-    c.polyline(&arc, &LineStyle::solid(BLACK_, 1.1))?;
+    c.polyline(&arc, &LineStyle::solid(BLACK, 1.1))?;
     let mid = 0.5 * (a1 + a2);
     c.text(
         "$θ$",
@@ -198,7 +198,7 @@ fn wetting_angle(c: &Canvas<'_>, axes: &Axes, p: &ProfilePanel) -> Result<()> {
         16.0,
         Anchor::CENTER,
         false,
-        BLACK_,
+        BLACK,
     )?;
     Ok(())
 }
@@ -229,7 +229,7 @@ pub(crate) fn figure(d: &Fig1Data) -> Result<Figure> {
             16.0,
             Anchor::LEFT_BOTTOM,
             false,
-            BLACK_,
+            BLACK,
         )?;
         // zoom window in the main panel
         let p = &d.stiff;
@@ -237,7 +237,7 @@ pub(crate) fn figure(d: &Fig1Data) -> Result<Figure> {
         let (Some(z0), Some(z1)) = (a.at((p.zoom.0, zy.0)), a.at((p.zoom.1, zy.1))) else {
             anyhow::bail!("zoom window outside panel (a)");
         };
-        let mark = LineStyle::solid(BLACK_, 0.9);
+        let mark = LineStyle::solid(BLACK, 0.9);
         let (zx0, zy0, zx1, zy1) = (z0.0 - 3.0, z1.1 - 3.0, z1.0 + 3.0, z0.1 + 3.0);
         c.stroke_rect(zx0, zy0, zx1, zy1, &mark)?;
         let zoom = Axes::new(
@@ -269,7 +269,7 @@ pub(crate) fn figure(d: &Fig1Data) -> Result<Figure> {
             16.0,
             Anchor::LEFT_BOTTOM,
             false,
-            BLACK_,
+            BLACK,
         )?;
         b.legend(
             c,
@@ -277,7 +277,7 @@ pub(crate) fn figure(d: &Fig1Data) -> Result<Figure> {
                 (Glyph::Patch(INDENTER), "rigid indenter".to_string()),
                 (Glyph::Patch(SOLID), "elastic solid".to_string()),
                 (
-                    Glyph::Line(LineStyle::solid(BLACK_, 1.6)),
+                    Glyph::Line(LineStyle::solid(BLACK, 1.6)),
                     "surface $h$($x$), numerics".to_string(),
                 ),
             ],

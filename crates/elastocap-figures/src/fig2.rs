@@ -1,7 +1,8 @@
 //! Fig. 2: the contact width against surface tension at zero load, 1/A against S.
 
 use crate::plot::{
-    self, draw_svg, Axes, AxisSpec, Corner, Glyph, LineStyle, Marker, Scale, BLACK_, GREY,
+    self, draw_svg, Axes, AxisSpec, Corner, Glyph, LineStyle, Marker, MarkerShape, Scale, BLACK,
+    GREY,
 };
 use crate::{pretty, short, Figure, Series};
 use anyhow::Result;
@@ -115,12 +116,8 @@ pub(crate) fn figure(d: &Fig2Data) -> Result<Figure> {
             AxisSpec::new(Scale::log(1e-3, 3.0), Y_MAIN),
         );
         main.curve(c, &d.liquid, &LineStyle::dashed(GREY, 1.6))?;
-        main.curve(c, &d.jkr, &LineStyle::solid(BLACK_, 1.6))?;
-        let circles = Marker {
-            color: BLACK_,
-            radius: 4.6,
-            filled: false,
-        };
+        main.curve(c, &d.jkr, &LineStyle::solid(BLACK, 1.6))?;
+        let circles = Marker::open(MarkerShape::Circle, BLACK, 4.6);
         let pts: Vec<(f64, f64)> = d
             .points
             .iter()
@@ -136,7 +133,7 @@ pub(crate) fn figure(d: &Fig2Data) -> Result<Figure> {
                     "numerics, eq. 9, zero load".to_string(),
                 ),
                 (
-                    Glyph::Line(LineStyle::solid(BLACK_, 1.6)),
+                    Glyph::Line(LineStyle::solid(BLACK, 1.6)),
                     "JKR: 1/$A$ = 2^{3/2}$S$^{1/2}/π".to_string(),
                 ),
                 (

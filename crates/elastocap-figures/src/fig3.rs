@@ -2,7 +2,7 @@
 //! on the contact scale, S = 1 against JKR (S = 0).
 
 use crate::plot::{
-    self, draw_svg, Anchor, Axes, AxisSpec, Corner, Glyph, LineStyle, Scale, BLACK_, GREY,
+    self, draw_svg, Anchor, Axes, AxisSpec, Corner, Glyph, LineStyle, Scale, BLACK, GREY,
 };
 use crate::{pretty, short, Figure, Series};
 use anyhow::Result;
@@ -151,7 +151,7 @@ pub(crate) fn figure(d: &Fig3Data) -> Result<Figure> {
         for (curve, color) in d.curves.iter().zip(plot::SEQUENCE) {
             main.curve(c, &curve.points, &LineStyle::solid(color, 1.7))?;
         }
-        let guide = LineStyle::dashed(BLACK_, 1.4);
+        let guide = LineStyle::dashed(BLACK, 1.4);
         main.curve(c, &d.guide, &guide)?;
         if let Some(mid) = main.at((1e-2, d.guide[0].1 * (1e-2f64 / d.guide[0].0).powf(-1.5))) {
             c.text(
@@ -163,7 +163,7 @@ pub(crate) fn figure(d: &Fig3Data) -> Result<Figure> {
                     plotters::style::text_anchor::VPos::Top,
                 ),
                 false,
-                BLACK_,
+                BLACK,
             )?;
         }
         main.frame(c)?;
@@ -200,13 +200,13 @@ pub(crate) fn figure(d: &Fig3Data) -> Result<Figure> {
             &LineStyle::solid((200, 200, 200), 0.8),
         )?;
         inset.curve(c, &d.inset_jkr, &LineStyle::solid(GREY, 1.8))?;
-        inset.curve(c, &d.inset_tension, &LineStyle::solid(BLACK_, 1.5))?;
+        inset.curve(c, &d.inset_tension, &LineStyle::solid(BLACK, 1.5))?;
         inset.frame(c)?;
         inset.legend(
             c,
             &[
                 (
-                    Glyph::Line(LineStyle::solid(BLACK_, 1.5)),
+                    Glyph::Line(LineStyle::solid(BLACK, 1.5)),
                     "$S$ = 1".to_string(),
                 ),
                 (

@@ -1,7 +1,7 @@
 //! Fig. 4: the similarity function 𝓗''(ζ) with the stress profiles of Fig. 3 scaled by eq. 14.
 
 use crate::fig3::{fig3_data, Fig3Data};
-use crate::plot::{self, draw_svg, Axes, AxisSpec, Corner, Glyph, LineStyle, Scale, RED_};
+use crate::plot::{self, draw_svg, Axes, AxisSpec, Corner, Glyph, LineStyle, Scale, RED};
 use crate::{pretty, short, Figure, Series};
 use anyhow::Result;
 use elastocap::{log_space, similarity};
@@ -86,7 +86,7 @@ const Y_MAIN: &str = "$σ$ / [2^{3/2}$μ$($W$/$γ$)^{1/2}/π]";
 
 /// Draws Fig. 4.
 pub(crate) fn figure(d: &Fig4Data) -> Result<Figure> {
-    let similarity_style = LineStyle::dashed(RED_, 2.4);
+    let similarity_style = LineStyle::dashed(RED, 2.4);
     let svg = draw_svg(960.0, 720.0, |c| {
         let main = Axes::new(
             (110.0, 24.0, 932.0, 638.0),

@@ -2,8 +2,8 @@
 //! the cylinder and the sphere at S = 10⁻⁴, at the pull-off load; inset: the sphere's JKR law.
 
 use crate::plot::{
-    self, draw_svg, Axes, AxisSpec, Corner, Glyph, LineStyle, Marker, Scale, BLACK_, BLUE_, GREY,
-    RED_,
+    self, draw_svg, Axes, AxisSpec, Corner, Glyph, LineStyle, Marker, MarkerShape, Scale, BLACK,
+    BLUE, GREY, RED,
 };
 use crate::{Figure, Series};
 use anyhow::Result;
@@ -118,10 +118,10 @@ const Y_INSET: &str = "$ℓ$/$ℓ$_{c}";
 
 /// Draws Fig. 5.
 pub(crate) fn figure(d: &Fig5Data) -> Result<Figure> {
-    let inner = LineStyle::dashed(RED_, 2.4);
+    let inner = LineStyle::dashed(RED, 2.4);
     let cylinder = LineStyle::dashed(GREY, 2.0);
-    let sphere = LineStyle::dotted(BLUE_, 2.4);
-    let numerics = LineStyle::solid(BLACK_, 1.5);
+    let sphere = LineStyle::dotted(BLUE, 2.4);
+    let numerics = LineStyle::solid(BLACK, 1.5);
     let svg = draw_svg(960.0, 720.0, |c| {
         let main = Axes::new(
             (110.0, 24.0, 932.0, 638.0),
@@ -173,15 +173,11 @@ pub(crate) fn figure(d: &Fig5Data) -> Result<Figure> {
             &[(0.0, 0.0), (0.0, 2.0)],
             &LineStyle::solid((200, 200, 200), 0.8),
         )?;
-        inset.curve(c, &d.jkr_law, &LineStyle::solid(BLACK_, 1.5))?;
+        inset.curve(c, &d.jkr_law, &LineStyle::solid(BLACK, 1.5))?;
         inset.markers(
             c,
             &[d.pull_off],
-            &Marker {
-                color: BLACK_,
-                radius: 5.0,
-                filled: false,
-            },
+            &Marker::open(MarkerShape::Circle, BLACK, 5.0),
         )?;
         inset.frame(c)?;
         Ok(())

@@ -24,6 +24,12 @@
 //! The data behind each figure is available without rendering: [`fig1_data`] … [`fig5_data`]
 //! return typed structures (the tests check the physics on them), [`Figure::series`] the
 //! plotted series, [`figures`] everything rendered in memory.
+//!
+//! The drawing layer is reusable outside the paper's figures: [`plot`] is a small public API
+//! for line and scatter charts in the same style ([`plot::Chart`] of [`plot::Panel`]s with
+//! linear or log [`plot::Axis`]es and [`plot::Series`] — solid, dashed or dotted lines, markers,
+//! error bars, legends, stacked or side-by-side panels), drawn to SVG and rendered to PNG with
+//! [`svg_to_png`]. The command line's `--plot` options use it.
 
 #![warn(missing_docs)]
 
@@ -33,7 +39,7 @@ mod fig3;
 mod fig4;
 mod fig5;
 mod output;
-mod plot;
+pub mod plot;
 mod render;
 mod text;
 

@@ -1,7 +1,20 @@
-//! The drawing layer: a canvas on plotters' SVG backend in logical pixels (drawn at
-//! [`SUPERSAMPLE`] times the resolution, since plotters rounds coordinates to integers), and
-//! axes of our own: linear or logarithmic scales, clipping in data space, inward ticks on all
-//! four sides, rich-text tick and axis labels, legends and inset frames.
+//! Plotting: a small public API for line and scatter charts in the style of the paper's figures
+//! ([`Chart`], [`Panel`], [`Axis`], [`Series`]; see the [`chart`] module for an example), and
+//! the drawing layer underneath it, which also draws the five figures.
+//!
+//! The drawing layer (crate-private) is a canvas on plotters' SVG backend in logical pixels
+//! (drawn at `SUPERSAMPLE` = 4 times the resolution, since plotters rounds coordinates to
+//! integers), and axes of our own: linear or logarithmic scales, clipping in data space, inward
+//! ticks on all four sides, rich-text tick and axis labels, legends and inset frames.
+//!
+//! Text in labels, titles and legends is *rich text*: `$…$` toggles italics (for symbols),
+//! `^{…}` is a superscript, `_{…}` a subscript (not nested); everything else is literal Unicode
+//! (Greek letters, `µ`, `−`, …, all in the embedded DejaVu Sans). Example:
+//! `"load $f$ (µN)"`, `"$f$_{c}/|$f$_{JKR}|"`.
+
+pub mod chart;
+
+pub use chart::{Axis, AxisScale, Chart, LegendPosition, Panel, ReferenceLine, Series};
 
 use crate::text::{self, RICH, SVG_FAMILY};
 use anyhow::{anyhow, Result};
@@ -14,23 +27,31 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 pub(crate) const SUPERSAMPLE: f64 = 4.0;
 
 /// Tick-label font size (logical px).
-pub(crate) const TICK_FONT: f64 = 15.0;
+pub const TICK_FONT: f64 = 15.0;
 /// Axis-label font size (logical px).
-pub(crate) const LABEL_FONT: f64 = 17.0;
+pub const LABEL_FONT: f64 = 17.0;
 /// Legend font size (logical px).
-pub(crate) const LEGEND_FONT: f64 = 14.0;
+pub const LEGEND_FONT: f64 = 14.0;
 
-/// An opaque colour.
-pub(crate) type Rgb = (u8, u8, u8);
+/// An opaque colour, `(red, green, blue)`.
+pub type Rgb = (u8, u8, u8);
 
-pub(crate) const BLACK_: Rgb = (0, 0, 0);
-pub(crate) const GREY: Rgb = (140, 140, 140);
-pub(crate) const RED_: Rgb = (214, 39, 40);
-pub(crate) const BLUE_: Rgb = (31, 90, 200);
+/// Black.
+pub const BLACK: Rgb = (0, 0, 0);
+/// Mid grey (reference lines, asymptotes).
+pub const GREY: Rgb = (140, 140, 140);
+/// Red.
+pub const RED: Rgb = (214, 39, 40);
+/// Blue.
+pub const BLUE: Rgb = (31, 90, 200);
+/// Orange.
+pub const ORANGE: Rgb = (230, 120, 0);
+/// Green.
+pub const GREEN: Rgb = (30, 140, 60);
 
 /// Five colours from the viridis map (dark to light, the lightest cut off to stay readable),
-/// one per value of S in Figs. 3 and 4.
-pub(crate) const SEQUENCE: [Rgb; 5] = [
+/// one per value of S in Figs. 3 and 4; a sequence for ordered families of curves.
+pub const SEQUENCE: [Rgb; 5] = [
     (68, 1, 84),
     (59, 82, 139),
     (33, 145, 140),
@@ -40,28 +61,36 @@ pub(crate) const SEQUENCE: [Rgb; 5] = [
 
 /// Dash pattern of a line.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Dash {
+pub enum Dash {
+    /// A continuous line.
     Solid,
-    /// Dashes of `on` px separated by `off` px.
+    /// Dashes of `on` px separated by `off` px (scaled with the line width).
     Dashed {
+        /// Length of a dash (logical px at width 1.5).
         on: f64,
+        /// Length of a gap (logical px at width 1.5).
         off: f64,
     },
-    /// Round dots every `spacing` px.
+    /// Round dots every `spacing` px (scaled with the line width).
     Dotted {
+        /// Distance between dots (logical px at width 1.5).
         spacing: f64,
     },
 }
 
-/// How a curve is stroked.
+/// How a curve is stroked: colour, width (logical px) and dash pattern.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct LineStyle {
+pub struct LineStyle {
+    /// Colour.
     pub color: Rgb,
+    /// Width in logical px (the PNG is rendered at twice the logical size).
     pub width: f64,
+    /// Dash pattern.
     pub dash: Dash,
 }
 
 impl LineStyle {
+    /// A solid line.
     pub const fn solid(color: Rgb, width: f64) -> Self {
         LineStyle {
             color,
@@ -69,6 +98,7 @@ impl LineStyle {
             dash: Dash::Solid,
         }
     }
+    /// A dashed line (dashes 7 px, gaps 4.5 px at width 1.5).
     pub const fn dashed(color: Rgb, width: f64) -> Self {
         LineStyle {
             color,
@@ -76,6 +106,7 @@ impl LineStyle {
             dash: Dash::Dashed { on: 7.0, off: 4.5 },
         }
     }
+    /// A dotted line (round dots every 4.2 px at width 1.5).
     pub const fn dotted(color: Rgb, width: f64) -> Self {
         LineStyle {
             color,
@@ -85,12 +116,52 @@ impl LineStyle {
     }
 }
 
-/// A point marker.
+/// The shape of a point marker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MarkerShape {
+    /// A circle of the marker's radius.
+    Circle,
+    /// A square of about the same area as the circle.
+    Square,
+    /// A square standing on a corner.
+    Diamond,
+    /// A triangle pointing up.
+    Triangle,
+}
+
+/// A point marker: shape, colour, size, and filled or open (an open marker has a white
+/// interior, so that lines do not show through).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Marker {
+pub struct Marker {
+    /// Shape.
+    pub shape: MarkerShape,
+    /// Colour (fill, or outline of an open marker).
     pub color: Rgb,
+    /// Radius in logical px.
     pub radius: f64,
+    /// Filled, or an outline.
     pub filled: bool,
+}
+
+impl Marker {
+    /// A filled marker.
+    pub const fn filled(shape: MarkerShape, color: Rgb, radius: f64) -> Self {
+        Marker {
+            shape,
+            color,
+            radius,
+            filled: true,
+        }
+    }
+    /// An open marker (outline on white).
+    pub const fn open(shape: MarkerShape, color: Rgb, radius: f64) -> Self {
+        Marker {
+            shape,
+            color,
+            radius,
+            filled: false,
+        }
+    }
 }
 
 /// What a legend entry shows.
@@ -98,6 +169,8 @@ pub(crate) struct Marker {
 pub(crate) enum Glyph {
     Line(LineStyle),
     Marker(Marker),
+    /// A line with a marker in its middle.
+    LineMarker(LineStyle, Marker),
     Patch(Rgb),
 }
 
@@ -239,6 +312,9 @@ impl Canvas<'_> {
 
     /// A marker at a point.
     pub fn marker(&self, c: (f64, f64), m: &Marker) -> Result<()> {
+        if m.shape != MarkerShape::Circle {
+            return self.polygon_marker(c, m);
+        }
         let style = if m.filled {
             ShapeStyle {
                 color: rgba(m.color, 1.0),
@@ -269,6 +345,36 @@ impl Canvas<'_> {
         self.root
             .draw(&Circle::new(pt(c), px(m.radius) as u32, style))
             .map_err(|e| anyhow!("{e}"))
+    }
+
+    /// Square, diamond and triangle markers: a polygon, filled or outlined on white.
+    fn polygon_marker(&self, c: (f64, f64), m: &Marker) -> Result<()> {
+        let r = m.radius;
+        let vertices: Vec<(f64, f64)> = match m.shape {
+            MarkerShape::Square => {
+                let a = 0.886 * r; // same area as the circle
+                vec![(-a, -a), (a, -a), (a, a), (-a, a)]
+            }
+            MarkerShape::Diamond => {
+                let a = 1.2 * r;
+                vec![(0.0, -a), (a, 0.0), (0.0, a), (-a, 0.0)]
+            }
+            MarkerShape::Triangle => {
+                let a = 1.3 * r;
+                let h = a * 3f64.sqrt() / 2.0;
+                vec![(0.0, -a), (h, a / 2.0), (-h, a / 2.0)]
+            }
+            MarkerShape::Circle => unreachable!("circles are drawn by `marker`"),
+        };
+        let pts: Vec<(f64, f64)> = vertices.iter().map(|v| (c.0 + v.0, c.1 + v.1)).collect();
+        if m.filled {
+            self.polygon(&pts, m.color, 1.0)
+        } else {
+            self.polygon(&pts, (255, 255, 255), 1.0)?;
+            let mut closed = pts.clone();
+            closed.push(pts[0]);
+            self.polyline(&closed, &LineStyle::solid(m.color, 1.3))
+        }
     }
 
     /// A filled polygon.
@@ -427,8 +533,10 @@ pub(crate) fn auto_ticks(scale: &Scale, target: usize) -> Vec<Tick> {
             .map(|(m, sub)| (m * mag, sub))
             .find(|(s, _)| *s >= raw * 0.999)
             .unwrap_or((10.0 * mag, 5.0));
-        let decimals = (-(step.log10().floor()) as i32).max(0) as usize
-            + usize::from((step / 10f64.powf(step.log10().floor()) - 2.5).abs() < 1e-9);
+        // 2.5 × 10ⁿ needs one more decimal than 10ⁿ (0.25, 2.5), none from 25 on
+        let decimals = (-(step.log10().floor()) as i32
+            + i32::from((step / 10f64.powf(step.log10().floor()) - 2.5).abs() < 1e-9))
+        .max(0) as usize;
         let minor_step = step / minor;
         let first = (scale.min / minor_step - 1e-9).ceil() as i64;
         let last = (scale.max / minor_step + 1e-9).floor() as i64;
@@ -490,6 +598,8 @@ pub(crate) struct Axes {
     /// Font sizes of tick labels and axis labels (smaller in insets).
     pub tick_font: f64,
     pub label_font: f64,
+    /// Font size of the y label if not `label_font` (a long label on a short frame).
+    pub y_label_font: Option<f64>,
 }
 
 impl Axes {
@@ -504,6 +614,7 @@ impl Axes {
             y,
             tick_font: TICK_FONT,
             label_font: LABEL_FONT,
+            y_label_font: None,
         }
     }
 
@@ -624,8 +735,8 @@ impl Axes {
 
     /// Frame, ticks on all four sides (inward), tick labels left and below, axis labels.
     pub fn frame(&self, c: &Canvas<'_>) -> Result<()> {
-        let frame = LineStyle::solid(BLACK_, 1.1);
-        let tick = LineStyle::solid(BLACK_, 0.9);
+        let frame = LineStyle::solid(BLACK, 1.1);
+        let tick = LineStyle::solid(BLACK, 0.9);
         let (major, minor) = (6.5, 3.5);
         let mut ylabel_width: f64 = 0.0;
         for t in &self.x.ticks {
@@ -646,7 +757,7 @@ impl Axes {
                     self.tick_font,
                     Anchor::CENTER_TOP,
                     false,
-                    BLACK_,
+                    BLACK,
                 )?;
             }
         }
@@ -669,7 +780,7 @@ impl Axes {
                     self.tick_font,
                     Anchor::RIGHT_CENTER,
                     false,
-                    BLACK_,
+                    BLACK,
                 )?;
             }
         }
@@ -687,20 +798,21 @@ impl Axes {
                 self.label_font,
                 Anchor::CENTER_TOP,
                 false,
-                BLACK_,
+                BLACK,
             )?;
         }
         if !self.y.label.is_empty() {
+            let font = self.y_label_font.unwrap_or(self.label_font);
             c.text(
                 &self.y.label,
                 (
-                    self.left - 6.0 - ylabel_width - 0.55 * self.label_font - 4.0,
+                    self.left - 6.0 - ylabel_width - 0.55 * font - 4.0,
                     (self.top + self.bottom) / 2.0,
                 ),
-                self.label_font,
+                font,
                 Anchor::CENTER,
                 true,
-                BLACK_,
+                BLACK,
             )?;
         }
         Ok(())
@@ -715,48 +827,26 @@ impl Axes {
         pad: (f64, f64),
         font: f64,
     ) -> Result<(f64, f64, f64, f64)> {
-        let row = font * 1.55;
-        let sample = 34.0;
-        let inner = 8.0;
-        let text_w = entries
-            .iter()
-            .map(|(_, l)| text::width(l, font))
-            .fold(0.0, f64::max);
-        let w = inner + sample + 8.0 + text_w + inner;
-        let h = inner * 0.6 + row * entries.len() as f64 + inner * 0.6;
+        let (x0, y0, x1, y1) = self.legend_box(entries, corner, pad, font);
+        legend_at(c, entries, (x0, y0), font)?;
+        Ok((x0, y0, x1, y1))
+    }
+
+    /// Where [`Axes::legend`] puts its box, `(x0, y0, x1, y1)`.
+    pub fn legend_box(
+        &self,
+        entries: &[(Glyph, String)],
+        corner: Corner,
+        pad: (f64, f64),
+        font: f64,
+    ) -> (f64, f64, f64, f64) {
+        let (w, h) = legend_size(entries, font);
         let (x0, y0) = match corner {
             Corner::UpperLeft => (self.left + pad.0, self.top + pad.1),
             Corner::UpperRight => (self.right - pad.0 - w, self.top + pad.1),
             Corner::LowerRight => (self.right - pad.0 - w, self.bottom - pad.1 - h),
         };
-        c.fill_rect(x0, y0, x0 + w, y0 + h, (255, 255, 255))?;
-        c.stroke_rect(
-            x0,
-            y0,
-            x0 + w,
-            y0 + h,
-            &LineStyle::solid((190, 190, 190), 0.8),
-        )?;
-        for (i, (glyph, label)) in entries.iter().enumerate() {
-            let y = y0 + inner * 0.6 + row * (i as f64 + 0.5);
-            let (sx0, sx1) = (x0 + inner, x0 + inner + sample);
-            match glyph {
-                Glyph::Line(style) => c.polyline(&[(sx0, y), (sx1, y)], style)?,
-                Glyph::Marker(m) => c.marker(((sx0 + sx1) / 2.0, y), m)?,
-                Glyph::Patch(color) => {
-                    c.fill_rect(sx0 + 4.0, y - 0.32 * row, sx1 - 4.0, y + 0.32 * row, *color)?
-                }
-            }
-            c.text(
-                label,
-                (sx1 + 8.0, y + 0.5),
-                font,
-                Anchor::LEFT_CENTER,
-                false,
-                BLACK_,
-            )?;
-        }
-        Ok((x0, y0, x0 + w, y0 + h))
+        (x0, y0, x0 + w, y0 + h)
     }
 
     /// A panel tag such as "(a)" above the upper left corner of the frame.
@@ -767,9 +857,70 @@ impl Axes {
             LABEL_FONT,
             Anchor::LEFT_BOTTOM,
             false,
-            BLACK_,
+            BLACK,
         )
     }
+}
+
+/// Row height, sample length and inner padding of a legend at font size `font`.
+fn legend_metrics(font: f64) -> (f64, f64, f64) {
+    (font * 1.55, 34.0, 8.0)
+}
+
+/// Width and height of a legend box.
+pub(crate) fn legend_size(entries: &[(Glyph, String)], font: f64) -> (f64, f64) {
+    let (row, sample, inner) = legend_metrics(font);
+    let text_w = entries
+        .iter()
+        .map(|(_, l)| text::width(l, font))
+        .fold(0.0, f64::max);
+    let w = inner + sample + 8.0 + text_w + inner;
+    let h = inner * 0.6 + row * entries.len() as f64 + inner * 0.6;
+    (w, h)
+}
+
+/// Draws a legend box with its upper left corner at `at`.
+pub(crate) fn legend_at(
+    c: &Canvas<'_>,
+    entries: &[(Glyph, String)],
+    at: (f64, f64),
+    font: f64,
+) -> Result<()> {
+    let (row, sample, inner) = legend_metrics(font);
+    let (w, h) = legend_size(entries, font);
+    let (x0, y0) = at;
+    c.fill_rect(x0, y0, x0 + w, y0 + h, (255, 255, 255))?;
+    c.stroke_rect(
+        x0,
+        y0,
+        x0 + w,
+        y0 + h,
+        &LineStyle::solid((190, 190, 190), 0.8),
+    )?;
+    for (i, (glyph, label)) in entries.iter().enumerate() {
+        let y = y0 + inner * 0.6 + row * (i as f64 + 0.5);
+        let (sx0, sx1) = (x0 + inner, x0 + inner + sample);
+        match glyph {
+            Glyph::Line(style) => c.polyline(&[(sx0, y), (sx1, y)], style)?,
+            Glyph::Marker(m) => c.marker(((sx0 + sx1) / 2.0, y), m)?,
+            Glyph::LineMarker(style, m) => {
+                c.polyline(&[(sx0, y), (sx1, y)], style)?;
+                c.marker(((sx0 + sx1) / 2.0, y), m)?;
+            }
+            Glyph::Patch(color) => {
+                c.fill_rect(sx0 + 4.0, y - 0.32 * row, sx1 - 4.0, y + 0.32 * row, *color)?
+            }
+        }
+        c.text(
+            label,
+            (sx1 + 8.0, y + 0.5),
+            font,
+            Anchor::LEFT_CENTER,
+            false,
+            BLACK,
+        )?;
+    }
+    Ok(())
 }
 
 /// A clipped segment: end points and whether each end was cut.
@@ -835,5 +986,11 @@ mod tests {
         let t = auto_ticks(&Scale::lin(0.98, 1.06), 4);
         let labels: Vec<_> = t.iter().filter_map(|t| t.label.clone()).collect();
         assert_eq!(labels, vec!["0.98", "1.00", "1.02", "1.04", "1.06"]);
+        let t = auto_ticks(&Scale::lin(-60.0, 60.0), 5);
+        let labels: Vec<_> = t.iter().filter_map(|t| t.label.clone()).collect();
+        assert_eq!(labels, vec!["−50", "−25", "0", "25", "50"]);
+        let t = auto_ticks(&Scale::lin(0.0, 1.2), 5);
+        let labels: Vec<_> = t.iter().filter_map(|t| t.label.clone()).collect();
+        assert_eq!(labels, vec!["0.00", "0.25", "0.50", "0.75", "1.00"]);
     }
 }
