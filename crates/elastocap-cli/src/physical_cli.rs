@@ -375,27 +375,6 @@ pub fn run(cmd: PhysicalCommand) -> Result<()> {
     }
 }
 
-fn branch_name(stable: bool) -> &'static str {
-    if stable {
-        "stable"
-    } else {
-        "unstable"
-    }
-}
-
-fn indentation_gauge(indenter: Indenter, options: &Options) -> String {
-    match (indenter, options.reference_length) {
-        (Indenter::Sphere, _) => "displacement of the tip relative to the far surface".into(),
-        (Indenter::Cylinder, Some(l)) => format!(
-            "relative to a far-field point at distance L = {l:e} m: delta_L = delta + (f/(2 pi \
-             mu)) ln(L/l)"
-        ),
-        (Indenter::Cylinder, None) => "library gauge: relative to the logarithmic far field at \
-                                       distance l (H - (F/2) ln X -> 0); pass --reference-length"
-            .into(),
-    }
-}
-
 fn contact_json(c: &Contact) -> Value {
     json!({
         "contact_size": c.contact_size,
@@ -411,7 +390,7 @@ fn contact_json(c: &Contact) -> Value {
         "indentation_slope": c.indentation_slope,
         "stable_load_control": c.stable_load_control,
         "stable_displacement_control": c.stable_displacement_control,
-        "branch": branch_name(c.stable_load_control),
+        "branch": elastocap::physical::stability_name(c.stable_load_control),
         "regime": c.regime.name(),
         "unknowns": c.unknowns,
     })
@@ -467,7 +446,7 @@ fn contact(args: ContactArgs) -> Result<()> {
             "regime_description": c.regime.description(),
             "slope_parameter": m.slope_parameter(),
             "small_slope_warning": m.small_slope_warning(),
-            "indentation_gauge": indentation_gauge(ind, &opts),
+            "indentation_gauge": elastocap::physical::indentation_gauge(ind, &opts),
             "multiple_solutions": branches.len() > 1,
             "branches": branches.iter().map(contact_json).collect::<Vec<_>>(),
             "notes": notes,
@@ -503,16 +482,22 @@ fn contact(args: ContactArgs) -> Result<()> {
                 b.tension_number,
                 b.adhesion_number,
                 b.load_number,
-                branch_name(b.stable_load_control),
+                elastocap::physical::stability_name(b.stable_load_control),
                 match b.stable_displacement_control {
-                    Some(s) => format!("{} under displacement control", branch_name(s)),
+                    Some(s) => format!(
+                        "{} under displacement control",
+                        elastocap::physical::stability_name(s)
+                    ),
                     None => "displacement control undefined (no --reference-length)".into(),
                 },
                 b.regime.name()
             );
         }
         println!("  regime: {}", c.regime.description());
-        println!("  indentation gauge: {}", indentation_gauge(ind, &opts));
+        println!(
+            "  indentation gauge: {}",
+            elastocap::physical::indentation_gauge(ind, &opts)
+        );
     }
     Ok(())
 }
@@ -580,9 +565,9 @@ fn curve(args: CurveArgs) -> Result<()> {
                 num(p.load_number),
                 num(p.load_error),
                 num(p.indentation_error),
-                branch_name(p.stable_load_control).to_string(),
+                elastocap::physical::stability_name(p.stable_load_control).to_string(),
                 p.stable_displacement_control
-                    .map(branch_name)
+                    .map(elastocap::physical::stability_name)
                     .unwrap_or("undefined")
                     .to_string(),
                 p.regime.name().to_string(),

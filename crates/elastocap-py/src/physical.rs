@@ -105,27 +105,6 @@ impl MaterialInput {
     }
 }
 
-fn branch_name(stable: bool) -> &'static str {
-    if stable {
-        "stable"
-    } else {
-        "unstable"
-    }
-}
-
-fn indentation_gauge(indenter: Indenter, options: &Options) -> String {
-    match (indenter, options.reference_length) {
-        (Indenter::Sphere, _) => "displacement of the tip relative to the far surface".into(),
-        (Indenter::Cylinder, Some(l)) => format!(
-            "relative to a far-field point at distance L = {l:e} m: delta_L = delta + (f/(2 pi \
-             mu)) ln(L/l)"
-        ),
-        (Indenter::Cylinder, None) => "library gauge: relative to the logarithmic far field at \
-                                       distance l (H - (F/2) ln X -> 0); pass --reference-length"
-            .into(),
-    }
-}
-
 fn contact_json<'py>(py: Python<'py>, c: &Contact) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("contact_size", c.contact_size)?;
@@ -141,7 +120,10 @@ fn contact_json<'py>(py: Python<'py>, c: &Contact) -> PyResult<Bound<'py, PyDict
     d.set_item("indentation_slope", c.indentation_slope)?;
     d.set_item("stable_load_control", c.stable_load_control)?;
     d.set_item("stable_displacement_control", c.stable_displacement_control)?;
-    d.set_item("branch", branch_name(c.stable_load_control))?;
+    d.set_item(
+        "branch",
+        elastocap::physical::stability_name(c.stable_load_control),
+    )?;
     d.set_item("regime", c.regime.name())?;
     d.set_item("unknowns", c.unknowns)?;
     Ok(d)
@@ -227,7 +209,10 @@ pub fn _contact<'py>(
     doc.set_item("regime_description", c.regime.description())?;
     doc.set_item("slope_parameter", m.slope_parameter())?;
     doc.set_item("small_slope_warning", m.small_slope_warning())?;
-    doc.set_item("indentation_gauge", indentation_gauge(ind, &opts))?;
+    doc.set_item(
+        "indentation_gauge",
+        elastocap::physical::indentation_gauge(ind, &opts),
+    )?;
     doc.set_item("multiple_solutions", branches.len() > 1)?;
     let list = PyList::empty(py);
     for b in &branches {

@@ -377,6 +377,30 @@ pub fn liquid_load(indenter: Indenter, tension: f64) -> (f64, f64, f64) {
     }
 }
 
+/// `"stable"` or `"unstable"`: the name of a branch's stability in the outputs.
+pub fn stability_name(stable: bool) -> &'static str {
+    if stable {
+        "stable"
+    } else {
+        "unstable"
+    }
+}
+
+/// How a reported indentation is referenced (the `indentation_gauge` of the CLI's JSON and of
+/// the Python objects): for the cylinder the 2-D indentation depends on the far-field reference.
+pub fn indentation_gauge(indenter: Indenter, options: &Options) -> String {
+    match (indenter, options.reference_length) {
+        (Indenter::Sphere, _) => "displacement of the tip relative to the far surface".into(),
+        (Indenter::Cylinder, Some(l)) => format!(
+            "relative to a far-field point at distance L = {l:e} m: delta_L = delta + (f/(2 pi \
+             mu)) ln(L/l)"
+        ),
+        (Indenter::Cylinder, None) => "library gauge: relative to the logarithmic far field at \
+                                       distance l (H - (F/2) ln X -> 0); pass --reference-length"
+            .into(),
+    }
+}
+
 /// The smallest `L/ℓ` at which the cylinder's indentation is referenced to a point at distance
 /// `L` (the far-field law `δ_L = δ̂ℓ²/R + (f/(2πμ)) ln(L/ℓ)` holds to `O((ℓ/L)²)`).
 pub const REFERENCE_RATIO_MIN: f64 = 10.0;
