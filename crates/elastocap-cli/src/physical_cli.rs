@@ -436,7 +436,7 @@ fn contact(args: ContactArgs) -> Result<()> {
     let theta = wetting_angle(&m);
     let om = omega(ind, &m);
     if args.json {
-        let mut doc = contact_json(c);
+        let doc = contact_json(c);
         let extra = json!({
             "geometry": ind.name(),
             "given": given,
@@ -459,10 +459,7 @@ fn contact(args: ContactArgs) -> Result<()> {
             },
             "version": env!("CARGO_PKG_VERSION"),
         });
-        if let (Value::Object(a), Value::Object(b)) = (&mut doc, extra) {
-            a.extend(b);
-        }
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        print_merged(doc, extra)?;
     } else {
         println!(
             "elastocap: {} contact in SI units (omega = {om:.6e}, theta = {:.4} deg)",
@@ -625,7 +622,7 @@ fn pulloff(args: PulloffArgs) -> Result<()> {
         );
     }
     if args.json {
-        let mut doc = pull_off_json(&p, ind);
+        let doc = pull_off_json(&p, ind);
         let extra = json!({
             "geometry": ind.name(),
             "liquid_pull_off_force": m.liquid_pull_off_force(ind),
@@ -634,10 +631,7 @@ fn pulloff(args: PulloffArgs) -> Result<()> {
             "reference_length": opts.reference_length,
             "version": env!("CARGO_PKG_VERSION"),
         });
-        if let (Value::Object(a), Value::Object(b)) = (&mut doc, extra) {
-            a.extend(b);
-        }
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        print_merged(doc, extra)?;
     } else {
         println!(
             "elastocap: {} pull-off under {} control (omega = {:.6e})",
@@ -1731,4 +1725,13 @@ fn fit_chart(
         chart = chart.panel(p);
     }
     chart
+}
+
+/// Prints `doc` with the keys of `extra` added (both JSON objects), pretty-printed.
+fn print_merged(mut doc: Value, extra: Value) -> Result<()> {
+    if let (Value::Object(a), Value::Object(b)) = (&mut doc, extra) {
+        a.extend(b);
+    }
+    println!("{}", serde_json::to_string_pretty(&doc)?);
+    Ok(())
 }
