@@ -15,6 +15,16 @@ pub enum Error {
         /// The valid range, in words, e.g. `finite and in [1e-6, 1e6]`.
         range: String,
     },
+    /// A named choice (e.g. a geometry) that is not one of the known ones.
+    #[error("invalid {name} '{value}': must be one of {expected}")]
+    InvalidName {
+        /// The parameter, e.g. `geometry`.
+        name: &'static str,
+        /// What was given.
+        value: String,
+        /// The valid choices, comma-separated.
+        expected: String,
+    },
     /// The inputs are valid one by one but admit no solution (e.g. a load above the
     /// non-adhesive load would need A < 0).
     #[error("no solution: {0}")]

@@ -24,33 +24,34 @@
 //! assert!(sol.error_estimate < 1e-9 * sol.adhesion);
 //! ```
 //!
-//! Modules: [`mesh`] (the sinc grid in `ln(X − 1)`), [`kernel`] (product integration of the
-//! singular kernels), [`problem`] (geometry, condition, load functional), [`solve`](mod@solve) (linear
-//! solves, A ↔ F, error estimate, sweeps), [`asymptotics`] (Hertz, JKR and liquid limits),
-//! [`similarity`] (the universal edge function 𝓗), [`special`] (Si, Ci), [`linalg`] (the dense LU).
+//! Modules, in the order of the theory: [`model`] (indenter × substrate, the problem and its
+//! condition; [`Model`] is the one type every front end solves), [`numerics`] (the sinc grid,
+//! singular-kernel quadrature, special functions, the dense LU, root finding),
+//! [`solve`](mod@solve) (linear solves, A ↔ F, error estimate, sweeps), [`asymptotics`] (Hertz,
+//! JKR and liquid limits, the similarity function 𝓗, the collapse and matching), [`physical`]
+//! (SI units, branches, pull-off, fit).
 
 #![warn(missing_docs)]
 
 pub mod asymptotics;
-pub mod collapse;
-pub mod edge;
-pub mod elliptic;
 pub mod error;
-pub mod fit;
-pub mod kernel;
-pub mod linalg;
-pub mod mesh;
+pub mod model;
+pub mod numerics;
 pub mod physical;
-pub mod problem;
-pub mod similarity;
 pub mod solve;
-pub mod special;
-pub mod sphere;
+
+// The modules by their earlier, flat paths (`elastocap::mesh`, `elastocap::sphere`, …): kept so
+// that code written against them still compiles.
+pub use asymptotics::{collapse, edge, similarity};
+pub use model::{problem, sphere};
+pub use numerics::{elliptic, kernel, linalg, mesh, special};
+pub use physical::fit;
 
 pub use collapse::{CollapseData, CollapseOptions, OuterSolution};
 pub use edge::EdgeLayer;
 pub use error::{Error, Result};
-pub use problem::{Condition, Cylinder, Geometry, Problem};
+pub use model::{Indenter, Model, Substrate};
+pub use problem::{Condition, Cylinder, Geometry, Problem, SurfaceDisplacement};
 pub use solve::{
     log_space, solve, solve_cylinder, solve_sphere, sweep, ProfileError, ProfilePoint, Solution,
     SolverOptions, SweepRow,

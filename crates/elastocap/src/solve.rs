@@ -428,22 +428,25 @@ impl<G: Geometry> Solution<G> {
         self.edge_height = self.displacement(&Abscissa::inside(1.0));
     }
 
-    /// `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`, for `X = 1` (`Inside { x: 1 }`) or outside.
+    /// `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`, for `X = 1` (`Inside { x: 1 }`) or outside; NaN for a
+    /// geometry without a surface displacement ([`Geometry::surface`]).
     fn displacement(&self, at: &Abscissa) -> f64 {
-        let g = self.geometry;
+        let Some(surface) = self.geometry.surface() else {
+            return f64::NAN;
+        };
         let grid = &self.response.grid;
         let contact: f64 = self
             .contact_stress
             .iter()
-            .map(|&(t, omt, ws)| ws * g.height_kernel_contact(at, t, omt))
+            .map(|&(t, omt, ws)| ws * surface.kernel_contact(at, t, omt))
             .sum();
         let outside: f64 = self
             .outside_stress
             .iter()
             .enumerate()
-            .map(|(k, d)| d * g.height_weight(grid, &self.response.tables, at, k))
+            .map(|(k, d)| d * surface.weight(grid, &self.response.tables, at, k))
             .sum();
-        g.height_prefactor() * (contact + outside)
+        surface.prefactor() * (contact + outside)
     }
 
     /// Edge slope `u(1⁺) = 1 − A`.
@@ -463,10 +466,9 @@ impl<G: Geometry> Solution<G> {
 
     /// A description of the gauge of `H`.
     pub fn height_gauge(&self) -> &'static str {
-        match self.geometry.name() {
-            "cylinder" => "H(X) - (F/2) ln X -> 0 as X -> infinity (H -> 0 far away when F = 0)",
-            _ => "H(X) -> 0 as X -> infinity",
-        }
+        self.geometry
+            .surface()
+            .map_or("not defined (no surface displacement)", |s| s.gauge())
     }
 
     /// Height at the contact edge, `H(1) = c_H ∫_0^∞ Σ(T) G(1,T) dT`.

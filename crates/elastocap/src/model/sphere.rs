@@ -19,7 +19,7 @@
 use crate::elliptic::log_split;
 use crate::kernel::{log_gap_weight, log_kernel_weight, sum_and_difference, Abscissa, SincTables};
 use crate::mesh::Grid;
-use crate::problem::{Geometry, LoadFunctional};
+use crate::problem::{Geometry, LoadFunctional, SurfaceDisplacement};
 use std::f64::consts::PI;
 
 /// The sphere (axisymmetric), with the linearised Laplace pressure `γ∇²h`.
@@ -152,6 +152,14 @@ impl Geometry for Sphere {
         "sphere"
     }
 
+    fn equation(&self) -> &'static str {
+        "axisymmetric local contact equation (THEORY.md)"
+    }
+
+    fn load_unit(&self) -> &'static str {
+        "3 f_3D R/(16 mu l^3)"
+    }
+
     /// 0.2: at 0.3 the sphere is accurate to ~3e-9 at S = 1e-6, but the coarse grid of the
     /// error estimate (0.4) is not, and the estimate would show only 5e-7.
     fn default_step(&self) -> f64 {
@@ -208,38 +216,8 @@ impl Geometry for Sphere {
         }
     }
 
-    /// Boussinesq: `h = (1/(4πμ)) ∫∫ σ/|x − y| dA`, i.e. `H(X) = (2/π²) ∫_0^∞ Σ(T) T K(m)/(X+T) dT`;
-    /// gauge `H → 0` far away.
-    fn height_prefactor(&self) -> f64 {
-        2.0 / (PI * PI)
-    }
-
-    /// `G(X,T) = T K(m)/(X + T)`.
-    fn height_kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64 {
-        let (x, d) = match *at {
-            Abscissa::Inside { x, depth } => (x, one_minus_t - depth),
-            Abscissa::Outside { gap, .. } => (1.0 + gap, gap + one_minus_t),
-        };
-        let s = x + t;
-        let m1 = (d / s).powi(2);
-        let split = log_split(4.0 * x * t / (s * s), m1);
-        t / s * (split.bk * (16.0 / m1).ln() + split.ak)
-    }
-
-    /// `T_k K(m)/(X+T_k)` split as `−(2 T_k b_K/(X+T_k)) ln|T_k − X| + smooth`.
-    fn height_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
-        let (s, d) = sum_and_difference(grid, at, k);
-        let x = at.x();
-        let t = 1.0 + grid.gap[k];
-        let split = log_split(4.0 * x * t / (s * s), (d / s).powi(2));
-        let smooth = t / s * (split.bk * (16f64.ln() + 2.0 * s.ln()) + split.ak);
-        let log_coefficient = -2.0 * t * split.bk / s;
-        match at {
-            Abscissa::Outside { .. } => {
-                log_coefficient * log_gap_weight(grid, tables, at, k) + grid.step * smooth
-            }
-            Abscissa::Inside { .. } => grid.step * (log_coefficient * d.abs().ln() + smooth),
-        }
+    fn surface(&self) -> Option<&dyn SurfaceDisplacement> {
+        Some(self)
     }
 
     /// `F = (3π/4) lim X² u(X)`.
@@ -333,5 +311,45 @@ mod tests {
             sum += w * x * Sphere.contact_stress(&Abscissa::Inside { x, depth: omx });
         }
         assert!((sum + 2.0 / 3.0).abs() < 1e-10, "{sum}");
+    }
+}
+
+impl SurfaceDisplacement for Sphere {
+    /// Boussinesq: `h = (1/(4πμ)) ∫∫ σ/|x − y| dA`, i.e. `H(X) = (2/π²) ∫_0^∞ Σ(T) T K(m)/(X+T) dT`;
+    /// gauge `H → 0` far away.
+    fn prefactor(&self) -> f64 {
+        2.0 / (PI * PI)
+    }
+
+    /// `G(X,T) = T K(m)/(X + T)`.
+    fn kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64 {
+        let (x, d) = match *at {
+            Abscissa::Inside { x, depth } => (x, one_minus_t - depth),
+            Abscissa::Outside { gap, .. } => (1.0 + gap, gap + one_minus_t),
+        };
+        let s = x + t;
+        let m1 = (d / s).powi(2);
+        let split = log_split(4.0 * x * t / (s * s), m1);
+        t / s * (split.bk * (16.0 / m1).ln() + split.ak)
+    }
+
+    /// `T_k K(m)/(X+T_k)` split as `−(2 T_k b_K/(X+T_k)) ln|T_k − X| + smooth`.
+    fn weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
+        let (s, d) = sum_and_difference(grid, at, k);
+        let x = at.x();
+        let t = 1.0 + grid.gap[k];
+        let split = log_split(4.0 * x * t / (s * s), (d / s).powi(2));
+        let smooth = t / s * (split.bk * (16f64.ln() + 2.0 * s.ln()) + split.ak);
+        let log_coefficient = -2.0 * t * split.bk / s;
+        match at {
+            Abscissa::Outside { .. } => {
+                log_coefficient * log_gap_weight(grid, tables, at, k) + grid.step * smooth
+            }
+            Abscissa::Inside { .. } => grid.step * (log_coefficient * d.abs().ln() + smooth),
+        }
+    }
+
+    fn gauge(&self) -> &'static str {
+        crate::model::Indenter::Sphere.height_gauge()
     }
 }

@@ -36,8 +36,8 @@ use std::f64::consts::PI;
 ///   `L = ∫_0^∞ w(ζ) e^{−pζ} dζ = w(0)/p + (1/p)∫_0^∞ w'(ζ) e^{−pζ} dζ`, the Laplace transform at
 ///   [`EdgeLayer::laplace_variable`] `p`, which for `A = 2` must equal
 ///   [`crate::similarity::laplace_h1`]`(p)`;
-/// * height: **not meaningful** (the Flamant integral needs the stress on the whole line):
-///   [`Geometry::height_prefactor`] is NaN, so `ProfilePoint::height` and the indentation are NaN;
+/// * height: **not meaningful** (the Flamant integral needs the stress on the whole line): it has
+///   no [`Geometry::surface`], so `ProfilePoint::height` and the indentation are NaN;
 /// * far field: [`Geometry::load_from_far_field`] returns the far-field coefficient
 ///   `−π (X−1)^{1/2} u(X)`, which tends to 1 (paper: `𝓗' ≃ −1/(πζ^{1/2})`), not the "load".
 ///
@@ -61,6 +61,15 @@ impl Default for EdgeLayer {
 impl Geometry for EdgeLayer {
     fn name(&self) -> &'static str {
         "edge layer"
+    }
+
+    fn equation(&self) -> &'static str {
+        "universal edge problem (paper eq. 13)"
+    }
+
+    /// Not a load: the Laplace transform of `𝓗'` at `p` (see the type).
+    fn load_unit(&self) -> &'static str {
+        "Laplace transform of H' at p (not a load)"
     }
 
     fn curvature_weight(&self, _x: f64) -> f64 {
@@ -107,21 +116,6 @@ impl Geometry for EdgeLayer {
             weights,
             slope_weights: Vec::new(),
         }
-    }
-
-    /// NaN: the displacement integral is not meaningful for the inner problem (see the type).
-    fn height_prefactor(&self) -> f64 {
-        f64::NAN
-    }
-
-    /// 0 (never contributes: there is no contact region).
-    fn height_kernel_contact(&self, _at: &Abscissa, _t: f64, _one_minus_t: f64) -> f64 {
-        0.0
-    }
-
-    /// 0 (the height prefactor is NaN; see the type).
-    fn height_weight(&self, _grid: &Grid, _tables: &SincTables, _at: &Abscissa, _k: usize) -> f64 {
-        0.0
     }
 
     /// The far-field coefficient `−π (X − 1)^{1/2} u(X)` (→ 1 as `X → ∞`), not the "load".

@@ -23,10 +23,10 @@
 //! parameters (the same, to first order, as of the parameters).
 
 use crate::error::{Error, Result};
-use crate::physical::{Indenter, Material};
-use crate::problem::{Condition, Cylinder, Geometry, Problem, TENSION_RANGE};
+use crate::model::{Indenter, Model};
+use crate::physical::Material;
+use crate::problem::{Condition, Problem, TENSION_RANGE};
 use crate::solve::{solve, Response, SolverOptions};
-use crate::sphere::Sphere;
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::storage::Owned;
 use nalgebra::{DMatrix, DVector, Dyn};
@@ -88,10 +88,9 @@ pub struct ResponseTable {
 impl ResponseTable {
     /// An empty table (panels are built on demand).
     pub fn new(indenter: Indenter, indentation: bool, step: Option<f64>) -> ResponseTable {
-        let options = match (indenter, step) {
-            (_, Some(h)) => SolverOptions::with_step(h),
-            (Indenter::Sphere, None) => SolverOptions::for_geometry(&Sphere),
-            (Indenter::Cylinder, None) => SolverOptions::for_geometry(&Cylinder),
+        let options = match step {
+            Some(h) => SolverOptions::with_step(h),
+            None => SolverOptions::for_geometry(&Model::half_space(indenter)),
         };
         ResponseTable {
             indenter,
@@ -111,24 +110,19 @@ impl ResponseTable {
 
     /// `[F_p, F_h, δ_p, δ_h]` at `S` from the solver.
     fn direct(&self, s: f64) -> Result<Vec<f64>> {
-        fn run<G: Geometry>(g: G, s: f64, o: &SolverOptions, ind: bool) -> Result<Vec<f64>> {
-            if !ind {
-                let r = Response::new(g, s, &o.grid)?;
-                return Ok(vec![r.nonadhesive_load(), r.load_per_adhesion()]);
-            }
-            let p0 = solve(&Problem::new(g, s, Condition::Adhesion(0.0))?, o)?;
-            let p1 = solve(&Problem::new(g, s, Condition::Adhesion(1.0))?, o)?;
-            Ok(vec![
-                p0.load,
-                p1.load - p0.load,
-                p0.indentation(),
-                p1.indentation() - p0.indentation(),
-            ])
+        let (g, o) = (Model::half_space(self.indenter), &self.options);
+        if !self.indentation {
+            let r = Response::new(g, s, &o.grid)?;
+            return Ok(vec![r.nonadhesive_load(), r.load_per_adhesion()]);
         }
-        match self.indenter {
-            Indenter::Sphere => run(Sphere, s, &self.options, self.indentation),
-            Indenter::Cylinder => run(Cylinder, s, &self.options, self.indentation),
-        }
+        let p0 = solve(&Problem::new(g, s, Condition::Adhesion(0.0))?, o)?;
+        let p1 = solve(&Problem::new(g, s, Condition::Adhesion(1.0))?, o)?;
+        Ok(vec![
+            p0.load,
+            p1.load - p0.load,
+            p0.indentation(),
+            p1.indentation() - p0.indentation(),
+        ])
     }
 
     fn panel(&mut self, k: i32) -> Result<&Panel> {

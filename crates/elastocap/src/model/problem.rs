@@ -13,9 +13,9 @@
 //! functional and the far-field law. The solver in [`crate::solve`](mod@crate::solve) is generic over it.
 
 use crate::error::{check_range, Error, Result};
-use crate::kernel::{log_kernel_weight, Abscissa, SincTables};
+use crate::kernel::{Abscissa, SincTables};
 use crate::mesh::Grid;
-use std::f64::consts::PI;
+pub use crate::model::cylinder::Cylinder;
 
 /// Supported range of the surface tension number `S` (accuracy is verified over all of it).
 pub const TENSION_RANGE: (f64, f64) = (1e-6, 1e6);
@@ -39,8 +39,13 @@ pub struct LoadFunctional {
 
 /// What distinguishes one indenter geometry from another: kernel, curvature operator, load.
 pub trait Geometry: Copy + Send + Sync + std::fmt::Debug + 'static {
-    /// `"cylinder"` or `"sphere"`.
+    /// `"cylinder"` or `"sphere"` (the `geometry` of the outputs).
     fn name(&self) -> &'static str;
+    /// The equation solved, in words, e.g. `"local contact equation (paper eq. 9)"`.
+    fn equation(&self) -> &'static str;
+    /// The unit of the dimensionless load `F`, e.g. `"f_2D R/(pi mu l^2)"` (the `units.F` of the
+    /// outputs).
+    fn load_unit(&self) -> &'static str;
     /// The default sinc step for this geometry: the largest that meets the accuracy floor with
     /// an error estimate that shows it (cylinder 1e-9, sphere 1e-8, relative, over all S).
     fn default_step(&self) -> f64 {
@@ -63,139 +68,13 @@ pub trait Geometry: Copy + Send + Sync + std::fmt::Debug + 'static {
     ) -> (f64, f64);
     /// The load functional at surface tension number `tension`.
     fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional;
-    /// Prefactor `c_H` of the surface displacement `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`
-    /// (Boussinesq–Flamant; it fixes the gauge of `H` at infinity).
-    fn height_prefactor(&self) -> f64;
-    /// Green's function `G(X,T)` for a contact point `0 ≤ T < 1`, given also `1 − T` exactly.
-    /// Used for `X = 1` (as `Abscissa::Inside { x: 1.0 }`) and outside points.
-    fn height_kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64;
-    /// Product-integration weight of node `k` for `∫_1^∞ Σ(T) G(X,T) dT` with the density
-    /// `Σ dX/dt` on the grid.
-    fn height_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64;
+    /// The surface displacement `H` (Boussinesq–Flamant), where it is meaningful (`None` for the
+    /// inner problem of [`crate::edge::EdgeLayer`], whose stress is not integrable).
+    fn surface(&self) -> Option<&dyn SurfaceDisplacement> {
+        None
+    }
     /// The load read off the far field, e.g. `2 X u(X)` for the cylinder (exact as `X → ∞`).
     fn load_from_far_field(&self, x: f64, slope: f64) -> f64;
-}
-
-/// The cylinder (plane strain), paper eq. 9:
-/// $S u'(X) = -\int_1^\infty \frac{2T u(T)}{T^2 - X^2} dT - [2 + X\ln|\frac{X-1}{X+1}|]$.
-///
-/// Integrated by parts in `T`, with `u(∞) = 0`, the stress is
-/// $\Sigma(X) = -2 - X\ln|\tfrac{X-1}{X+1}| + u(1^+)\ln|X^2 - 1| + \int_1^\infty u'(T)\ln|T^2 - X^2|\,dT$,
-/// valid inside and outside the contact: a logarithmic kernel acting on the stress itself.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Cylinder;
-
-/// `ln((X−1)/(X+1))` outside, by the gap, without cancellation.
-fn log_ratio_outside(gap: f64, tau: f64) -> f64 {
-    if gap < 1.0 {
-        tau - (2.0 + gap).ln()
-    } else {
-        (-2.0 / (2.0 + gap)).ln_1p()
-    }
-}
-
-/// `ln((1−X)/(1+X))` for `0 ≤ X < 1`, given `1 − X` too.
-fn log_ratio_inside(x: f64, depth: f64) -> f64 {
-    if x <= 0.5 {
-        (-2.0 * x / (1.0 + x)).ln_1p()
-    } else {
-        depth.ln() - (1.0 + x).ln()
-    }
-}
-
-impl Geometry for Cylinder {
-    fn name(&self) -> &'static str {
-        "cylinder"
-    }
-
-    fn curvature_weight(&self, _x: f64) -> f64 {
-        0.0
-    }
-
-    /// $\Sigma_c(X) = -2 - X \ln|\frac{X-1}{X+1}|$.
-    fn contact_stress(&self, at: &Abscissa) -> f64 {
-        match *at {
-            Abscissa::Inside { x, depth } => -2.0 - x * log_ratio_inside(x, depth),
-            Abscissa::Outside { gap, tau, .. } => -2.0 - (1.0 + gap) * log_ratio_outside(gap, tau),
-        }
-    }
-
-    /// $E(X) = \ln|X^2 - 1|$.
-    fn edge_stress(&self, at: &Abscissa) -> f64 {
-        match *at {
-            Abscissa::Inside { x, depth } => {
-                if x <= 0.5 {
-                    (-x * x).ln_1p()
-                } else {
-                    depth.ln() + (1.0 + x).ln()
-                }
-            }
-            Abscissa::Outside { gap, tau, .. } => tau + (2.0 + gap).ln(),
-        }
-    }
-
-    fn kernel_weights(
-        &self,
-        grid: &Grid,
-        tables: &SincTables,
-        at: &Abscissa,
-        k: usize,
-    ) -> (f64, f64) {
-        (log_kernel_weight(grid, tables, at, k), 0.0)
-    }
-
-    /// $F = \frac{4S}{\pi^2}u(1^+) + \frac{4}{\pi^2}\big[1 + \int_1^\infty u \ln\frac{T+1}{T-1}dT\big]$
-    /// (THEORY.md), integrated by parts with
-    /// $Q(T) = (T+1)\ln(T+1) - (T-1)\ln(T-1)$ and the decay condition
-    /// $u(1^+) = -\int_1^\infty u'$: $F = \frac{4}{\pi^2}[1 + S u(1^+) - \int_1^\infty u' (Q - 2\ln 2)]$.
-    /// Subtracting $Q(1) = 2\ln 2$ removes a cancellation that costs three digits at S = 10⁻⁶.
-    fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional {
-        let c = 4.0 / (PI * PI);
-        let weights = (0..grid.len())
-            .map(|k| {
-                let xi = grid.gap[k];
-                let tail = if xi < 1.0 {
-                    (2.0 + xi).ln() - grid.tau[k]
-                } else {
-                    (2.0 / xi).ln_1p()
-                };
-                let q_minus = 2.0 * (0.5 * xi).ln_1p() + xi * tail;
-                -c * grid.step * q_minus
-            })
-            .collect();
-        LoadFunctional {
-            contact: c,
-            edge: c * tension,
-            weights,
-            slope_weights: Vec::new(),
-        }
-    }
-
-    /// Flamant: `H(X) = −(1/π²) ∫_{−∞}^{∞} Σ(T) ln|X − T| dT`, from `u = −(1/π²) PV∫ Σ(T)/(X−T) dT`
-    /// (the inverse of `Σ = PV∫ u(T)/(X−T) dT`). Its gauge is `H − (F/2) ln X → 0` as `X → ∞`,
-    /// since `∫Σ dX = −π²F/2`: for `F = 0`, `H → 0` far away.
-    fn height_prefactor(&self) -> f64 {
-        -1.0 / (PI * PI)
-    }
-
-    /// `G(X,T) = ln|X² − T²|`.
-    fn height_kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64 {
-        match *at {
-            Abscissa::Inside { x, depth } => {
-                // |X − T| = |(1 − T) − (1 − X)|, exact near the edge
-                ((one_minus_t - depth).abs() * (x + t)).ln()
-            }
-            Abscissa::Outside { gap, .. } => ((gap + one_minus_t) * (1.0 + gap + t)).ln(),
-        }
-    }
-
-    fn height_weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
-        log_kernel_weight(grid, tables, at, k)
-    }
-
-    fn load_from_far_field(&self, x: f64, slope: f64) -> f64 {
-        2.0 * x * slope
-    }
 }
 
 /// The condition that closes the problem: the adhesion number or the load.
@@ -264,4 +143,19 @@ pub(crate) fn load_above_nonadhesive(load: f64, limit: f64, tension: f64) -> Err
         "F (load) = {load} needs A < 0 at S = {tension}: the load must be at most the \
          non-adhesive load F(A=0) = {limit:.12}"
     ))
+}
+
+/// The surface displacement of a [`Geometry`]: `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`
+/// (Boussinesq–Flamant), with its gauge at infinity.
+pub trait SurfaceDisplacement {
+    /// Prefactor `c_H` (it fixes the gauge of `H` at infinity).
+    fn prefactor(&self) -> f64;
+    /// Green's function `G(X,T)` for a contact point `0 ≤ T < 1`, given also `1 − T` exactly.
+    /// Used for `X = 1` (as `Abscissa::Inside { x: 1.0 }`) and outside points.
+    fn kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64;
+    /// Product-integration weight of node `k` for `∫_1^∞ Σ(T) G(X,T) dT` with the density
+    /// `Σ dX/dt` on the grid.
+    fn weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64;
+    /// The gauge of `H` in words (the `height_gauge` of the outputs).
+    fn gauge(&self) -> &'static str;
 }

@@ -45,9 +45,10 @@
 //! (the jump of surface stress at the contact line, interfacial shear) to normal displacements.
 
 use crate::error::{Error, Result};
-use crate::problem::{Condition, Cylinder, Geometry, Problem, TENSION_RANGE};
+use crate::model::Model;
+use crate::numerics::roots::{brent_min, brent_root};
+use crate::problem::{Condition, Geometry, Problem, TENSION_RANGE};
 use crate::solve::{solve, Response, SolverOptions};
-use crate::sphere::Sphere;
 use std::f64::consts::PI;
 
 /// `(W/γ)^{1/2}` above which the small-slope theory (paper, footnote 2) is not accurate: a warning.
@@ -58,40 +59,9 @@ pub const JKR_TENSION_LIMIT: f64 = 0.1;
 /// `S` above which a contact is called liquid-like (see [`regime`]).
 pub const LIQUID_TENSION_LIMIT: f64 = 10.0;
 
-/// The indenter.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Indenter {
-    /// A sphere of radius `R` (axisymmetric; load in N).
-    Sphere,
-    /// A cylinder of radius `R` (plane strain; load per unit length, N/m).
-    Cylinder,
-}
+pub use crate::model::Indenter;
 
-impl Indenter {
-    /// `"sphere"` or `"cylinder"`.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Indenter::Sphere => "sphere",
-            Indenter::Cylinder => "cylinder",
-        }
-    }
-
-    /// The SI unit of the load: `"N"` or `"N/m"`.
-    pub fn load_unit(&self) -> &'static str {
-        match self {
-            Indenter::Sphere => "N",
-            Indenter::Cylinder => "N/m",
-        }
-    }
-
-    /// The coefficient `c` of `A = c ω^{-1/2} ℓ_*/ℓ`: `(8/(9π))^{1/2}` or `(π/8)^{1/2}`.
-    pub fn adhesion_coefficient(&self) -> f64 {
-        match self {
-            Indenter::Sphere => (8.0 / (9.0 * PI)).sqrt(),
-            Indenter::Cylinder => (PI / 8.0).sqrt(),
-        }
-    }
-}
+pub mod fit;
 
 /// How the indenter is driven.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -298,40 +268,25 @@ impl Material {
     /// cylinder `(16WR²/(πμ))^{1/3}` (eqs. 11, 16).
     pub fn reference_size(&self, indenter: Indenter) -> f64 {
         let (w, r, mu) = (self.work_of_adhesion, self.radius, self.shear_modulus);
-        match indenter {
-            Indenter::Sphere => (9.0 * PI * w * r * r / (4.0 * mu)).cbrt(),
-            Indenter::Cylinder => (16.0 * w * r * r / (PI * mu)).cbrt(),
-        }
+        (indenter.reference_size_coefficient() * w * r * r / mu).cbrt()
     }
 
     /// The load per unit `F`: sphere `16μℓ³/(3R)` (N), cylinder `πμℓ²/R` (N/m).
     pub fn load_scale(&self, indenter: Indenter, contact_size: f64) -> f64 {
-        let (mu, r, l) = (self.shear_modulus, self.radius, contact_size);
-        match indenter {
-            Indenter::Sphere => 16.0 * mu * l * l * l / (3.0 * r),
-            Indenter::Cylinder => PI * mu * l * l / r,
-        }
+        indenter.load_scale(self.shear_modulus, self.radius, contact_size)
     }
 
     /// The JKR pull-off force under load control (S → 0): sphere `−(3/2)πWR`, cylinder
     /// `−3(πμW²R/4)^{1/3}` (THEORY.md).
     pub fn jkr_pull_off_force(&self, indenter: Indenter) -> f64 {
-        let (w, r, mu) = (self.work_of_adhesion, self.radius, self.shear_modulus);
-        match indenter {
-            Indenter::Sphere => -1.5 * PI * w * r,
-            Indenter::Cylinder => -3.0 * (PI * mu * w * w * r / 4.0).cbrt(),
-        }
+        indenter.jkr_pull_off_force(self.shear_modulus, self.radius, self.work_of_adhesion)
     }
 
     /// The liquid-limit (`ω → ∞`) pull-off force under load control: sphere `−πWR` (at
     /// `ℓ = (R/2)(2W/γ)^{1/2}`), cylinder `−2(2γW)^{1/2}` (approached as `ℓ → 0`); see
     /// [`pull_off`].
     pub fn liquid_pull_off_force(&self, indenter: Indenter) -> f64 {
-        let (w, r, g) = (self.work_of_adhesion, self.radius, self.surface_tension);
-        match indenter {
-            Indenter::Sphere => -PI * w * r,
-            Indenter::Cylinder => -2.0 * (2.0 * g * w).sqrt(),
-        }
+        indenter.liquid_pull_off_force(self.radius, self.surface_tension, self.work_of_adhesion)
     }
 }
 
@@ -420,10 +375,9 @@ pub struct Options {
 
 impl Options {
     fn solver(&self, indenter: Indenter) -> SolverOptions {
-        let step = self.step.unwrap_or(match indenter {
-            Indenter::Sphere => Sphere.default_step(),
-            Indenter::Cylinder => Cylinder.default_step(),
-        });
+        let step = self
+            .step
+            .unwrap_or_else(|| Model::half_space(indenter).default_step());
         SolverOptions::with_step(step)
     }
 
@@ -537,6 +491,10 @@ impl Family {
         })
     }
 
+    fn model(&self) -> Model {
+        Model::half_space(self.indenter)
+    }
+
     fn with_options(&self, options: Options) -> Family {
         Family { options, ..*self }
     }
@@ -581,16 +539,8 @@ impl Family {
         self.check_size(l)?;
         let (s, a) = self.numbers(l);
         let grid = self.options.solver(self.indenter).grid;
-        let (load, roundoff) = match self.indenter {
-            Indenter::Sphere => {
-                let r = Response::new(Sphere, s, &grid)?;
-                (r.load(a), r.roundoff(a))
-            }
-            Indenter::Cylinder => {
-                let r = Response::new(Cylinder, s, &grid)?;
-                (r.load(a), r.roundoff(a))
-            }
-        };
+        let r = Response::new(self.model(), s, &grid)?;
+        let (load, roundoff) = (r.load(a), r.roundoff(a));
         Ok(LoadValue {
             load,
             bound: roundoff,
@@ -608,24 +558,21 @@ impl Family {
         self.check_size(l)?;
         let (s, a) = self.numbers(l);
         let opts = self.options.solver(self.indenter);
-        fn run<G: Geometry>(g: G, s: f64, a: f64, opts: &SolverOptions) -> Result<Point> {
-            let sol = solve(&Problem::new(g, s, Condition::Adhesion(a))?, opts)?;
-            let centre = sol.evaluate(0.0)?;
-            let err = sol.evaluate_error(&centre);
-            Ok(Point {
-                tension: s,
-                adhesion: a,
-                load_number: sol.load,
-                load_number_error: sol.error_estimate,
-                indentation_number: sol.indentation(),
-                indentation_number_error: err.height,
-                unknowns: sol.unknowns(),
-            })
-        }
-        match self.indenter {
-            Indenter::Sphere => run(Sphere, s, a, &opts),
-            Indenter::Cylinder => run(Cylinder, s, a, &opts),
-        }
+        let sol = solve(
+            &Problem::new(self.model(), s, Condition::Adhesion(a))?,
+            &opts,
+        )?;
+        let centre = sol.evaluate(0.0)?;
+        let err = sol.evaluate_error(&centre);
+        Ok(Point {
+            tension: s,
+            adhesion: a,
+            load_number: sol.load,
+            load_number_error: sol.error_estimate,
+            indentation_number: sol.indentation(),
+            indentation_number_error: err.height,
+            unknowns: sol.unknowns(),
+        })
     }
 
     /// Whether the indentation is referenced to a fixed point (so that `dδ/dℓ` is physical).
@@ -1201,11 +1148,7 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
     let liquid = control == Control::Load;
     // JKR estimates of the pull-off size: load control ℓ_c/ℓ_* = 1/2 (sphere), 32^{-1/3}
     // (cylinder); displacement control smaller by 3^{-2/3} (sphere).
-    let jkr = match (ind, control) {
-        (Indenter::Sphere, Control::Load) => 0.5,
-        (Indenter::Sphere, Control::Displacement) => 0.5 * 3f64.powf(-2.0 / 3.0),
-        (Indenter::Cylinder, _) => 32f64.powf(-1.0 / 3.0),
-    } * l_star;
+    let jkr = ind.jkr_pull_off_size_ratio(control == Control::Displacement) * l_star;
     // liquid estimate: ℓ_c = (R/2)(2W/γ)^{1/2} = a/2 (sphere)
     let liq = 0.5 * m.adhesion_length();
     // the smallest size reachable: the solver's, or for the sphere under load control the
@@ -1400,160 +1343,11 @@ pub fn pull_off_against_omega(
     let gamma = 0.1 * omega.powf(1.5);
     // ω = γ/(μ ℓ_*), ℓ_*³ = k W R²/μ
     let l_star = gamma / omega;
-    let k = match indenter {
-        Indenter::Sphere => 9.0 * PI / 4.0,
-        Indenter::Cylinder => 16.0 / PI,
-    };
-    let w = l_star.powi(3) / k;
+    let w = l_star.powi(3) / indenter.reference_size_coefficient();
     let material = Material::new(1.0, 1.0, gamma, w)?;
     let options = Options {
         step,
         reference_length: reference_ratio.map(|r| r * l_star),
     };
     pull_off(indenter, &material, control, &options)
-}
-
-/// Brent's minimiser (golden section with parabolic steps) on `[a, b]`, to absolute tolerance
-/// `tol` plus `1.5e-8 |x|`. Returns `(x, g(x))`.
-pub(crate) fn brent_min(
-    g: &mut dyn FnMut(f64) -> Result<f64>,
-    a: f64,
-    b: f64,
-    tol: f64,
-) -> Result<(f64, f64)> {
-    const CGOLD: f64 = 0.381_966_011_250_105_1;
-    let (mut a, mut b) = (a.min(b), a.max(b));
-    let mut x = a + CGOLD * (b - a);
-    let (mut w, mut v) = (x, x);
-    let mut fx = g(x)?;
-    let (mut fw, mut fv) = (fx, fx);
-    let (mut d, mut e) = (0.0f64, 0.0f64);
-    for _ in 0..200 {
-        let xm = 0.5 * (a + b);
-        let tol1 = 1.5e-8 * x.abs() + tol;
-        let tol2 = 2.0 * tol1;
-        if (x - xm).abs() <= tol2 - 0.5 * (b - a) {
-            break;
-        }
-        let mut golden = true;
-        if e.abs() > tol1 {
-            let r = (x - w) * (fx - fv);
-            let mut q = (x - v) * (fx - fw);
-            let mut p = (x - v) * q - (x - w) * r;
-            q = 2.0 * (q - r);
-            if q > 0.0 {
-                p = -p;
-            } else {
-                q = -q;
-            }
-            let e_old = e;
-            e = d;
-            if p.abs() < (0.5 * q * e_old).abs() && p > q * (a - x) && p < q * (b - x) {
-                d = p / q;
-                let u = x + d;
-                if u - a < tol2 || b - u < tol2 {
-                    d = tol1.copysign(xm - x);
-                }
-                golden = false;
-            }
-        }
-        if golden {
-            e = if x >= xm { a - x } else { b - x };
-            d = CGOLD * e;
-        }
-        let u = if d.abs() >= tol1 {
-            x + d
-        } else {
-            x + tol1.copysign(d)
-        };
-        let fu = g(u)?;
-        if fu <= fx {
-            if u >= x {
-                a = x;
-            } else {
-                b = x;
-            }
-            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
-        } else {
-            if u < x {
-                a = u;
-            } else {
-                b = u;
-            }
-            if fu <= fw || w == x {
-                (v, fv, w, fw) = (w, fw, u, fu);
-            } else if fu <= fv || v == x || v == w {
-                (v, fv) = (u, fu);
-            }
-        }
-    }
-    Ok((x, fx))
-}
-
-/// Brent's root finder on a bracket `[a, b]` with `g(a) g(b) < 0`, to absolute tolerance `tol`.
-pub(crate) fn brent_root(
-    g: &mut dyn FnMut(f64) -> Result<f64>,
-    a: f64,
-    b: f64,
-    fa: f64,
-    fb: f64,
-    tol: f64,
-) -> Result<f64> {
-    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
-    if fa * fb > 0.0 {
-        return Err(Error::Numerical(format!(
-            "root not bracketed in [{a}, {b}]"
-        )));
-    }
-    let (mut c, mut fc) = (b, fb);
-    let (mut d, mut e) = (b - a, b - a);
-    for _ in 0..200 {
-        if (fb > 0.0 && fc > 0.0) || (fb < 0.0 && fc < 0.0) {
-            (c, fc) = (a, fa);
-            d = b - a;
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            (a, b, c) = (b, c, b);
-            (fa, fb, fc) = (fb, fc, fb);
-        }
-        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
-        let xm = 0.5 * (c - b);
-        if xm.abs() <= tol1 || fb == 0.0 {
-            return Ok(b);
-        }
-        if e.abs() >= tol1 && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a == c {
-                p = 2.0 * xm * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            }
-            p = p.abs();
-            let min1 = 3.0 * xm * q - (tol1 * q).abs();
-            let min2 = (e * q).abs();
-            if 2.0 * p < min1.min(min2) {
-                e = d;
-                d = p / q;
-            } else {
-                d = xm;
-                e = d;
-            }
-        } else {
-            d = xm;
-            e = d;
-        }
-        (a, fa) = (b, fb);
-        b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
-        fb = g(b)?;
-    }
-    Ok(b)
 }

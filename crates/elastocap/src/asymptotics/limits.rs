@@ -17,12 +17,6 @@ pub fn cylinder_stress_intensity(load: f64) -> f64 {
 /// JKR pull-off load of the cylinder under load control, `F_c = −3`.
 pub const CYLINDER_PULL_OFF_LOAD: f64 = -3.0;
 
-/// Hertz limit: `F = 1` at `A = 0`, `S → 0`.
-pub const HERTZ_LOAD: f64 = 1.0;
-
-/// Liquid limit `S → ∞` at zero load: `A → 1` (the free surface leaves the indenter flat).
-pub const LIQUID_ADHESION: f64 = 1.0;
-
 // ---------------------------------------------------------------------------------------------
 // Outer (S = 0) solutions, stress intensity and the JKR laws of both geometries
 // ---------------------------------------------------------------------------------------------
