@@ -110,12 +110,17 @@ class Contact(Branch):
     material: Dict[str, Optional[float]]
     reference_length: Optional[float]
     units: Dict[str, str]
+    contact_size_ratio: float
+    """ℓ/R of the selected contact, assumed small by the theory."""
+    validity_warnings: Tuple[str, ...]
+    """Every validity warning ((W/γ)^(1/2) or ℓ/R not small), also issued as warnings."""
 
     @classmethod
     def _from_json(cls, doc: Dict[str, Any]) -> "Contact":
         doc = dict(doc)
         doc["branches"] = tuple(Branch(**b) for b in doc["branches"])
         doc["notes"] = tuple(doc["notes"])
+        doc["validity_warnings"] = tuple(doc["validity_warnings"])
         return cls(**doc)
 
 
@@ -147,6 +152,12 @@ class PullOff(_Record):
     wetting_angle: float
     material: Dict[str, Optional[float]]
     reference_length: Optional[float]
+    slope_parameter: float
+    """(W/γ)^(1/2), assumed small by the theory."""
+    contact_size_ratio: float
+    """ℓ/R at pull-off, assumed small by the theory."""
+    validity_warnings: Tuple[str, ...]
+    """Every validity warning ((W/γ)^(1/2) or ℓ/R not small), also issued as warnings."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -272,6 +283,8 @@ def pulloff(
         poisson, control, reference_length, step,
     )
     _warn(warns)
+    doc = dict(doc)
+    doc["validity_warnings"] = tuple(doc["validity_warnings"])
     return PullOff(**doc)
 
 

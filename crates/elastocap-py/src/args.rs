@@ -51,6 +51,15 @@ pub fn check_count(name: &'static str, value: i64, (lo, hi): (i64, i64)) -> PyRe
     }
 }
 
+/// The indenter named `geometry` ("cylinder" or "sphere").
+pub fn indenter(geometry: &str) -> PyResult<elastocap::Indenter> {
+    geometry.parse().map_err(|_| {
+        value_error(format!(
+            "invalid geometry {geometry:?}: must be \"cylinder\" or \"sphere\""
+        ))
+    })
+}
+
 /// Exactly one of `A` and `F`.
 pub fn condition(adhesion: Option<f64>, load: Option<f64>) -> PyResult<Condition> {
     match (adhesion, load) {

@@ -12,6 +12,7 @@
 
 mod args;
 mod physical;
+mod report;
 mod similarity;
 mod solution;
 mod sweep;

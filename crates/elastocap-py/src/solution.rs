@@ -1,45 +1,31 @@
 //! `cylinder`, `sphere`, the `Solution` and its `Profile`.
 
 use crate::args::{self, array, value_error};
-use elastocap::{
-    Condition, Cylinder, Error, Geometry, Problem, ProfileError, ProfilePoint, Solution, Sphere,
-};
+use crate::report::to_py;
+use elastocap::report::SolutionReport;
+use elastocap::{Error, Indenter, Model, Problem, ProfileError, ProfilePoint, Solution};
 use numpy::{AllowTypeChange, PyArrayDyn, PyArrayLikeDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-/// A solution of either geometry.
-pub enum Solved {
-    Cylinder(Solution<Cylinder>),
-    Sphere(Solution<Sphere>),
-}
-
-/// `with_solution!(solved, s => expr)`: `expr` with `s: &Solution<G>` for the right `G`.
-macro_rules! with_solution {
-    ($solved:expr, $s:ident => $body:expr) => {
-        match $solved {
-            Solved::Cylinder($s) => $body,
-            Solved::Sphere($s) => $body,
-        }
-    };
-}
-
 /// Validates, then solves with the GIL released. Returns the solution and the sinc step used.
-fn solve_geometry<G: Geometry>(
+fn solve_model(
     py: Python<'_>,
-    geometry: G,
+    indenter: Indenter,
     tension: f64,
     adhesion: Option<f64>,
     load: Option<f64>,
     step: Option<f64>,
-) -> PyResult<(Solution<G>, f64)> {
+) -> PyResult<PySolution> {
+    let model = Model::half_space(indenter);
     let condition = args::condition(adhesion, load)?;
-    let problem = Problem::new(geometry, tension, condition).map_err(value_error)?;
-    let options = args::options(&geometry, step)?;
-    let solution = py
+    let problem = Problem::new(model, tension, condition).map_err(value_error)?;
+    let options = args::options(&model, step)?;
+    let inner = py
         .detach(|| elastocap::solve(&problem, &options))
         .map_err(value_error)?;
-    Ok((solution, options.grid.step))
+    let report = SolutionReport::new(&inner);
+    Ok(PySolution { inner, report })
 }
 
 /// Solve the cylinder contact (plane strain, paper eq. 9) at surface tension number ``S``,
@@ -83,11 +69,7 @@ pub fn cylinder(
     F: Option<f64>,
     step: Option<f64>,
 ) -> PyResult<PySolution> {
-    let (s, step) = solve_geometry(py, Cylinder, S, A, F, step)?;
-    Ok(PySolution {
-        inner: Solved::Cylinder(s),
-        step,
-    })
+    solve_model(py, Indenter::Cylinder, S, A, F, step)
 }
 
 /// Solve the sphere contact (axisymmetric, THEORY.md) at surface tension number ``S``, given
@@ -122,11 +104,7 @@ pub fn sphere(
     F: Option<f64>,
     step: Option<f64>,
 ) -> PyResult<PySolution> {
-    let (s, step) = solve_geometry(py, Sphere, S, A, F, step)?;
-    Ok(PySolution {
-        inner: Solved::Sphere(s),
-        step,
-    })
+    solve_model(py, Indenter::Sphere, S, A, F, step)
 }
 
 /// A solved contact: the numbers (floats) and, through :meth:`profile` and :meth:`evaluate`,
@@ -140,22 +118,12 @@ pub fn sphere(
 /// of the Hertz load.
 #[pyclass(name = "Solution", module = "elastocap", frozen)]
 pub struct PySolution {
-    inner: Solved,
-    step: f64,
+    inner: Solution<Model>,
+    /// The result schema of the library (the CLI's `--json`): the attributes read from it.
+    report: SolutionReport,
 }
 
 impl PySolution {
-    fn computed(&self) -> f64 {
-        with_solution!(&self.inner, s => match s.given {
-            Condition::Adhesion(_) => s.load,
-            Condition::Load(_) => s.adhesion,
-        })
-    }
-
-    fn geometry_name(&self) -> &'static str {
-        with_solution!(&self.inner, s => s.geometry.name())
-    }
-
     /// Evaluates at every value of `values` (X or X − 1) with the GIL released.
     fn evaluate_many(
         &self,
@@ -163,14 +131,15 @@ impl PySolution {
         values: Vec<f64>,
         gap: bool,
     ) -> PyResult<Vec<(ProfilePoint, ProfileError)>> {
+        let s = &self.inner;
         py.detach(|| {
-            with_solution!(&self.inner, s => values
+            values
                 .iter()
                 .map(|&v| {
                     let p = if gap { s.evaluate_gap(v) } else { s.evaluate(v) }?;
                     Ok((p, s.evaluate_error(&p)))
                 })
-                .collect::<Result<Vec<_>, Error>>())
+                .collect::<Result<Vec<_>, Error>>()
         })
         .map_err(value_error)
     }
@@ -193,101 +162,91 @@ impl PySolution {
     /// "cylinder" or "sphere".
     #[getter]
     fn geometry(&self) -> &'static str {
-        self.geometry_name()
+        self.report.geometry
     }
 
     /// Surface tension number S.
     #[getter(S)]
     fn tension(&self) -> f64 {
-        with_solution!(&self.inner, s => s.tension)
+        self.report.tension
     }
 
     /// Adhesion number A (given or computed).
     #[getter(A)]
     fn adhesion(&self) -> f64 {
-        with_solution!(&self.inner, s => s.adhesion)
+        self.report.adhesion
     }
 
     /// Load F in units of the Hertz load (given or computed).
     #[getter(F)]
     fn load(&self) -> f64 {
-        with_solution!(&self.inner, s => s.load)
+        self.report.load
     }
 
     /// What was given: "A" or "F".
     #[getter]
     fn given(&self) -> &'static str {
-        with_solution!(&self.inner, s => args::given_name(s.given))
+        args::given_name(self.inner.given)
     }
 
     /// Edge slope u(1⁺) = 1 − A.
     #[getter]
     fn u_edge(&self) -> f64 {
-        with_solution!(&self.inner, s => s.edge_slope())
+        self.report.u_edge
     }
 
     /// Indentation δ = −H(0) = 1/2 − H(1), in units of ℓ²/R (gauge: ``height_gauge``).
     #[getter]
     fn indentation(&self) -> f64 {
-        with_solution!(&self.inner, s => s.indentation())
+        self.report.indentation
     }
 
     /// Height at the contact edge, H(1).
     #[getter]
     fn edge_height(&self) -> f64 {
-        with_solution!(&self.inner, s => s.edge_height())
+        self.report.edge_height
     }
 
     /// Estimated absolute error of the computed number (F when A is given, A when F is).
     #[getter]
     fn error_estimate(&self) -> f64 {
-        with_solution!(&self.inner, s => s.error_estimate)
+        self.report.error_estimate
     }
 
     /// ``error_estimate`` relative to the computed number.
     #[getter]
     fn relative_error_estimate(&self) -> f64 {
-        self.error_estimate() / self.computed().abs().max(f64::MIN_POSITIVE)
+        self.report.relative_error_estimate
     }
 
     /// The discrete solution's |u(∞)| (zero for the exact one): a check on the grid truncation.
     #[getter]
     fn decay_residual(&self) -> f64 {
-        with_solution!(&self.inner, s => s.decay_residual)
+        self.report.decay_residual
     }
 
     /// Number of unknowns of the (fine) discretisation.
     #[getter]
     fn unknowns(&self) -> usize {
-        with_solution!(&self.inner, s => s.unknowns())
+        self.report.unknowns
     }
 
     /// The sinc step h used.
     #[getter]
     fn step(&self) -> f64 {
-        self.step
+        self.report.step
     }
 
     /// The gauge of H, in words.
     #[getter]
     fn height_gauge(&self) -> &'static str {
-        with_solution!(&self.inner, s => s.height_gauge())
+        self.report.height_gauge
     }
 
     /// The units of X, H, F, stress and indentation (as in the CLI's JSON).
     #[getter]
-    fn units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let load_unit = match self.geometry_name() {
-            "cylinder" => "f_2D R/(pi mu l^2)",
-            _ => "3 f_3D R/(16 mu l^3)",
-        };
-        let d = PyDict::new(py);
-        d.set_item("X", "x/l")?;
-        d.set_item("H", "h R/l^2")?;
-        d.set_item("F", load_unit)?;
-        d.set_item("stress", "mu l/R")?;
-        d.set_item("indentation", "l^2/R")?;
-        Ok(d)
+    fn units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &self.report.units)
     }
 
     /// The profile at ``points`` points (in [2, 1000000]): a quarter uniformly inside the
@@ -306,12 +265,12 @@ impl PySolution {
             points,
             args::PROFILE_POINTS,
         )?;
+        let s = &self.inner;
         let pts = py.detach(|| {
-            with_solution!(&self.inner, s => s
-                .profile(n)
+            s.profile(n)
                 .into_iter()
                 .map(|p| (p, s.evaluate_error(&p)))
-                .collect::<Vec<_>>())
+                .collect::<Vec<_>>()
         });
         PyProfile::new(py, &[pts.len()], &pts)
     }
@@ -352,23 +311,7 @@ impl PySolution {
     /// The numbers as a dict with the keys of the CLI's ``--json`` output (without
     /// ``profile`` and ``version``).
     fn as_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        d.set_item("geometry", self.geometry())?;
-        d.set_item("S", self.tension())?;
-        d.set_item("A", self.adhesion())?;
-        d.set_item("F", self.load())?;
-        d.set_item("given", self.given())?;
-        d.set_item("u_edge", self.u_edge())?;
-        d.set_item("indentation", self.indentation())?;
-        d.set_item("edge_height", self.edge_height())?;
-        d.set_item("error_estimate", self.error_estimate())?;
-        d.set_item("relative_error_estimate", self.relative_error_estimate())?;
-        d.set_item("decay_residual", self.decay_residual())?;
-        d.set_item("unknowns", self.unknowns())?;
-        d.set_item("step", self.step)?;
-        d.set_item("height_gauge", self.height_gauge())?;
-        d.set_item("units", self.units(py)?)?;
-        Ok(d)
+        crate::report::to_py_dict(py, &self.report, &["profile", "version"])
     }
 
     fn __repr__(&self) -> String {

@@ -1,7 +1,7 @@
 //! `sweep`: solves over log-spaced S at fixed A or F.
 
 use crate::args::{self, value_error};
-use elastocap::{Condition, Cylinder, Geometry, Problem, Sphere, SweepRow};
+use elastocap::{Condition, Geometry, Model, Problem, SweepRow};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -79,22 +79,19 @@ pub fn sweep(
     let points = args::check_count("points (number of values of S)", points, args::SWEEP_POINTS)?;
     let threads = args::check_count("threads (worker threads)", threads, args::THREADS)?;
     let range = (S_min, S_max);
-    let (rows, step) = match geometry {
-        "cylinder" => run(py, Cylinder, range, points, condition, threads, step)?,
-        "sphere" => run(py, Sphere, range, points, condition, threads, step)?,
-        other => {
-            return Err(value_error(format!(
-                "invalid geometry {other:?}: must be \"cylinder\" or \"sphere\""
-            )))
-        }
-    };
+    let indenter = args::indenter(geometry)?;
+    let (rows, step) = run(
+        py,
+        Model::half_space(indenter),
+        range,
+        points,
+        condition,
+        threads,
+        step,
+    )?;
     let col = |f: fn(&SweepRow) -> f64| PyArray1::from_vec(py, rows.iter().map(f).collect());
     Ok(PySweep {
-        geometry: if geometry == "cylinder" {
-            "cylinder"
-        } else {
-            "sphere"
-        },
+        geometry: indenter.name(),
         given: args::given_name(condition),
         step,
         S: col(|r| r.tension).unbind(),

@@ -35,9 +35,11 @@
 
 pub mod asymptotics;
 pub mod error;
+pub mod format;
 pub mod model;
 pub mod numerics;
 pub mod physical;
+pub mod report;
 pub mod solve;
 
 // The modules by their earlier, flat paths (`elastocap::mesh`, `elastocap::sphere`, …): kept so

@@ -54,6 +54,10 @@ use std::f64::consts::PI;
 /// `(W/γ)^{1/2}` above which the small-slope theory (paper, footnote 2) is not accurate: a warning.
 pub const SMALL_SLOPE_LIMIT: f64 = 0.25;
 
+/// `ℓ/R` above which the small-slope theory (a parabolic indenter, slopes `≈ ℓ/R`) is not
+/// accurate: a warning.
+pub const CONTACT_SIZE_LIMIT: f64 = 0.25;
+
 /// Regime thresholds on `S` (see [`regime`]).
 pub const JKR_TENSION_LIMIT: f64 = 0.1;
 /// `S` above which a contact is called liquid-like (see [`regime`]).
@@ -141,6 +145,71 @@ fn positive(name: &'static str, value: f64) -> Result<f64> {
             value,
             range: "finite and > 0".into(),
         })
+    }
+}
+
+/// The material as a user describes it (the CLI's flags, the Python keywords, the web API's
+/// fields): the radius, one of the shear modulus or Young's modulus (with a Poisson ratio,
+/// default 1/2), the surface tension and the work of adhesion, in SI units.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct MaterialSpec {
+    /// Indenter radius `R` (m).
+    pub radius: f64,
+    /// Shear modulus `μ` (Pa), or `None` with Young's modulus.
+    pub shear_modulus: Option<f64>,
+    /// Young's modulus `E` (Pa), or `None` with the shear modulus.
+    pub youngs_modulus: Option<f64>,
+    /// Poisson ratio `ν ∈ (−1, 1/2]` with Young's modulus (default 1/2).
+    pub poisson: Option<f64>,
+    /// Surface tension `γ` (N/m).
+    pub surface_tension: f64,
+    /// Work of adhesion `W` (J/m²).
+    pub work_of_adhesion: f64,
+}
+
+impl MaterialSpec {
+    /// The validated material, and its report (what was given, with the `μ` used).
+    pub fn resolve(&self) -> Result<(Material, crate::report::MaterialReport)> {
+        let (m, youngs) = match (self.shear_modulus, self.youngs_modulus) {
+            (Some(mu), None) => {
+                if let Some(nu) = self.poisson {
+                    return Err(Error::InvalidParameter {
+                        name: "nu (Poisson ratio)",
+                        value: nu,
+                        range: "given only with E (Young's modulus, Pa), youngs_modulus".into(),
+                    });
+                }
+                let m =
+                    Material::new(self.radius, mu, self.surface_tension, self.work_of_adhesion)?;
+                (m, None)
+            }
+            (None, Some(e)) => {
+                let nu = self.poisson.unwrap_or(0.5);
+                let m = Material::from_youngs_modulus(
+                    self.radius,
+                    e,
+                    nu,
+                    self.surface_tension,
+                    self.work_of_adhesion,
+                )?;
+                (m, Some((e, nu)))
+            }
+            (Some(_), Some(_)) => {
+                return Err(Error::NoSolution(
+                    "give exactly one of mu (shear modulus, Pa) and E (Young's modulus, Pa), not \
+                     both"
+                        .into(),
+                ))
+            }
+            (None, None) => {
+                return Err(Error::NoSolution(
+                    "give exactly one of mu (shear modulus, Pa) and E (Young's modulus, Pa): \
+                     neither was given"
+                        .into(),
+                ))
+            }
+        };
+        Ok((m, crate::report::MaterialReport::new(&m, youngs)))
     }
 }
 
@@ -246,6 +315,28 @@ impl Material {
                 p * p
             )
         })
+    }
+
+    /// A warning when `ℓ/R >` [`CONTACT_SIZE_LIMIT`]: the small-slope theory needs `ℓ ≪ R`.
+    pub fn contact_size_warning(&self, contact_size: f64) -> Option<String> {
+        let r = contact_size / self.radius;
+        (r > CONTACT_SIZE_LIMIT).then(|| {
+            format!(
+                "l/R = {} is not small (> {CONTACT_SIZE_LIMIT}): the small-slope theory (a \
+                 parabolic indenter, slopes ~ l/R) assumes l << R; expect relative errors of \
+                 order (l/R)^2 = {}",
+                crate::format::number(r),
+                crate::format::number(r * r)
+            )
+        })
+    }
+
+    /// Every validity warning at contact size `ℓ`: `(W/γ)^{1/2}` and `ℓ/R` must both be small.
+    pub fn validity_warnings(&self, contact_size: f64) -> Vec<String> {
+        self.small_slope_warning()
+            .into_iter()
+            .chain(self.contact_size_warning(contact_size))
+            .collect()
     }
 
     /// Surface tension number `S = πγ/(2μℓ)` at contact size `ℓ`.

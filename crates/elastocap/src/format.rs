@@ -1,0 +1,65 @@
+//! Numbers in messages, as people write them: `0.6`, `1e-6`, `2.5e+08` → `2.5e8`, with at most
+//! the digits that matter.
+
+/// `v` with up to 6 significant digits: plain decimals in `[1e-3, 1e6)`, otherwise `m e x`
+/// (e.g. `1e-6`, `6.64487e9`); trailing zeros removed.
+pub fn number(v: f64) -> String {
+    significant(v, 6)
+}
+
+/// `v` with up to `digits` significant digits (see [`number`]).
+pub fn significant(v: f64, digits: usize) -> String {
+    if !v.is_finite() {
+        return if v.is_nan() {
+            "NaN".into()
+        } else if v > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        };
+    }
+    if v == 0.0 {
+        return "0".into();
+    }
+    let digits = digits.max(1);
+    let a = v.abs();
+    if (1e-3..1e6).contains(&a) {
+        let e = a.log10().floor() as i32;
+        let decimals = (digits as i32 - 1 - e).max(0) as usize;
+        let s = format!("{v:.decimals$}");
+        trim(&s)
+    } else {
+        let s = format!("{v:.prec$e}", prec = digits - 1);
+        match s.split_once('e') {
+            Some((m, e)) => format!("{}e{e}", trim(m)),
+            None => s,
+        }
+    }
+}
+
+fn trim(s: &str) -> String {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_as_people_write_them() {
+        assert_eq!(number(0.6), "0.6");
+        assert_eq!(number(0.05), "0.05");
+        assert_eq!(number(1e-6), "1e-6");
+        assert_eq!(number(1e6), "1e6");
+        assert_eq!(number(6644867773.0), "6.64487e9");
+        assert_eq!(number(-3.0), "-3");
+        assert_eq!(number(1e300), "1e300");
+        assert_eq!(number(123.456789), "123.457");
+        assert_eq!(number(f64::NAN), "NaN");
+        assert_eq!(number(0.0), "0");
+    }
+}

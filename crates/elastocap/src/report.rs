@@ -1,0 +1,664 @@
+//! The result schema: every result the front ends print or return, as one serialisable struct.
+//!
+//! The CLI's `--json`, the Python objects' attributes and `as_dict()`, and the web API are all
+//! generated from these structs with `serde`; none of them assembles a document by hand. Their
+//! JSON Schemas ([`schema`], `schemars`) are published in `docs/schema/` and every command's
+//! output is validated against them by the tests. Keys are the CLI contract: they are added,
+//! never renamed. A number that is not finite (e.g. `𝓗''(0) = +∞`) is written as `null`.
+//!
+//! Documents are printed with sorted keys ([`to_json`]), as they always were.
+
+use crate::error::Result;
+use crate::fit::FitResult;
+use crate::physical::{
+    indentation_gauge, omega, stability_name, wetting_angle, Contact, Indenter, LoadSolutions,
+    Material, Options, PullOff,
+};
+use crate::problem::{Condition, Geometry};
+use crate::solve::Solution;
+use schemars::JsonSchema;
+use serde::Serialize;
+
+/// The library's version, the `version` key of the documents.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// A document as pretty-printed JSON with sorted keys (the CLI's `--json` output).
+pub fn to_json<T: Serialize>(document: &T) -> Result<String> {
+    let value = serde_json::to_value(document).map_err(serialisation)?;
+    serde_json::to_string_pretty(&value).map_err(serialisation)
+}
+
+/// A document as a `serde_json::Value` (for the Python bindings and the web API).
+pub fn to_value<T: Serialize>(document: &T) -> Result<serde_json::Value> {
+    serde_json::to_value(document).map_err(serialisation)
+}
+
+fn serialisation(e: serde_json::Error) -> crate::Error {
+    crate::Error::Numerical(format!("cannot serialise the result: {e}"))
+}
+
+/// The JSON Schema of a document type, pretty-printed (what `docs/schema/*.json` holds).
+pub fn schema<T: JsonSchema>() -> String {
+    let s = schemars::schema_for!(T);
+    serde_json::to_string_pretty(&s).unwrap_or_default()
+}
+
+/// Every published schema: `(file stem, schema)`, e.g. `("solution", …)` for
+/// `docs/schema/solution.json`.
+pub fn schemas() -> Vec<(&'static str, String)> {
+    vec![
+        ("solution", schema::<SolutionReport>()),
+        ("contact", schema::<ContactReport>()),
+        ("pulloff", schema::<PullOffReport>()),
+        ("fit", schema::<FitReport>()),
+        ("similarity", schema::<SimilarityReport>()),
+        ("collapse", schema::<CollapseReport>()),
+    ]
+}
+
+/// What was given in a dimensionless problem.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, JsonSchema)]
+pub enum Given {
+    /// The adhesion number `A` (the load `F` is computed).
+    A,
+    /// The load `F` (the adhesion number `A` is computed).
+    F,
+}
+
+impl From<Condition> for Given {
+    fn from(c: Condition) -> Given {
+        match c {
+            Condition::Adhesion(_) => Given::A,
+            Condition::Load(_) => Given::F,
+        }
+    }
+}
+
+/// The units of a dimensionless solution.
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct SolutionUnits {
+    /// `x/l`.
+    pub X: &'static str,
+    /// `h R/l^2`.
+    pub H: &'static str,
+    /// The geometry's load unit ([`Geometry::load_unit`]).
+    pub F: &'static str,
+    /// `mu l/R`.
+    pub stress: &'static str,
+    /// `l^2/R`.
+    pub indentation: &'static str,
+}
+
+/// A dimensionless solution (`elastocap cylinder|sphere --json`, Python `Solution.as_dict()`).
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct SolutionReport {
+    /// The geometry's name ([`Geometry::name`]).
+    pub geometry: &'static str,
+    /// Surface tension number `S = πγ/(2μℓ)`.
+    #[serde(rename = "S")]
+    pub tension: f64,
+    /// Adhesion number `A = (2WR²/(γℓ²))^{1/2}` (given or computed).
+    #[serde(rename = "A")]
+    pub adhesion: f64,
+    /// Load `F` in units of the Hertz load (given or computed).
+    #[serde(rename = "F")]
+    pub load: f64,
+    /// What was given.
+    pub given: Given,
+    /// Edge slope `u(1⁺) = 1 − A`.
+    pub u_edge: f64,
+    /// Indentation `δ = −H(0)` in units of `ℓ²/R` (gauge: `height_gauge`).
+    pub indentation: f64,
+    /// `H(1)`.
+    pub edge_height: f64,
+    /// Estimated absolute error of the computed number (`F` given `A`, `A` given `F`).
+    pub error_estimate: f64,
+    /// `error_estimate` relative to the computed number.
+    pub relative_error_estimate: f64,
+    /// The discrete solution's `|u(∞)|` (zero for the exact one).
+    pub decay_residual: f64,
+    /// Unknowns of the fine discretisation.
+    pub unknowns: usize,
+    /// The sinc step `h`.
+    pub step: f64,
+    /// The gauge of `H` in words.
+    pub height_gauge: &'static str,
+    /// Units.
+    pub units: SolutionUnits,
+    /// The profile file written (CLI `--profile`), if any.
+    pub profile: Option<String>,
+    /// The library version.
+    pub version: &'static str,
+}
+
+impl SolutionReport {
+    /// The report of a solution (of any [`Geometry`]: its name, load unit and gauge are data of
+    /// the geometry).
+    pub fn new<G: Geometry>(sol: &Solution<G>) -> SolutionReport {
+        let computed = match sol.given {
+            Condition::Adhesion(_) => sol.load,
+            Condition::Load(_) => sol.adhesion,
+        };
+        SolutionReport {
+            geometry: sol.geometry.name(),
+            tension: sol.tension,
+            adhesion: sol.adhesion,
+            load: sol.load,
+            given: sol.given.into(),
+            u_edge: sol.edge_slope(),
+            indentation: sol.indentation(),
+            edge_height: sol.edge_height(),
+            error_estimate: sol.error_estimate,
+            relative_error_estimate: sol.error_estimate / computed.abs().max(f64::MIN_POSITIVE),
+            decay_residual: sol.decay_residual,
+            unknowns: sol.unknowns(),
+            step: sol.response().grid().step,
+            height_gauge: sol.height_gauge(),
+            units: SolutionUnits {
+                X: "x/l",
+                H: "h R/l^2",
+                F: sol.geometry.load_unit(),
+                stress: "mu l/R",
+                indentation: "l^2/R",
+            },
+            profile: None,
+            version: VERSION,
+        }
+    }
+}
+
+/// One contact of a material (a branch of `contact`, a point of `curve`).
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct BranchReport {
+    /// Contact size `ℓ` (m): radius (sphere) or half-width (cylinder).
+    pub contact_size: f64,
+    /// Indentation `δ` (m), positive into the solid.
+    pub indentation: f64,
+    /// Estimated absolute error of `δ` (m).
+    pub indentation_error: f64,
+    /// Load `f` (N, or N/m for the cylinder); negative = tensile.
+    pub load: f64,
+    /// Estimated absolute error of `f`.
+    pub load_error: f64,
+    /// `S = πγ/(2μℓ)`.
+    #[serde(rename = "S")]
+    pub tension_number: f64,
+    /// `A = (2WR²/(γℓ²))^{1/2}`.
+    #[serde(rename = "A")]
+    pub adhesion_number: f64,
+    /// `F`, the load in units of the Hertz load.
+    #[serde(rename = "F")]
+    pub load_number: f64,
+    /// `δ` in units of `ℓ²/R`.
+    pub indentation_number: f64,
+    /// `df/dℓ`.
+    pub load_slope: f64,
+    /// `dδ/dℓ` (`null` for the cylinder without a reference length).
+    pub indentation_slope: Option<f64>,
+    /// Stable under load control (`df/dℓ > 0`).
+    pub stable_load_control: bool,
+    /// Stable under displacement control (`dδ/dℓ > 0`; `null` as for the slope).
+    pub stable_displacement_control: Option<bool>,
+    /// `"stable"` or `"unstable"` under load control.
+    pub branch: &'static str,
+    /// `"hertz"`, `"jkr"`, `"crossover"` or `"liquid"`.
+    pub regime: &'static str,
+    /// Unknowns of the discretisation.
+    pub unknowns: usize,
+}
+
+impl From<&Contact> for BranchReport {
+    fn from(c: &Contact) -> BranchReport {
+        BranchReport {
+            contact_size: c.contact_size,
+            indentation: c.indentation,
+            indentation_error: c.indentation_error,
+            load: c.load,
+            load_error: c.load_error,
+            tension_number: c.tension_number,
+            adhesion_number: c.adhesion_number,
+            load_number: c.load_number,
+            indentation_number: c.indentation_number,
+            load_slope: c.load_slope,
+            indentation_slope: c.indentation_slope,
+            stable_load_control: c.stable_load_control,
+            stable_displacement_control: c.stable_displacement_control,
+            branch: stability_name(c.stable_load_control),
+            regime: c.regime.name(),
+            unknowns: c.unknowns,
+        }
+    }
+}
+
+/// The material as the user gave it, with the shear modulus used.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct MaterialReport {
+    /// Indenter radius `R` (m).
+    pub radius: f64,
+    /// The shear modulus used (Pa): given, or `E/(4(1 − ν²))`.
+    pub shear_modulus: f64,
+    /// Surface tension `γ` (N/m).
+    pub surface_tension: f64,
+    /// Work of adhesion `W` (J/m²).
+    pub work_of_adhesion: f64,
+    /// Young's modulus `E` (Pa), if given.
+    pub youngs_modulus: Option<f64>,
+    /// Poisson ratio `ν`, with Young's modulus.
+    pub poisson: Option<f64>,
+}
+
+impl MaterialReport {
+    /// The report of a material; `youngs` = `(E, ν)` when the modulus was given that way.
+    pub fn new(m: &Material, youngs: Option<(f64, f64)>) -> MaterialReport {
+        MaterialReport {
+            radius: m.radius,
+            shear_modulus: m.shear_modulus,
+            surface_tension: m.surface_tension,
+            work_of_adhesion: m.work_of_adhesion,
+            youngs_modulus: youngs.map(|y| y.0),
+            poisson: youngs.map(|y| y.1),
+        }
+    }
+}
+
+/// The units of a physical contact.
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct ContactUnits {
+    /// `m`.
+    pub contact_size: &'static str,
+    /// `m`.
+    pub indentation: &'static str,
+    /// `N` or `N/m`.
+    pub load: &'static str,
+    /// `rad`.
+    pub wetting_angle: &'static str,
+    /// The definition of `F` ([`Indenter::load_number_definition`]).
+    pub F: &'static str,
+}
+
+/// A contact in SI units (`elastocap contact --json`, Python `contact(...)`): the selected
+/// branch's keys at the top level, every branch in `branches`.
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct ContactReport {
+    /// The selected branch: the stable one under load control with the largest contact.
+    #[serde(flatten)]
+    pub selected: BranchReport,
+    /// `"cylinder"` or `"sphere"`.
+    pub geometry: &'static str,
+    /// `"load"` or `"contact_size"`.
+    pub given: &'static str,
+    /// The elastocapillary number ω.
+    pub omega: f64,
+    /// Wetting angle θ (rad), `W = γ(1 + cos θ)`.
+    pub wetting_angle: f64,
+    /// θ in degrees.
+    pub wetting_angle_degrees: f64,
+    /// The regime in words.
+    pub regime_description: &'static str,
+    /// `(W/γ)^{1/2}`, which the small-slope theory assumes small.
+    pub slope_parameter: f64,
+    /// `ℓ/R` of the selected branch, which the small-slope theory assumes small.
+    pub contact_size_ratio: f64,
+    /// The warning when `(W/γ)^{1/2}` is not small.
+    pub small_slope_warning: Option<String>,
+    /// Every validity warning (`(W/γ)^{1/2}` or `ℓ/R` not small).
+    pub validity_warnings: Vec<String>,
+    /// How the indentation is referenced.
+    pub indentation_gauge: String,
+    /// Whether several contacts carry the load.
+    pub multiple_solutions: bool,
+    /// Every contact that carries the load, smallest first.
+    pub branches: Vec<BranchReport>,
+    /// Notes (branches outside the solver's range).
+    pub notes: Vec<String>,
+    /// The material.
+    pub material: MaterialReport,
+    /// Cylinder: the far-field reference length `L` (m).
+    pub reference_length: Option<f64>,
+    /// Units.
+    pub units: ContactUnits,
+    /// The library version.
+    pub version: &'static str,
+}
+
+impl ContactReport {
+    /// The report of the contacts `solutions` (branch `selected` at the top level).
+    pub fn new(
+        indenter: Indenter,
+        material: &MaterialReport,
+        m: &Material,
+        options: &Options,
+        solutions: &LoadSolutions,
+        selected: usize,
+        given: &'static str,
+    ) -> ContactReport {
+        let c = &solutions.branches[selected];
+        let theta = wetting_angle(m);
+        let ratio = c.contact_size / m.radius;
+        ContactReport {
+            selected: c.into(),
+            geometry: indenter.name(),
+            given,
+            omega: omega(indenter, m),
+            wetting_angle: theta,
+            wetting_angle_degrees: theta.to_degrees(),
+            regime_description: c.regime.description(),
+            slope_parameter: m.slope_parameter(),
+            contact_size_ratio: ratio,
+            small_slope_warning: m.small_slope_warning(),
+            validity_warnings: m.validity_warnings(c.contact_size),
+            indentation_gauge: indentation_gauge(indenter, options),
+            multiple_solutions: solutions.branches.len() > 1,
+            branches: solutions.branches.iter().map(BranchReport::from).collect(),
+            notes: solutions.notes.clone(),
+            material: *material,
+            reference_length: options.reference_length,
+            units: ContactUnits {
+                contact_size: "m",
+                indentation: "m",
+                load: indenter.load_unit(),
+                wetting_angle: "rad",
+                F: indenter.load_number_definition(),
+            },
+            version: VERSION,
+        }
+    }
+}
+
+/// A pull-off (`elastocap pulloff --json`, Python `pulloff(...)`).
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct PullOffReport {
+    /// `"load"` or `"displacement"`.
+    pub control: &'static str,
+    /// The pull-off force (N, or N/m); negative = tensile.
+    pub pull_off_force: f64,
+    /// Its estimated absolute error.
+    pub pull_off_force_error: f64,
+    /// `pull_off_force_error / |pull_off_force|`.
+    pub relative_error: f64,
+    /// The contact size at pull-off (m).
+    pub contact_size_at_pull_off: f64,
+    /// Its estimated absolute error (m).
+    pub contact_size_error: f64,
+    /// The indentation at pull-off (m), where computed.
+    pub indentation_at_pull_off: Option<f64>,
+    /// `S` at pull-off (`null` if infinite).
+    #[serde(rename = "S")]
+    #[schemars(with = "Option<f64>")]
+    pub tension_number: f64,
+    /// `A` at pull-off (`null` if infinite).
+    #[serde(rename = "A")]
+    #[schemars(with = "Option<f64>")]
+    pub adhesion_number: f64,
+    /// `F` at pull-off (`null` if not finite).
+    #[serde(rename = "F")]
+    #[schemars(with = "Option<f64>")]
+    pub load_number: f64,
+    /// The elastocapillary number ω.
+    pub omega: f64,
+    /// The JKR pull-off force under load control.
+    pub jkr_pull_off_force: f64,
+    /// `pull_off_force / |jkr_pull_off_force|`.
+    pub ratio_to_jkr: f64,
+    /// Whether the liquid asymptote gave the load (beyond `S = 1e6`).
+    pub liquid_asymptote: bool,
+    /// `N` or `N/m`.
+    pub load_unit: &'static str,
+    /// `"cylinder"` or `"sphere"`.
+    pub geometry: &'static str,
+    /// The liquid-limit pull-off force.
+    pub liquid_pull_off_force: f64,
+    /// Wetting angle θ (rad).
+    pub wetting_angle: f64,
+    /// `(W/γ)^{1/2}`, which the small-slope theory assumes small.
+    pub slope_parameter: f64,
+    /// `ℓ/R` at pull-off, which the small-slope theory assumes small.
+    pub contact_size_ratio: f64,
+    /// Every validity warning (`(W/γ)^{1/2}` or `ℓ/R` not small).
+    pub validity_warnings: Vec<String>,
+    /// The material.
+    pub material: MaterialReport,
+    /// Cylinder: the far-field reference length `L` (m).
+    pub reference_length: Option<f64>,
+    /// The library version.
+    pub version: &'static str,
+}
+
+impl PullOffReport {
+    /// The report of a pull-off.
+    pub fn new(
+        indenter: Indenter,
+        material: &MaterialReport,
+        m: &Material,
+        options: &Options,
+        p: &PullOff,
+    ) -> PullOffReport {
+        PullOffReport {
+            control: p.control.name(),
+            pull_off_force: p.force,
+            pull_off_force_error: p.force_error,
+            relative_error: p.force_error / p.force.abs(),
+            contact_size_at_pull_off: p.contact_size,
+            contact_size_error: p.contact_size_error,
+            indentation_at_pull_off: p.indentation,
+            tension_number: p.tension_number,
+            adhesion_number: p.adhesion_number,
+            load_number: p.load_number,
+            omega: p.omega,
+            jkr_pull_off_force: p.jkr_force,
+            ratio_to_jkr: p.force / p.jkr_force.abs(),
+            liquid_asymptote: p.liquid_asymptote,
+            load_unit: indenter.load_unit(),
+            geometry: indenter.name(),
+            liquid_pull_off_force: m.liquid_pull_off_force(indenter),
+            wetting_angle: wetting_angle(m),
+            slope_parameter: m.slope_parameter(),
+            contact_size_ratio: p.contact_size / m.radius,
+            validity_warnings: m.validity_warnings(p.contact_size),
+            material: *material,
+            reference_length: options.reference_length,
+            version: VERSION,
+        }
+    }
+}
+
+/// The plot files written by `--plot`.
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct PlotFiles {
+    /// The SVG master.
+    pub svg: String,
+    /// The PNG rendering.
+    pub png: String,
+}
+
+/// A fit of measured contacts (`elastocap fit --json`, Python `fit(...)`).
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct FitReport {
+    /// `"cylinder"` or `"sphere"`.
+    pub geometry: &'static str,
+    /// Indenter radius `R` (m).
+    pub radius: f64,
+    /// Number of data points.
+    pub points: usize,
+    /// Fitted `μ` (Pa).
+    pub shear_modulus: f64,
+    /// Its standard error.
+    pub shear_modulus_error: Option<f64>,
+    /// Fitted `W` (J/m²).
+    pub work_of_adhesion: f64,
+    /// Its standard error.
+    pub work_of_adhesion_error: Option<f64>,
+    /// `γ` (N/m), fitted or fixed.
+    pub surface_tension: f64,
+    /// Its standard error (`null` when fixed).
+    pub surface_tension_error: Option<f64>,
+    /// Whether `γ` was fixed.
+    pub surface_tension_fixed: bool,
+    /// The fitted parameters, in the order of `correlation`.
+    pub parameters: Vec<&'static str>,
+    /// Correlation matrix of the parameters.
+    pub correlation: Vec<Vec<f64>>,
+    /// RMS load residual.
+    pub load_rms: f64,
+    /// RMS indentation residual.
+    pub indentation_rms: Option<f64>,
+    /// Load residuals `f(ℓ_i) − P_i`.
+    pub load_residuals: Vec<f64>,
+    /// Indentation residuals, if measured.
+    pub indentation_residuals: Option<Vec<f64>>,
+    /// ω of the fitted material.
+    pub omega: f64,
+    /// Wetting angle θ (rad) of the fitted material.
+    pub wetting_angle: f64,
+    /// Residual evaluations of the optimiser.
+    pub evaluations: usize,
+    /// Warnings.
+    pub warnings: Vec<String>,
+    /// The plot files, if written.
+    pub plot: Option<PlotFiles>,
+    /// The library version.
+    pub version: &'static str,
+}
+
+impl FitReport {
+    /// The report of a fit of `points` data with `γ` fixed or not.
+    pub fn new(
+        indenter: Indenter,
+        radius: f64,
+        points: usize,
+        surface_tension_fixed: bool,
+        r: &FitResult,
+    ) -> FitReport {
+        let est = |name: &str| {
+            r.parameters
+                .iter()
+                .find(|e| e.name == name)
+                .map(|e| e.standard_error)
+        };
+        let m = &r.material;
+        FitReport {
+            geometry: indenter.name(),
+            radius,
+            points,
+            shear_modulus: m.shear_modulus,
+            shear_modulus_error: est("shear_modulus"),
+            work_of_adhesion: m.work_of_adhesion,
+            work_of_adhesion_error: est("work_of_adhesion"),
+            surface_tension: m.surface_tension,
+            surface_tension_error: est("surface_tension"),
+            surface_tension_fixed,
+            parameters: r.parameters.iter().map(|e| e.name).collect(),
+            correlation: r.correlation.clone(),
+            load_rms: r.load_rms,
+            indentation_rms: r.indentation_rms,
+            load_residuals: r.load_residuals.clone(),
+            indentation_residuals: r.indentation_residuals.clone(),
+            omega: omega(indenter, m),
+            wetting_angle: wetting_angle(m),
+            evaluations: r.evaluations,
+            warnings: r.warnings.clone(),
+            plot: None,
+            version: VERSION,
+        }
+    }
+}
+
+/// The similarity function at given ζ (`elastocap similarity --json`).
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct SimilarityReport {
+    /// ζ = (X − 1)/S.
+    pub zeta: Vec<f64>,
+    /// 𝓗(ζ).
+    pub H: Vec<f64>,
+    /// 𝓗'(ζ).
+    pub H1: Vec<f64>,
+    /// 𝓗''(ζ) (`null` at ζ = 0, where it is +∞).
+    pub H2: Vec<Option<f64>>,
+    /// `c = 1 − γ_E − ln π` of `𝓗'' ≈ −ln ζ + c`.
+    pub log_constant: f64,
+    /// `lim −π ζ^{1/2} 𝓗'(ζ)` (computed: 1).
+    pub asymptote_coefficient: f64,
+    /// The equation, in words.
+    pub equation: &'static str,
+}
+
+impl SimilarityReport {
+    /// The report of `values`.
+    pub fn new(values: &[crate::similarity::SimilarityValues]) -> SimilarityReport {
+        SimilarityReport {
+            zeta: values.iter().map(|v| v.zeta).collect(),
+            H: values.iter().map(|v| v.h).collect(),
+            H1: values.iter().map(|v| v.h1).collect(),
+            H2: values
+                .iter()
+                .map(|v| v.h2.is_finite().then_some(v.h2))
+                .collect(),
+            log_constant: crate::similarity::log_constant(),
+            asymptote_coefficient: crate::similarity::asymptote_coefficient(),
+            equation: "H''(zeta) = -PV int_0^inf H'(z)/(z - zeta) dz, H'(0) = -1 (paper eq. 13)",
+        }
+    }
+}
+
+/// The summary of a collapse onto 𝓗 (`elastocap collapse --json`).
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct CollapseReport {
+    /// `"cylinder"` or `"sphere"`.
+    pub geometry: &'static str,
+    /// `S`.
+    #[serde(rename = "S")]
+    pub tension: f64,
+    /// `A`.
+    #[serde(rename = "A")]
+    pub adhesion: f64,
+    /// `F`.
+    #[serde(rename = "F")]
+    pub load: f64,
+    /// Number of ζ.
+    pub points: usize,
+    /// `max |S(u' − 1)/A − 𝓗''|`.
+    pub max_stress_deviation: f64,
+    /// `max |S u'/A − 𝓗''|` (the paper's eq. 14 form).
+    pub max_paper_stress_deviation: f64,
+    /// `max |(u − X)/A − 𝓗'|`.
+    pub max_slope_deviation: f64,
+    /// Largest numerical error of the scaled stress.
+    pub max_stress_error: f64,
+    /// Largest numerical error of the scaled slope.
+    pub max_slope_error: f64,
+    /// The CSV file written (`--out`), if any.
+    pub out: Option<String>,
+}
+
+impl CollapseReport {
+    /// The summary of `data`.
+    pub fn new(data: &crate::CollapseData) -> CollapseReport {
+        CollapseReport {
+            geometry: data.geometry,
+            tension: data.tension,
+            adhesion: data.adhesion,
+            load: data.load,
+            points: data.points.len(),
+            max_stress_deviation: data.max_stress_deviation,
+            max_paper_stress_deviation: data.max_paper_stress_deviation,
+            max_slope_deviation: data.max_slope_deviation,
+            max_stress_error: data.max_stress_error,
+            max_slope_error: data.max_slope_error,
+            out: None,
+        }
+    }
+}
