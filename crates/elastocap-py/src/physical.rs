@@ -4,11 +4,11 @@
 //! (`python/elastocap/_physical.py`) wraps them in typed result classes.
 
 use crate::args::{indenter, value_error};
-use elastocap::fit::{fit, model_curve, FitData, FitOptions};
 use crate::report::to_py_dict;
+use elastocap::fit::{fit, model_curve, FitData, FitOptions};
 use elastocap::physical::{
-    contact_at_load, contact_at_size, pull_off, Control, LoadSolutions, Material,
-    MaterialSpec, Options,
+    contact_at_load, contact_at_size, pull_off, Control, LoadSolutions, Material, MaterialSpec,
+    Options,
 };
 use elastocap::report::{ContactReport, FitReport, MaterialReport, PullOffReport};
 use pyo3::prelude::*;

@@ -136,7 +136,11 @@ impl PySolution {
             values
                 .iter()
                 .map(|&v| {
-                    let p = if gap { s.evaluate_gap(v) } else { s.evaluate(v) }?;
+                    let p = if gap {
+                        s.evaluate_gap(v)
+                    } else {
+                        s.evaluate(v)
+                    }?;
                     Ok((p, s.evaluate_error(&p)))
                 })
                 .collect::<Result<Vec<_>, Error>>()

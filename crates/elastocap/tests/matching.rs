@@ -10,8 +10,11 @@ use elastocap::asymptotics::{
 };
 use elastocap::collapse::{matching, pull_off, pull_off_at, OuterSolution, PullOff};
 use elastocap::mesh::GridOptions;
+use elastocap::physical::Material;
 use elastocap::solve::Response;
-use elastocap::{solve_cylinder, solve_sphere, Condition, Cylinder, Geometry, Sphere};
+use elastocap::{
+    solve_cylinder, solve_sphere, Condition, Cylinder, Geometry, Indenter, Model, Sphere,
+};
 use std::f64::consts::PI;
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -320,19 +323,46 @@ fn sphere_pull_off_approaches_jkr() {
     check_pull_off(Sphere, 0.2, -1.0, 32f64.sqrt() / 3.0, 7.0 / (3.0 * p2));
 }
 
-/// `pull_off(m)` finds the material's pull-off point: the inverse of `pull_off_at`.
+/// `pull_off(m)` (the library's one pull-off search, `physical::pull_off`, on a canonical
+/// material of that `m`) reproduces the stationarity method `pull_off_at` (the collapse
+/// module's earlier pull-off): at the `S_c` found by the search, `pull_off_at` gives back `m`
+/// and `F_c` within the error estimates, for both geometries.
 #[test]
 fn pull_off_of_a_material() {
-    for m in [1e6, 3e3] {
-        let p = pull_off(Cylinder, m).unwrap();
-        assert!(rel(p.adhesion_per_tension, m) < 1e-12, "{p:?}");
-        let q = pull_off_at(Cylinder, p.tension).unwrap();
-        assert!((q.load - p.load).abs() < 1e-12);
+    for (g, m) in [
+        (Model::half_space(Indenter::Cylinder), 1e6),
+        (Model::half_space(Indenter::Cylinder), 3e3),
+        (Model::half_space(Indenter::Sphere), 1e7),
+        (Model::half_space(Indenter::Sphere), 2e3),
+    ] {
+        let p = pull_off(g, m).unwrap();
+        assert_eq!(p.adhesion_per_tension, m);
+        assert!(rel(p.adhesion, m * p.tension) < 1e-12, "{p:?}");
+        let q = pull_off_at(g, p.tension).unwrap();
+        // F is stationary in S along the family: the location error enters m to first order
+        // and F_c only to second order
+        assert!(rel(q.adhesion_per_tension, m) < 1e-6, "{p:?} {q:?}");
+        let bound = p.error_estimate + q.error_estimate;
+        assert!((q.load - p.load).abs() <= bound, "{p:?} {q:?}");
+        assert!(p.error_estimate < 1e-8 * p.load.abs(), "{p:?}");
         assert!(rel(p.tension, p.jkr.tension) < 0.05);
+        // and it is the physical pull-off of any material with that m
+        let slope = 0.05;
+        let gamma = 2.0 * slope / (PI * m) * 7.0;
+        let material = Material::new(7.0, 1.0, gamma, 0.5 * slope * slope * gamma).unwrap();
+        let f = elastocap::physical::pull_off(
+            g.indenter,
+            &material,
+            elastocap::physical::Control::Load,
+            &Default::default(),
+        )
+        .unwrap();
+        let scale = material.load_scale(g.indenter, f.contact_size);
+        assert!(
+            (f.force / scale - p.load).abs() <= 2.0 * bound,
+            "{f:?} {p:?}"
+        );
     }
-    let p = pull_off(Sphere, 1e7).unwrap();
-    assert!(rel(p.adhesion_per_tension, 1e7) < 1e-12);
-    assert!((p.load + 1.0).abs() < 1e-3);
     assert!(pull_off(Cylinder, -1.0).is_err());
     assert!(pull_off(Cylinder, 1e-3).is_err()); // S_c would be ≫ 1
     assert!(pull_off_at(Cylinder, 1e-8).is_err());

@@ -11,8 +11,7 @@ use elastocap::physical::{
 };
 use elastocap::problem::{Geometry, LoadFunctional, SurfaceDisplacement};
 use elastocap::report::{
-    self, CollapseReport, ContactReport, FitReport, PullOffReport, SimilarityReport,
-    SolutionReport,
+    self, CollapseReport, ContactReport, FitReport, PullOffReport, SimilarityReport, SolutionReport,
 };
 use elastocap::{Condition, Cylinder, Model, Problem, SolverOptions};
 use serde_json::Value;
@@ -150,8 +149,7 @@ fn fit_similarity_and_collapse_validate() {
     assert!(doc["H2"][0].is_null());
     assert_valid("similarity", &doc);
 
-    let data =
-        elastocap::collapse::collapse_with(Cylinder, 1e-2, &Default::default()).unwrap();
+    let data = elastocap::collapse::collapse_with(Cylinder, 1e-2, &Default::default()).unwrap();
     assert_valid(
         "collapse",
         &report::to_value(&CollapseReport::new(&data)).unwrap(),
@@ -229,8 +227,11 @@ impl Geometry for Doubled {
 fn a_new_geometry_reaches_the_solver_the_report_and_the_schema() {
     let s = 0.2;
     let opts = SolverOptions::default();
-    let new = elastocap::solve(&Problem::new(Doubled, s, Condition::Adhesion(3.0)).unwrap(), &opts)
-        .unwrap();
+    let new = elastocap::solve(
+        &Problem::new(Doubled, s, Condition::Adhesion(3.0)).unwrap(),
+        &opts,
+    )
+    .unwrap();
     let old = elastocap::solve(
         &Problem::new(Cylinder, 0.5 * s, Condition::Adhesion(3.0)).unwrap(),
         &opts,

@@ -23,10 +23,13 @@
 use crate::asymptotics::{self, FamilyPoint};
 use crate::error::{Error, Result};
 use crate::mesh::GridOptions;
+use crate::model::{Indenter, Model};
+use crate::physical::{Control, Material};
 use crate::problem::{Condition, Cylinder, Geometry, Problem, TENSION_RANGE};
 use crate::similarity;
 use crate::solve::{log_space, solve, Response, SolverOptions};
 use crate::sphere::Sphere;
+use std::f64::consts::PI;
 
 /// What the matching needs of a geometry: its singular outer solution at `S = 0`, the JKR law and
 /// the exponent `d` of the physical load `f ∝ F ℓ^d` (at fixed material, `ℓ ∝ 1/S`).
@@ -39,6 +42,8 @@ pub trait OuterSolution: Geometry {
     fn jkr_adhesion(&self, tension: f64, load: f64) -> f64;
     /// The JKR pull-off point of the family `A = m S`.
     fn jkr_pull_off(&self, adhesion_per_tension: f64) -> FamilyPoint;
+    /// The indenter of the geometry (for the physical-units searches).
+    fn indenter(&self) -> Indenter;
     /// `d` in `f ∝ F ℓ^d`: 2 for the cylinder (`f = πμℓ²F/R`), 3 for the sphere
     /// (`f = 16μℓ³F/(3R)`).
     fn load_exponent(&self) -> i32;
@@ -61,8 +66,11 @@ impl OuterSolution for Cylinder {
     fn jkr_pull_off(&self, adhesion_per_tension: f64) -> FamilyPoint {
         asymptotics::cylinder_jkr_pull_off(adhesion_per_tension)
     }
+    fn indenter(&self) -> Indenter {
+        Indenter::Cylinder
+    }
     fn load_exponent(&self) -> i32 {
-        2
+        self.indenter().load_exponent()
     }
 }
 
@@ -83,8 +91,65 @@ impl OuterSolution for Sphere {
     fn jkr_pull_off(&self, adhesion_per_tension: f64) -> FamilyPoint {
         asymptotics::sphere_jkr_pull_off(adhesion_per_tension)
     }
+    fn indenter(&self) -> Indenter {
+        Indenter::Sphere
+    }
     fn load_exponent(&self) -> i32 {
-        3
+        self.indenter().load_exponent()
+    }
+}
+
+/// The model's outer solution is its indenter's (the half-space's: the outer problem is JKR's).
+impl OuterSolution for Model {
+    fn stress_intensity(&self, load: f64) -> f64 {
+        self.outer().stress_intensity(load)
+    }
+    fn outer_slope(&self, gap: f64, load: f64) -> f64 {
+        self.outer().outer_slope(gap, load)
+    }
+    fn jkr_adhesion(&self, tension: f64, load: f64) -> f64 {
+        self.outer().jkr_adhesion(tension, load)
+    }
+    fn jkr_pull_off(&self, adhesion_per_tension: f64) -> FamilyPoint {
+        self.outer().jkr_pull_off(adhesion_per_tension)
+    }
+    fn indenter(&self) -> Indenter {
+        self.indenter
+    }
+    fn load_exponent(&self) -> i32 {
+        self.indenter.load_exponent()
+    }
+}
+
+impl Model {
+    fn outer(&self) -> &'static dyn OuterSolutionDyn {
+        match self.indenter {
+            Indenter::Cylinder => &Cylinder,
+            Indenter::Sphere => &Sphere,
+        }
+    }
+}
+
+/// The object-safe part of [`OuterSolution`] (for the delegation of [`Model`]).
+trait OuterSolutionDyn {
+    fn stress_intensity(&self, load: f64) -> f64;
+    fn outer_slope(&self, gap: f64, load: f64) -> f64;
+    fn jkr_adhesion(&self, tension: f64, load: f64) -> f64;
+    fn jkr_pull_off(&self, adhesion_per_tension: f64) -> FamilyPoint;
+}
+
+impl<G: OuterSolution> OuterSolutionDyn for G {
+    fn stress_intensity(&self, load: f64) -> f64 {
+        OuterSolution::stress_intensity(self, load)
+    }
+    fn outer_slope(&self, gap: f64, load: f64) -> f64 {
+        OuterSolution::outer_slope(self, gap, load)
+    }
+    fn jkr_adhesion(&self, tension: f64, load: f64) -> f64 {
+        OuterSolution::jkr_adhesion(self, tension, load)
+    }
+    fn jkr_pull_off(&self, adhesion_per_tension: f64) -> FamilyPoint {
+        OuterSolution::jkr_pull_off(self, adhesion_per_tension)
     }
 }
 
@@ -449,14 +514,14 @@ pub struct PullOff {
 /// `(m, F_c)` at `S_c` on one grid: the `m` that makes `S_c` stationary for `φ = F S^{-d}`, from
 /// `dF/dx = d F` (`x = ln S`) with `F = F_p + m S F_h`, i.e.
 /// `m = (d F_p − F_p,x) / (S [F_h,x + (1 − d) F_h])`; derivatives by the five-point stencil
-/// with step 0.01 in `x` (truncation ~1e-10, rounding ~1e-11 relative).
+/// with step `delta` in `x` (at 0.01: truncation ~1e-10, rounding ~1e-11 relative).
 fn pull_off_on_grid<G: OuterSolution>(
     geometry: G,
     tension: f64,
     grid: &GridOptions,
+    delta: f64,
 ) -> Result<(f64, f64)> {
     let d = f64::from(geometry.load_exponent());
-    let delta = 0.01;
     let mut fp = [0.0; 5];
     let mut fh = [0.0; 5];
     for (i, k) in (-2i32..=2).enumerate() {
@@ -476,7 +541,7 @@ fn pull_off_on_grid<G: OuterSolution>(
 /// `A = m S`, and the load `F_c` there. With `x = ln S` and `F = F_p + m S F_h` (one
 /// [`Response`] per `S`), stationarity `dF/dx = d F` gives
 /// `m = (d F_p − F_p,x) / (S [F_h,x + (1 − d) F_h])` and `F_c = F_p + m S_c F_h`; the
-/// `x`-derivatives come from the five-point stencil with step 0.01 (truncation ~1e-10, rounding
+/// `x`-derivatives come from the five-point stencil with step 0.01 (truncation ~1e-10, estimated by the stencil of step 0.02 and included in the error estimate; rounding
 /// ~1e-11 relative). That the stationary point is the minimum is checked in `tests/matching.rs`.
 /// As `S_c → 0`, `F_c → −3` (cylinder) or `−1` (sphere) and `A_c S_c^{1/2}` follows eq. 15/16.
 ///
@@ -495,8 +560,11 @@ pub fn pull_off_at<G: OuterSolution>(geometry: G, tension: f64) -> Result<PullOf
         step: options.grid.step * options.coarse_ratio,
         ..options.grid
     };
-    let (m, f) = pull_off_on_grid(geometry, tension, &options.grid)?;
-    let (_, f_coarse) = pull_off_on_grid(geometry, tension, &coarse)?;
+    let (m, f) = pull_off_on_grid(geometry, tension, &options.grid, 0.01)?;
+    let (_, f_coarse) = pull_off_on_grid(geometry, tension, &coarse, 0.01)?;
+    // the stencil's truncation is the same on both grids: estimated apart, by the stencil of
+    // twice the step (whose O(δ⁴) truncation is 16 times larger)
+    let (_, f_wide) = pull_off_on_grid(geometry, tension, &options.grid, 0.02)?;
     if !(m.is_finite() && m > 0.0) {
         return Err(Error::NoSolution(format!(
             "no material A/S > 0 has its pull-off at S = {tension} (A/S = {m})"
@@ -507,17 +575,21 @@ pub fn pull_off_at<G: OuterSolution>(geometry: G, tension: f64) -> Result<PullOf
         adhesion: m * tension,
         load: f,
         adhesion_per_tension: m,
-        error_estimate: (f - f_coarse).abs() + 1e3 * f64::EPSILON * f.abs(),
+        error_estimate: (f - f_coarse).abs() + (f - f_wide).abs() + 1e3 * f64::EPSILON * f.abs(),
         jkr: geometry.jkr_pull_off(m),
     })
 }
 
-/// The pull-off point of the material with `m = A/S = (2/π)(2W)^{1/2}Rμ/γ^{3/2}`: solves
-/// `m(S_c) = m` for [`pull_off_at`] by the secant method in `ln S_c`, from the JKR estimate.
+/// The pull-off point of the material with `m = A/S = (2/π)(2W)^{1/2}Rμ/γ^{3/2}` under load
+/// control: the one pull-off search of the library, [`crate::physical::pull_off`], on a
+/// canonical material of that `m` (`R = μ = 1`, `(2W/γ)^{1/2} = 0.1`, `γ = 0.2/(π m)`; the
+/// dimensionless family `(S, A) = (s/ℓ, a/ℓ)` depends on the material only through `m = a/s`).
+/// `error_estimate` is the search's force error in units of the load scale at `ℓ_c`.
+/// [`pull_off_at`] is the independent check: the stationarity condition at a given `S_c`.
 ///
 /// # Errors
 /// [`Error::InvalidParameter`] for a non-positive `m`; [`Error::NoSolution`] if the pull-off
-/// lies outside `S ∈ [1e-6, 1]` or the iteration fails to converge.
+/// lies outside `S ∈ [1e-6, 1]`; the search's errors.
 pub fn pull_off<G: OuterSolution>(geometry: G, adhesion_per_tension: f64) -> Result<PullOff> {
     let m = adhesion_per_tension;
     if !(m.is_finite() && m > 0.0) {
@@ -527,38 +599,31 @@ pub fn pull_off<G: OuterSolution>(geometry: G, adhesion_per_tension: f64) -> Res
             range: "finite and > 0".into(),
         });
     }
-    let (lo, hi) = (TENSION_RANGE.0.ln(), 0.0);
     let outside = || {
         Error::NoSolution(format!(
             "the pull-off of A/S = {m} lies outside S in [1e-6, 1]"
         ))
     };
-    let residual = |x: f64| -> Result<(f64, PullOff)> {
-        let p = pull_off_at(geometry, x.exp())?;
-        Ok((p.adhesion_per_tension.ln() - m.ln(), p))
+    let slope = 0.1;
+    let gamma = 2.0 * slope / (PI * m);
+    let material = Material::new(1.0, 1.0, gamma, 0.5 * slope * slope * gamma)?;
+    let indenter = geometry.indenter();
+    let options = crate::physical::Options {
+        step: Some(SolverOptions::for_geometry(&geometry).grid.step),
+        reference_length: None,
     };
-    let mut x0 = geometry.jkr_pull_off(m).tension.ln().clamp(lo, hi);
-    let mut r0 = residual(x0)?.0;
-    let mut x1 = (x0 + if x0 < hi - 0.05 { 0.05 } else { -0.05 }).clamp(lo, hi);
-    for _ in 0..40 {
-        let (r1, p1) = residual(x1)?;
-        if r1.abs() < 1e-13 || (x1 - x0).abs() < 1e-14 {
-            return Ok(p1);
-        }
-        if r1 == r0 {
-            break;
-        }
-        let x2 = x1 - r1 * (x1 - x0) / (r1 - r0);
-        if !x2.is_finite() {
-            break;
-        }
-        if x2 < lo - 1e-9 || x2 > hi + 1e-9 {
-            return Err(outside());
-        }
-        (x0, r0) = (x1, r1);
-        x1 = x2.clamp(lo, hi);
+    let p = crate::physical::pull_off(indenter, &material, Control::Load, &options)
+        .map_err(|_| outside())?;
+    if p.liquid_asymptote || !(TENSION_RANGE.0..=1.0).contains(&p.tension_number) {
+        return Err(outside());
     }
-    Err(Error::NoSolution(format!(
-        "the pull-off search for A/S = {m} did not converge"
-    )))
+    let scale = material.load_scale(indenter, p.contact_size);
+    Ok(PullOff {
+        tension: p.tension_number,
+        adhesion: p.adhesion_number,
+        load: p.load_number,
+        adhesion_per_tension: m,
+        error_estimate: p.force_error / scale,
+        jkr: geometry.jkr_pull_off(m),
+    })
 }
