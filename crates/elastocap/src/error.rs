@@ -6,7 +6,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum Error {
     /// An input is NaN, infinite or outside its supported range.
-    #[error("invalid {name} = {value}: must be {range}")]
+    #[error("invalid {name} = {v}: must be {range}", v = crate::format::exact(*.value))]
     InvalidParameter {
         /// The parameter, with its symbol and long name, e.g. `S (surface tension number)`.
         name: &'static str,
@@ -29,6 +29,10 @@ pub enum Error {
     /// non-adhesive load would need A < 0).
     #[error("no solution: {0}")]
     NoSolution(String),
+    /// Valid inputs whose derived quantities (e.g. the elastocapillary length `πγ/(2μ)`) lie
+    /// beyond what the solver supports; the message names the inputs that caused it.
+    #[error("beyond the supported range: {0}")]
+    Unsupported(String),
     /// The discretised problem could not be solved (singular or non-finite system).
     #[error("numerical failure: {0}")]
     Numerical(String),

@@ -37,6 +37,20 @@ pub fn significant(v: f64, digits: usize) -> String {
     }
 }
 
+/// `v` exactly (the shortest representation that reads back as `v`), as people write it:
+/// plain decimals for `1e-4 ≤ |v| < 1e15` (`0.3`, `-1`, `250000`), otherwise the exponent form
+/// (`1e-6`, `1e300`, `6.644867773e9` is written `6644867773`).
+pub fn exact(v: f64) -> String {
+    let a = v.abs();
+    if !v.is_finite() {
+        significant(v, 1)
+    } else if a == 0.0 || (1e-4..1e15).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 fn trim(s: &str) -> String {
     if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -61,5 +75,11 @@ mod tests {
         assert_eq!(number(123.456789), "123.457");
         assert_eq!(number(f64::NAN), "NaN");
         assert_eq!(number(0.0), "0");
+        assert_eq!(exact(1e300), "1e300");
+        assert_eq!(exact(0.3), "0.3");
+        assert_eq!(exact(-1.0), "-1");
+        assert_eq!(exact(1e-7), "1e-7");
+        assert_eq!(exact(6644867773.0), "6644867773");
+        assert_eq!(exact(f64::INFINITY), "inf");
     }
 }

@@ -421,3 +421,50 @@ fn pull_off_accuracy_against_a_finer_grid() {
         );
     }
 }
+
+/// Inputs that are valid one by one but whose derived scales the solver cannot cover are
+/// reported in terms of the inputs the user gave (not of S, A or l), before any computation.
+#[test]
+fn derived_quantities_are_reported_by_the_inputs() {
+    let opts = Options::default();
+    let message = |r: elastocap::Result<()>| r.unwrap_err().to_string();
+    // a material far too stiff for elastocapillarity: A > 1e9 everywhere
+    let stiff = Material::new(1e-3, 1e300, 0.03, 1e-3).unwrap();
+    let e = message(contact_at_load(Indenter::Sphere, &stiff, 0.0, &opts).map(|_| ()));
+    assert!(e.contains("mu = 1e300 Pa") && e.contains("JKR"), "{e}");
+    assert!(!e.contains("A (adhesion number)"), "{e}");
+    // a radius below the smallest contact the solver covers
+    let tiny = Material::new(1e-300, 1e3, 0.03, 1e-3).unwrap();
+    let e = message(pull_off(Indenter::Sphere, &tiny, Control::Load, &opts).map(|_| ()));
+    assert!(e.contains("R = 1e-300 m") && e.contains("l << R"), "{e}");
+    // an elastocapillary length that overflows
+    let extreme = Material::new(1.0, 1e-300, 1e300, 1e300).unwrap();
+    let e = message(contact_at_load(Indenter::Cylinder, &extreme, 0.0, &opts).map(|_| ()));
+    assert!(e.contains("gamma = 1e300 N/m") && !e.contains("NaN"), "{e}");
+    // omega beyond its range names omega
+    let e = message(
+        pull_off_against_omega(Indenter::Sphere, Control::Load, 1e300, None, None).map(|_| ()),
+    );
+    assert!(e.contains("omega (elastocapillary number) = 1e300"), "{e}");
+    assert!(!e.contains("gamma"), "{e}");
+}
+
+/// A fit of data whose contact sizes are in µm instead of m names the data point and the units.
+#[test]
+fn fit_with_wrong_units_names_the_data() {
+    use elastocap::fit::{fit, FitData, FitOptions};
+    let data = FitData {
+        load: vec![1e-6, 2e-6, 3e-6, 4e-6, 5e-6],
+        contact_size: vec![10.0, 12.0, 14.0, 16.0, 18.0],
+        indentation: None,
+    };
+    let options = FitOptions {
+        surface_tension: Some(0.03),
+        step: None,
+    };
+    let e = fit(Indenter::Sphere, 1e-5, &data, &options)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("check the units of the data"), "{e}");
+    assert!(e.contains("contact_size = "), "{e}");
+}

@@ -315,13 +315,28 @@ impl Problem3<'_> {
         let mut j = DMatrix::zeros(m, np);
         let mat = self.material(&self.params.clone());
         for i in 0..n {
-            let mp = model_point(
-                self.table,
-                self.indenter,
-                self.radius,
-                mat,
-                self.data.contact_size[i],
-            )?;
+            let l = self.data.contact_size[i];
+            let mp =
+                model_point(self.table, self.indenter, self.radius, mat, l).map_err(
+                    |e| match e {
+                        Error::InvalidParameter { value, .. } => {
+                            let f = crate::format::number;
+                            Error::Unsupported(format!(
+                                "the fit reached S = pi gamma/(2 mu l) = {} at data point {} \
+                             (contact_size = {} m) with mu = {} Pa, gamma = {} N/m, outside \
+                             the solver's range [1e-6, 1e6]: check the units of the data \
+                             (contact sizes in m, loads in {})",
+                                f(value),
+                                i + 1,
+                                f(l),
+                                f(mat.0),
+                                f(mat.2),
+                                self.indenter.load_unit()
+                            ))
+                        }
+                        e => e,
+                    },
+                )?;
             r[i] = (mp.load - self.data.load[i]) * self.load_weight;
             for k in 0..np {
                 j[(i, k)] = mp.load_grad[k] * self.load_weight;

@@ -58,6 +58,13 @@ pub const SMALL_SLOPE_LIMIT: f64 = 0.25;
 /// accurate: a warning.
 pub const CONTACT_SIZE_LIMIT: f64 = 0.25;
 
+/// The largest `m = A/S = (2/π) Rμ(2W)^{1/2}/γ^{3/2}` the physical layer accepts
+/// ([`Material::check_scales`]): `A ≤ 1e9` at `S ≥ 1e-6`.
+pub const MATERIAL_RATIO_MAX: f64 = 1e15;
+
+/// The range of the elastocapillary number ω of [`pull_off_against_omega`].
+pub const OMEGA_RANGE: (f64, f64) = (1e-12, 1e12);
+
 /// Regime thresholds on `S` (see [`regime`]).
 pub const JKR_TENSION_LIMIT: f64 = 0.1;
 /// `S` above which a contact is called liquid-like (see [`regime`]).
@@ -339,6 +346,53 @@ impl Material {
             .collect()
     }
 
+    /// Checks that the solver's range of contacts exists for this material, and reports the
+    /// inputs when it does not: the elastocapillary length `s = πγ/(2μ)` and `a = R(2W/γ)^{1/2}`
+    /// must be representable; the smallest contact the solver covers (`S = 1e6`, `ℓ = s/1e6`)
+    /// must be small against `R`; and `m = A/S = a/s` at most [`MATERIAL_RATIO_MAX`], since the
+    /// solver needs `A ≤ 1e9` at `S ≥ 1e-6` (a stiffer material has no elastocapillary effect:
+    /// JKR applies).
+    pub fn check_scales(&self) -> Result<()> {
+        let f = crate::format::number;
+        let (s, a) = (self.tension_length(), self.adhesion_length());
+        let (lo, hi) = self.size_range();
+        let inputs = format!(
+            "R = {} m, mu = {} Pa, gamma = {} N/m, W = {} J/m^2",
+            f(self.radius),
+            f(self.shear_modulus),
+            f(self.surface_tension),
+            f(self.work_of_adhesion)
+        );
+        if !(s.is_finite() && lo > 0.0 && hi.is_finite() && a.is_finite() && a > 0.0) {
+            return Err(Error::Unsupported(format!(
+                "the elastocapillary length pi gamma/(2 mu) = {} m or the adhesion length \
+                 R (2W/gamma)^(1/2) = {} m is not representable ({inputs})",
+                f(s),
+                f(a)
+            )));
+        }
+        if lo >= self.radius {
+            return Err(Error::Unsupported(format!(
+                "the smallest contact the solver covers, pi gamma/(2 mu)/1e6 = {} m (S = 1e6), is \
+                 not smaller than the indenter radius R = {} m: the small-slope theory needs \
+                 l << R ({inputs})",
+                f(lo),
+                f(self.radius)
+            )));
+        }
+        let m = a / s;
+        if !(m <= MATERIAL_RATIO_MAX) {
+            return Err(Error::Unsupported(format!(
+                "(2/pi) R mu (2W)^(1/2)/gamma^(3/2) = {} exceeds {} ({inputs}): every contact in \
+                 the solver's range S >= 1e-6 would have A > 1e9; surface tension is negligible \
+                 for this material (JKR applies)",
+                f(m),
+                f(MATERIAL_RATIO_MAX)
+            )));
+        }
+        Ok(())
+    }
+
     /// Surface tension number `S = πγ/(2μℓ)` at contact size `ℓ`.
     pub fn tension_number(&self, contact_size: f64) -> f64 {
         self.tension_length() / contact_size
@@ -575,6 +629,7 @@ struct LoadValue {
 impl Family {
     fn new(indenter: Indenter, material: &Material, options: &Options) -> Result<Family> {
         options.validate(indenter)?;
+        material.check_scales()?;
         Ok(Family {
             indenter,
             material: *material,
@@ -599,8 +654,10 @@ impl Family {
                 name: "l (contact size, m)",
                 value: l,
                 range: format!(
-                    "finite and in [{lo:e}, {hi:e}] (S = pi gamma/(2 mu l) in [1e-6, 1e6], the \
-                     solver's range)"
+                    "finite and in [{}, {}] (S = pi gamma/(2 mu l) in [1e-6, 1e6], the solver's \
+                     range)",
+                    crate::format::number(lo),
+                    crate::format::number(hi)
                 ),
             })
         }
@@ -1430,7 +1487,12 @@ pub fn pull_off_against_omega(
     reference_ratio: Option<f64>,
     step: Option<f64>,
 ) -> Result<PullOff> {
-    positive("omega (elastocapillary number)", omega)?;
+    crate::error::check_range(
+        "omega (elastocapillary number)",
+        omega,
+        OMEGA_RANGE.0,
+        OMEGA_RANGE.1,
+    )?;
     let gamma = 0.1 * omega.powf(1.5);
     // ω = γ/(μ ℓ_*), ℓ_*³ = k W R²/μ
     let l_star = gamma / omega;
