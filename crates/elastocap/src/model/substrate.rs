@@ -10,7 +10,7 @@
 #[derive(
     Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize,
 )]
-#[serde(rename_all = "snake_case", tag = "kind")]
+#[serde(rename_all = "kebab-case", tag = "kind")]
 pub enum Substrate {
     /// The elastic half-space (paper).
     #[default]
@@ -18,10 +18,10 @@ pub enum Substrate {
 }
 
 impl Substrate {
-    /// `"half_space"`.
+    /// `"half-space"` (the `kind` of the JSON `substrate`).
     pub fn name(&self) -> &'static str {
         match self {
-            Substrate::HalfSpace => "half_space",
+            Substrate::HalfSpace => "half-space",
         }
     }
 }

@@ -1,0 +1,327 @@
+//! Every contact that carries a load (the branches and their stability) and the load curve.
+
+use super::*;
+
+/// The contact of size `ℓ` (m): `S = πγ/(2μℓ)`, `A = (2WR²/(γℓ²))^{1/2}`, then `F` from the
+/// solver, `f = F·16μℓ³/(3R)` (sphere) or `F·πμℓ²/R` (cylinder), `δ = δ̂ℓ²/R` (module docs), and
+/// the stability from `df/dℓ`, `dδ/dℓ`. `ℓ` must lie in [`Material::size_range`].
+pub fn contact_at_size(
+    indenter: Indenter,
+    material: &Material,
+    contact_size: f64,
+    options: &Options,
+) -> Result<Contact> {
+    let family = Family::new(indenter, material, options)?;
+    family.check_size(contact_size)?;
+    family.contact(contact_size)
+}
+
+/// All contacts carrying the load `P` (N, or N/m), in increasing contact size.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadSolutions {
+    /// The imposed load.
+    pub load: f64,
+    /// Every solution in the solver's range, smallest contact first.
+    pub branches: Vec<Contact>,
+    /// Index in `branches` of the stable branch with the largest contact (the one a load-
+    /// controlled experiment follows), if any.
+    pub selected: Option<usize>,
+    /// Branches that exist outside the solver's range (`S > 1e6` or `S < 1e-6`), in words.
+    pub notes: Vec<String>,
+}
+
+impl LoadSolutions {
+    /// The stable branch with the largest contact.
+    pub fn stable(&self) -> Option<&Contact> {
+        self.selected.map(|i| &self.branches[i])
+    }
+}
+
+/// A log-spaced scan of `g(ln ℓ)`.
+pub(super) fn scan(
+    t_lo: f64,
+    t_hi: f64,
+    per_unit: f64,
+    g: &mut dyn FnMut(f64) -> Result<f64>,
+) -> Result<Vec<(f64, f64)>> {
+    let n = (((t_hi - t_lo) * per_unit).ceil() as usize).max(2);
+    (0..=n)
+        .map(|i| {
+            let t = if i == n {
+                t_hi
+            } else {
+                t_lo + (t_hi - t_lo) * i as f64 / n as f64
+            };
+            Ok((t, g(t)?))
+        })
+        .collect()
+}
+
+/// The contacts that carry the load `P`: every `ℓ` in the solver's range with `f(ℓ) = P`, found
+/// by a log-spaced scan (5 per e-fold), a Brent refinement of every local extremum of the scan
+/// and Brent root finding in every bracket. Each carries its stability (`df/dℓ > 0` under load
+/// control). Roots to relative 1e-12 in `ℓ`.
+pub fn contact_at_load(
+    indenter: Indenter,
+    material: &Material,
+    load: f64,
+    options: &Options,
+) -> Result<LoadSolutions> {
+    if !load.is_finite() {
+        return Err(Error::InvalidParameter {
+            name: "P (load)",
+            value: load,
+            range: "finite".into(),
+        });
+    }
+    let family = Family::new(indenter, material, options)?;
+    let (lo, hi) = material.size_range();
+    let (t_lo, t_hi) = (lo.ln(), hi.ln());
+    let mut g = |t: f64| family.load(t.exp().clamp(lo, hi), false).map(|f| f - load);
+    let mut samples = scan(t_lo, t_hi, 2.0, &mut g)?;
+    // refine local extrema of the scan (two roots can hide between two samples)
+    let mut extra = Vec::new();
+    for w in samples.windows(3) {
+        let (a, b, c) = (w[0], w[1], w[2]);
+        let is_min = b.1 <= a.1 && b.1 <= c.1;
+        let is_max = b.1 >= a.1 && b.1 >= c.1;
+        if is_min || is_max {
+            let sign = if is_min { 1.0 } else { -1.0 };
+            let (t, v) = brent_min(&mut |t| Ok(sign * g(t)?), a.0, c.0, 1e-10)?;
+            extra.push((t, sign * v));
+        }
+    }
+    samples.extend(extra);
+    samples.sort_by(|p, q| p.0.total_cmp(&q.0));
+    samples.dedup_by(|p, q| (p.0 - q.0).abs() < 1e-13);
+    let mut roots = Vec::new();
+    for w in samples.windows(2) {
+        let ((ta, ga), (tb, gb)) = (w[0], w[1]);
+        if ga == 0.0 {
+            roots.push(ta);
+        } else if ga * gb < 0.0 {
+            roots.push(brent_root(&mut g, ta, tb, ga, gb, 1e-13)?);
+        }
+    }
+    if let Some(&(t, v)) = samples.last() {
+        if v == 0.0 {
+            roots.push(t);
+        }
+    }
+    roots.dedup_by(|p, q| (*p - *q).abs() < 1e-12);
+    let mut branches = roots
+        .iter()
+        .map(|&t| family.contact(t.exp().clamp(lo, hi)))
+        .collect::<Result<Vec<_>>>()?;
+    branches.sort_by(|p, q| p.contact_size.total_cmp(&q.contact_size));
+    let mut notes = Vec::new();
+    // beyond the small-contact end (S > 1e6): the liquid asymptote tells whether f reaches P
+    let first = samples[0].1 + load;
+    let below = family.load(lo * 1e-3, true)?;
+    if (first - load) * (below - load) < 0.0 {
+        notes.push(format!(
+            "a further (unstable) branch lies at a contact size below {lo:e} m (S > 1e6, outside \
+             the solver's range): not computed"
+        ));
+    }
+    let last = samples[samples.len() - 1].1;
+    if last < 0.0 {
+        notes.push(format!(
+            "a (stable) branch lies at a contact size above {hi:e} m (S < 1e-6, outside the \
+             solver's range): not computed"
+        ));
+    }
+    let selected = branches
+        .iter()
+        .enumerate()
+        .rev()
+        .find(|(_, c)| c.stable_load_control)
+        .map(|(i, _)| i);
+    if branches.is_empty() {
+        let min = samples
+            .iter()
+            .map(|p| p.1 + load)
+            .fold(f64::INFINITY, f64::min);
+        let why = if last < 0.0 {
+            format!(
+                "the load {load:e} {} needs a contact size above {hi:e} m (S < 1e-6, outside \
+                 the solver's range [1e-6, 1e6])",
+                indenter.load_unit()
+            )
+        } else if notes.is_empty() {
+            format!(
+                "the load {load:e} {} is below the pull-off force (the minimum load over the \
+                 family, about {min:e}): no contact",
+                indenter.load_unit()
+            )
+        } else {
+            format!(
+                "the load {load:e} {} is carried only by contacts outside the solver's range \
+                 (contact sizes below {lo:e} m, S > 1e6)",
+                indenter.load_unit()
+            )
+        };
+        return Err(Error::NoSolution(why));
+    }
+    Ok(LoadSolutions {
+        load,
+        branches,
+        selected,
+        notes,
+    })
+}
+
+/// Options of [`load_curve`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurveOptions {
+    /// Smallest contact size (m); default `max(ℓ_min, ℓ_c/30)` with `ℓ_c` the load-controlled
+    /// pull-off size.
+    pub size_min: Option<f64>,
+    /// Largest contact size (m); default `min(ℓ_max, 2 ℓ₀)` with `ℓ₀` the zero-load size.
+    pub size_max: Option<f64>,
+    /// Number of log-spaced points (the pull-off points are added).
+    pub points: usize,
+}
+
+impl Default for CurveOptions {
+    fn default() -> Self {
+        CurveOptions {
+            size_min: None,
+            size_max: None,
+            points: 121,
+        }
+    }
+}
+
+/// A load curve: contacts along the family, in increasing size, with the pull-off points. The
+/// slopes `df/dℓ`, `dδ/dℓ` of its points are differences between neighbouring points.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadCurve {
+    /// The contacts, smallest first; each marked stable or unstable.
+    pub points: Vec<Contact>,
+    /// Pull-off under load control (minimum of `f`), if it lies in the range.
+    pub pull_off_load: Option<PullOff>,
+    /// Pull-off under displacement control (minimum of `δ`), if defined and in the range.
+    pub pull_off_displacement: Option<PullOff>,
+}
+
+/// The load against contact size and indentation over the adhesive range (see
+/// [`CurveOptions`]), each point with `f`, `δ`, `S`, `A`, `F` and its stability under load
+/// (`df/dℓ > 0`) and displacement control (`dδ/dℓ > 0`).
+pub fn load_curve(
+    indenter: Indenter,
+    material: &Material,
+    curve: &CurveOptions,
+    options: &Options,
+) -> Result<LoadCurve> {
+    let family = Family::new(indenter, material, options)?;
+    let (lo, hi) = material.size_range();
+    if curve.points < 2 || curve.points > 100_000 {
+        return Err(Error::InvalidParameter {
+            name: "points",
+            value: curve.points as f64,
+            range: "in [2, 100000]".into(),
+        });
+    }
+    let pull_load = pull_off(indenter, material, Control::Load, options)
+        .ok()
+        .filter(|p| !p.liquid_asymptote && p.contact_size >= lo);
+    let pull_disp = if family.fixed_reference() {
+        pull_off(indenter, material, Control::Displacement, options).ok()
+    } else {
+        None
+    };
+    let l_min = match curve.size_min {
+        Some(l) => family.check_size(l)?,
+        None => pull_load
+            .as_ref()
+            .map(|p| p.contact_size / 30.0)
+            .unwrap_or(material.reference_size(indenter) * 1e-3)
+            .max(lo),
+    };
+    let l_max = match curve.size_max {
+        Some(l) => family.check_size(l)?,
+        None => {
+            let start = pull_load
+                .as_ref()
+                .map(|p| p.contact_size)
+                .unwrap_or(l_min)
+                .max(l_min);
+            zero_load_size(&family, start)
+                .map(|l0| 2.0 * l0)
+                .unwrap_or(material.reference_size(indenter) * 2.0)
+                .min(hi)
+        }
+    };
+    if l_min >= l_max {
+        return Err(Error::InvalidParameter {
+            name: "l_min (smallest contact size, m)",
+            value: l_min,
+            range: format!("below the largest contact size {l_max:e}"),
+        });
+    }
+    let mut sizes = crate::solve::log_space(l_min, l_max, curve.points);
+    for p in pull_load.iter().chain(pull_disp.iter()) {
+        if p.contact_size > l_min && p.contact_size < l_max {
+            sizes.push(p.contact_size);
+        }
+    }
+    sizes.sort_by(f64::total_cmp);
+    sizes.dedup();
+    let mut points = sizes
+        .iter()
+        .map(|&l| family.contact_with(l, false))
+        .collect::<Result<Vec<_>>>()?;
+    // slopes from the neighbours (central inside, one-sided at the ends)
+    let n = points.len();
+    let slopes: Vec<(f64, Option<f64>)> = (0..n)
+        .map(|i| {
+            let (a, b) = (&points[i.saturating_sub(1)], &points[(i + 1).min(n - 1)]);
+            let dl = b.contact_size - a.contact_size;
+            let d = a
+                .indentation_slope
+                .map(|_| (b.indentation - a.indentation) / dl);
+            ((b.load - a.load) / dl, d)
+        })
+        .collect();
+    for (c, (ls, ds)) in points.iter_mut().zip(slopes) {
+        c.load_slope = ls;
+        c.indentation_slope = ds;
+        c.stable_load_control = ls > 0.0;
+        c.stable_displacement_control = ds.map(|d| d > 0.0);
+        // the turning points themselves are marginal: marked by the side they bound
+        if let Some(p) = &pull_load {
+            c.stable_load_control = c.contact_size >= p.contact_size;
+        }
+        if let Some(p) = &pull_disp {
+            c.stable_displacement_control = Some(c.contact_size >= p.contact_size);
+        }
+    }
+    Ok(LoadCurve {
+        points,
+        pull_off_load: pull_load,
+        pull_off_displacement: pull_disp,
+    })
+}
+
+/// The zero-load contact size on the stable branch, searching upward from `start`.
+fn zero_load_size(family: &Family, start: f64) -> Option<f64> {
+    let (_, hi) = family.material.size_range();
+    let mut g = |t: f64| family.load(t.exp(), false);
+    let mut t0 = start.ln();
+    let mut g0 = g(t0).ok()?;
+    if g0 >= 0.0 {
+        return None;
+    }
+    loop {
+        let t1 = (t0 + 0.5).min(hi.ln());
+        let g1 = g(t1).ok()?;
+        if g1 >= 0.0 {
+            return brent_root(&mut g, t0, t1, g0, g1, 1e-12).ok().map(f64::exp);
+        }
+        if t1 >= hi.ln() {
+            return None;
+        }
+        (t0, g0) = (t1, g1);
+    }
+}

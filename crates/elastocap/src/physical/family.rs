@@ -1,0 +1,267 @@
+//! The family of contacts of one material, `(S, A) = (s/ℓ, a/ℓ)`: a contact at a size, its
+//! load, indentation and stability.
+
+use super::*;
+
+/// A contact in SI units, with its dimensionless numbers and stability.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Contact {
+    /// Contact size `ℓ` (m): radius (sphere) or half-width (cylinder).
+    pub contact_size: f64,
+    /// Indentation depth `δ` (m), positive into the solid; for the cylinder relative to the
+    /// reference point of [`Options::reference_length`] or, without it, the library's gauge
+    /// (reference at distance `ℓ` in the logarithmic far field).
+    pub indentation: f64,
+    /// Estimated absolute error of `δ` (m).
+    pub indentation_error: f64,
+    /// Load `f` (N, or N/m for the cylinder); negative = tensile.
+    pub load: f64,
+    /// Estimated absolute error of `f`.
+    pub load_error: f64,
+    /// `S = πγ/(2μℓ)`.
+    pub tension_number: f64,
+    /// `A = (2WR²/(γℓ²))^{1/2}`.
+    pub adhesion_number: f64,
+    /// `F`, the load in units of the Hertz load (`f R/(πμℓ²)` or `3fR/(16μℓ³)`).
+    pub load_number: f64,
+    /// `δ̂`, the indentation in units of `ℓ²/R` (library gauge).
+    pub indentation_number: f64,
+    /// `df/dℓ` (N/m, or N/m² for the cylinder).
+    pub load_slope: f64,
+    /// `dδ/dℓ` (dimensionless), in the gauge of [`Self::indentation`] (`None` for the cylinder
+    /// without a reference length, whose reference moves with `ℓ`).
+    pub indentation_slope: Option<f64>,
+    /// Stable under load control: `df/dℓ > 0`.
+    pub stable_load_control: bool,
+    /// Stable under displacement control: `dδ/dℓ > 0` (`None` as for the slope).
+    pub stable_displacement_control: Option<bool>,
+    /// The regime ([`regime`]).
+    pub regime: Regime,
+    /// Unknowns of the discretisation.
+    pub unknowns: usize,
+}
+
+/// One point of the family: the dimensionless solution at `ℓ` and its physical numbers.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Point {
+    pub(super) tension: f64,
+    pub(super) adhesion: f64,
+    pub(super) load_number: f64,
+    pub(super) load_number_error: f64,
+    pub(super) indentation_number: f64,
+    pub(super) indentation_number_error: f64,
+    pub(super) unknowns: usize,
+}
+
+/// The family of contacts of one indenter and material.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Family {
+    pub(super) indenter: Indenter,
+    pub(super) material: Material,
+    pub(super) options: Options,
+}
+
+/// A load number with its error bound and whether the liquid asymptote gave it.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct LoadValue {
+    pub(super) load: f64,
+    pub(super) bound: f64,
+    pub(super) liquid: bool,
+}
+
+impl Family {
+    pub(super) fn new(
+        indenter: Indenter,
+        material: &Material,
+        options: &Options,
+    ) -> Result<Family> {
+        options.validate(indenter)?;
+        material.check_scales()?;
+        Ok(Family {
+            indenter,
+            material: *material,
+            options: *options,
+        })
+    }
+
+    pub(super) fn model(&self) -> Model {
+        Model::half_space(self.indenter)
+    }
+
+    pub(super) fn with_options(&self, options: Options) -> Family {
+        Family { options, ..*self }
+    }
+
+    pub(super) fn check_size(&self, l: f64) -> Result<f64> {
+        let (lo, hi) = self.material.size_range();
+        if l.is_finite() && l >= lo * (1.0 - 1e-12) && l <= hi * (1.0 + 1e-12) {
+            Ok(l)
+        } else {
+            Err(Error::InvalidParameter {
+                name: "l (contact size, m)",
+                value: l,
+                range: format!(
+                    "finite and in [{}, {}] (S = pi gamma/(2 mu l) in [1e-6, 1e6], the solver's \
+                     range)",
+                    crate::format::number(lo),
+                    crate::format::number(hi)
+                ),
+            })
+        }
+    }
+
+    pub(super) fn numbers(&self, l: f64) -> (f64, f64) {
+        let s = self
+            .material
+            .tension_number(l)
+            .clamp(TENSION_RANGE.0, TENSION_RANGE.1);
+        (s, self.material.adhesion_number(l))
+    }
+
+    /// `F(ℓ)` from one factorisation (fine grid), or the liquid asymptote beyond `S = 1e6` when
+    /// `liquid` is allowed.
+    pub(super) fn load_value(&self, l: f64, liquid: bool) -> Result<LoadValue> {
+        let s_raw = self.material.tension_number(l);
+        if liquid && s_raw > TENSION_RANGE.1 {
+            let a = self.material.adhesion_number(l);
+            let (fp, fh, b) = liquid_load(self.indenter, s_raw);
+            return Ok(LoadValue {
+                load: fp + a * fh,
+                bound: b * (1.0 + a),
+                liquid: true,
+            });
+        }
+        self.check_size(l)?;
+        let (s, a) = self.numbers(l);
+        let grid = self.options.solver(self.indenter).grid;
+        let r = Response::new(self.model(), s, &grid)?;
+        let (load, roundoff) = (r.load(a), r.roundoff(a));
+        Ok(LoadValue {
+            load,
+            bound: roundoff,
+            liquid: false,
+        })
+    }
+
+    /// Physical load `f(ℓ)`.
+    pub(super) fn load(&self, l: f64, liquid: bool) -> Result<f64> {
+        Ok(self.load_value(l, liquid)?.load * self.material.load_scale(self.indenter, l))
+    }
+
+    /// The full solution at `ℓ` (fine grid, with its coarse-grid error estimate).
+    pub(super) fn point(&self, l: f64) -> Result<Point> {
+        self.check_size(l)?;
+        let (s, a) = self.numbers(l);
+        let opts = self.options.solver(self.indenter);
+        let sol = solve(
+            &Problem::new(self.model(), s, Condition::Adhesion(a))?,
+            &opts,
+        )?;
+        let centre = sol.evaluate(0.0)?;
+        let err = sol.evaluate_error(&centre);
+        Ok(Point {
+            tension: s,
+            adhesion: a,
+            load_number: sol.load,
+            load_number_error: sol.error_estimate,
+            indentation_number: sol.indentation(),
+            indentation_number_error: err.height,
+            unknowns: sol.unknowns(),
+        })
+    }
+
+    /// Whether the indentation is referenced to a fixed point (so that `dδ/dℓ` is physical).
+    pub(super) fn fixed_reference(&self) -> bool {
+        self.indenter == Indenter::Sphere || self.options.reference_length.is_some()
+    }
+
+    /// Physical indentation and its error from a point.
+    pub(super) fn indentation(&self, l: f64, p: &Point) -> (f64, f64) {
+        let m = &self.material;
+        let unit = l * l / m.radius;
+        let mut d = p.indentation_number * unit;
+        let mut e = p.indentation_number_error * unit;
+        if let (Indenter::Cylinder, Some(big_l)) = (self.indenter, self.options.reference_length) {
+            let scale = m.load_scale(self.indenter, l) / (2.0 * PI * m.shear_modulus);
+            let log = (big_l / l).ln();
+            d += p.load_number * scale * log;
+            e += p.load_number_error * scale * log.abs();
+        }
+        (d, e)
+    }
+
+    /// With a reference length: `ℓ ≤ L/10`, where the far-field law of `δ_L` holds.
+    pub(super) fn check_reference(&self, l: f64) -> Result<()> {
+        match self.options.reference_length {
+            Some(big_l) if l * REFERENCE_RATIO_MIN > big_l * (1.0 + 1e-12) => {
+                Err(Error::InvalidParameter {
+                    name: "L (reference length, m)",
+                    value: big_l,
+                    range: format!(
+                        "at least {REFERENCE_RATIO_MIN} times the contact size l = {l:e} m (the \
+                         far-field law delta_L = delta + (f/(2 pi mu)) ln(L/l) needs L >> l)"
+                    ),
+                })
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// `δ(ℓ)` in the fixed gauge.
+    pub(super) fn indentation_at(&self, l: f64) -> Result<f64> {
+        self.check_reference(l)?;
+        let p = self.point(l)?;
+        Ok(self.indentation(l, &p).0)
+    }
+
+    /// The contact at `ℓ`, with slopes from central differences in `ln ℓ`.
+    pub(super) fn contact(&self, l: f64) -> Result<Contact> {
+        self.contact_with(l, true)
+    }
+
+    /// The contact at `ℓ`; with `slopes` the slopes from central differences in `ln ℓ`
+    /// (otherwise zero, for the caller to fill in).
+    pub(super) fn contact_with(&self, l: f64, slopes: bool) -> Result<Contact> {
+        self.check_reference(l)?;
+        let p = self.point(l)?;
+        let (lo, hi) = self.material.size_range();
+        let eta: f64 = 1e-4;
+        // one-sided at the ends of the range
+        let (l_minus, l_plus) = (
+            (l * (-eta).exp()).max(lo),
+            (l * eta.exp()).min(hi * (1.0 - 1e-15)),
+        );
+        let dl = l_plus - l_minus;
+        let load_slope = if slopes {
+            (self.load(l_plus, false)? - self.load(l_minus, false)?) / dl
+        } else {
+            0.0
+        };
+        let scale = self.material.load_scale(self.indenter, l);
+        let (indentation, indentation_error) = self.indentation(l, &p);
+        let indentation_slope = match (self.fixed_reference(), slopes) {
+            (true, true) => {
+                Some((self.indentation_at(l_plus)? - self.indentation_at(l_minus)?) / dl)
+            }
+            (true, false) => Some(0.0),
+            (false, _) => None,
+        };
+        Ok(Contact {
+            contact_size: l,
+            indentation,
+            indentation_error,
+            load: p.load_number * scale,
+            load_error: p.load_number_error * scale,
+            tension_number: p.tension,
+            adhesion_number: p.adhesion,
+            load_number: p.load_number,
+            indentation_number: p.indentation_number,
+            load_slope,
+            indentation_slope,
+            stable_load_control: load_slope > 0.0,
+            stable_displacement_control: indentation_slope.map(|d| d > 0.0),
+            regime: regime(p.tension, p.adhesion),
+            unknowns: p.unknowns,
+        })
+    }
+}

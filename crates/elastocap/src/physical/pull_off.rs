@@ -1,0 +1,366 @@
+//! The pull-off force under load or displacement control (the one pull-off search of the
+//! library), and against the elastocapillary number ω.
+
+use super::*;
+
+/// The pull-off point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PullOff {
+    /// The control.
+    pub control: Control,
+    /// The pull-off force (N, or N/m); negative = tensile.
+    pub force: f64,
+    /// Estimated absolute error of the force: the fine–coarse difference of the whole
+    /// computation, the round-off floor, the location tolerance and, where used, the bound of
+    /// the liquid asymptote.
+    pub force_error: f64,
+    /// The contact size at pull-off (m); 0 when the pull-off is at a vanishing contact.
+    pub contact_size: f64,
+    /// Estimated absolute error of the contact size (m).
+    pub contact_size_error: f64,
+    /// Indentation at pull-off (m), in the gauge of [`Contact::indentation`] (`None` where it
+    /// was not computed: outside the solver's range).
+    pub indentation: Option<f64>,
+    /// `S` at pull-off.
+    pub tension_number: f64,
+    /// `A` at pull-off.
+    pub adhesion_number: f64,
+    /// `F` at pull-off.
+    pub load_number: f64,
+    /// The elastocapillary number ω.
+    pub omega: f64,
+    /// The JKR value under load control, [`Material::jkr_pull_off_force`].
+    pub jkr_force: f64,
+    /// Whether the pull-off lies beyond `S = 1e6`, where the liquid asymptote
+    /// ([`liquid_load`]) gives the load.
+    pub liquid_asymptote: bool,
+}
+
+/// The pull-off force (module docs): under load control the minimum of `f(ℓ)` over the family,
+/// under displacement control the load at the minimum of `δ(ℓ)` (the point where `dδ/dℓ = 0`).
+///
+/// Method: a log-spaced scan in `ln ℓ` (4 per e-fold) around the JKR and liquid estimates,
+/// extended until the minimum is interior; Brent's minimiser (golden section + parabolic
+/// steps) on the bracketing triple; then the root of the five-point derivative
+/// `[g(t−2η) − 8g(t−η) + 8g(t+η) − g(t+2η)]/(12η)`, `η = 2·10⁻³`, by Brent's root finder, which
+/// locates the minimum to ~1e-11 in `ln ℓ` (the minimiser alone stops at ~1e-8, where `g` is
+/// flat to rounding). The whole search is repeated on the coarse grid of the error estimate
+/// (step × 4/3); `force_error` is the difference plus the round-off floor. Under load control
+/// the pull-off of a soft cylinder (large ω) lies at `S ≫ 1e6`: `f` is then given by the liquid
+/// asymptote, whose minimum lies at `ln S* ≈ S/(2A) + 1 − c/2` and is `−2(2γW)^{1/2}(1 + 2/S*)`
+/// to relative `O(1/S*²)`; the contact size there is reported (it underflows to 0 when `S*` is
+/// astronomically large). Displacement control needs the indentation, known only in the
+/// solver's range, and for the cylinder a reference length ([`Options::reference_length`]).
+pub fn pull_off(
+    indenter: Indenter,
+    material: &Material,
+    control: Control,
+    options: &Options,
+) -> Result<PullOff> {
+    let family = Family::new(indenter, material, options)?;
+    if control == Control::Displacement && !family.fixed_reference() {
+        return Err(Error::NoSolution(
+            "displacement control of the cylinder is undefined without a reference length L: \
+             the 2-D indentation grows like (f/(2 pi mu)) ln(L/l) and is defined only relative \
+             to a far-field reference point at a fixed distance L (e.g. the layer thickness)"
+                .into(),
+        ));
+    }
+    let fine = search(&family, control, None)?;
+    let coarse_family = family.with_options(options.coarse(indenter));
+    let hint = (fine.contact_size > 0.0).then(|| fine.contact_size.ln());
+    let coarse = search(&coarse_family, control, hint).ok();
+    let m = material;
+    let l = fine.contact_size;
+    let scale = if l > 0.0 {
+        m.load_scale(indenter, l)
+    } else {
+        0.0
+    };
+    let mut force_error = fine.bound;
+    let mut size_error = fine.size_tolerance * l;
+    match &coarse {
+        Some(c) => {
+            force_error += (c.force - fine.force).abs();
+            size_error += (c.contact_size - l).abs();
+        }
+        None => force_error += fine.force.abs() * 1e-6,
+    }
+    let (indentation, tension, adhesion, load_number) = if fine.liquid {
+        let (s, a) = if l > 0.0 {
+            (m.tension_number(l), m.adhesion_number(l))
+        } else {
+            (f64::INFINITY, f64::INFINITY)
+        };
+        let f_num = if scale > 0.0 {
+            fine.force / scale
+        } else {
+            f64::NEG_INFINITY
+        };
+        (None, s, a, f_num)
+    } else {
+        let p = family.point(l)?;
+        (
+            Some(family.indentation(l, &p).0),
+            p.tension,
+            p.adhesion,
+            p.load_number,
+        )
+    };
+    Ok(PullOff {
+        control,
+        force: fine.force,
+        force_error,
+        contact_size: l,
+        contact_size_error: size_error,
+        indentation,
+        tension_number: tension,
+        adhesion_number: adhesion,
+        load_number,
+        omega: omega(indenter, material),
+        jkr_force: m.jkr_pull_off_force(indenter),
+        liquid_asymptote: fine.liquid,
+    })
+}
+
+/// The result of one pull-off search on one grid.
+#[derive(Clone, Copy, Debug)]
+struct Search {
+    force: f64,
+    contact_size: f64,
+    /// Relative location tolerance in `ℓ`.
+    size_tolerance: f64,
+    /// Round-off and asymptote bound of the force.
+    bound: f64,
+    liquid: bool,
+}
+
+/// Five-point derivative of `g` at `t`.
+fn derivative(g: &mut dyn FnMut(f64) -> Result<f64>, t: f64, eta: f64) -> Result<f64> {
+    let (m2, m1, p1, p2) = (
+        g(t - 2.0 * eta)?,
+        g(t - eta)?,
+        g(t + eta)?,
+        g(t + 2.0 * eta)?,
+    );
+    Ok((m2 - 8.0 * m1 + 8.0 * p1 - p2) / (12.0 * eta))
+}
+
+/// One pull-off search; with a `hint` (the fine grid's `ln ℓ`, for the coarse-grid repeat) only
+/// the derivative refinement around it.
+fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search> {
+    let m = family.material;
+    let ind = family.indenter;
+    let (lo, hi) = m.size_range();
+    let l_star = m.reference_size(ind);
+    let liquid = control == Control::Load;
+    // JKR estimates of the pull-off size: load control ℓ_c/ℓ_* = 1/2 (sphere), 32^{-1/3}
+    // (cylinder); displacement control smaller by 3^{-2/3} (sphere).
+    let jkr = ind.jkr_pull_off_size_ratio(control == Control::Displacement) * l_star;
+    // liquid estimate: ℓ_c = (R/2)(2W/γ)^{1/2} = a/2 (sphere)
+    let liq = 0.5 * m.adhesion_length();
+    // the smallest size reachable: the solver's, or for the sphere under load control the
+    // liquid asymptote (down to S = 1e3/α beyond its minimum)
+    let l_floor = if liquid && ind == Indenter::Sphere {
+        (liq * 1e-3).min(lo)
+    } else {
+        lo
+    };
+    let mut g = |t: f64| -> Result<f64> {
+        let l = t.exp();
+        match control {
+            Control::Load => family.load(l, liquid),
+            Control::Displacement => family.indentation_at(l),
+        }
+    };
+    let t_floor = l_floor.ln();
+    let t_ceil = match (control, family.options.reference_length) {
+        (Control::Displacement, Some(big_l)) => (big_l * REFERENCE_RATIO_MIN.recip()).min(hi),
+        _ => hi,
+    }
+    .ln();
+    if let Some(t) = hint {
+        if !family.load_value(t.exp(), liquid)?.liquid {
+            return refine(family, control, &mut g, t, t_floor, t_ceil);
+        }
+    }
+    let mut t_lo = (jkr.min(liq).ln() - 1.5).clamp(t_floor, t_ceil);
+    let mut t_hi = (jkr.max(liq).ln() + 1.5).clamp(t_floor, t_ceil);
+    if t_hi - t_lo < 1.0 {
+        t_lo = (t_lo - 1.0).max(t_floor);
+        t_hi = (t_hi + 1.0).min(t_ceil);
+    }
+    let mut samples = scan(t_lo, t_hi, 4.0, &mut g)?;
+    // extend until the minimum is interior
+    loop {
+        let (i, _) = samples
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
+            .expect("non-empty scan");
+        if i > 0 && i + 1 < samples.len() {
+            break;
+        }
+        if i == 0 {
+            let t0 = samples[0].0;
+            if t0 <= t_floor + 1e-12 {
+                if liquid && ind == Indenter::Cylinder {
+                    return cylinder_liquid_pull_off(family);
+                }
+                return Err(Error::NoSolution(format!(
+                    "the {} pull-off of this {} lies at a contact size below {:e} m (S > 1e6, \
+                     outside the solver's range [1e-6, 1e6]); omega = {:e}",
+                    control.name(),
+                    ind.name(),
+                    l_floor,
+                    omega(ind, &m)
+                )));
+            }
+            let t = (t0 - 0.25).max(t_floor);
+            samples.insert(0, (t, g(t)?));
+        } else {
+            let t0 = samples[samples.len() - 1].0;
+            if t0 >= t_ceil - 1e-12 {
+                let why = if t_ceil < hi.ln() - 1e-12 {
+                    format!(
+                        "L/{REFERENCE_RATIO_MIN} (the reference length L must exceed the \
+                         contact size by a factor {REFERENCE_RATIO_MIN})"
+                    )
+                } else {
+                    "S < 1e-6, outside the solver's range [1e-6, 1e6]".to_string()
+                };
+                return Err(Error::NoSolution(format!(
+                    "the {} pull-off of this {} lies at a contact size above {:e} m ({why})",
+                    control.name(),
+                    ind.name(),
+                    t_ceil.exp(),
+                )));
+            }
+            let t = (t0 + 0.25).min(t_ceil);
+            samples.push((t, g(t)?));
+        }
+    }
+    let (i, _) = samples
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
+        .expect("non-empty scan");
+    let (a, c) = (samples[i - 1].0, samples[i + 1].0);
+    let (t_min, _) = brent_min(&mut g, a, c, 1e-9)?;
+    refine(family, control, &mut g, t_min, t_floor, t_ceil)
+}
+
+/// The root of the five-point derivative of `g` near `t_min` (a bracket of growing width).
+fn refine(
+    family: &Family,
+    control: Control,
+    g: &mut dyn FnMut(f64) -> Result<f64>,
+    t_min: f64,
+    t_floor: f64,
+    t_ceil: f64,
+) -> Result<Search> {
+    let m = family.material;
+    let liquid = control == Control::Load;
+    let scale = |l: f64| m.load_scale(family.indenter, l);
+    let eta = 2e-3;
+    let mut d = |t: f64| derivative(g, t, eta);
+    let mut width = 1e-5;
+    let mut t_star = t_min;
+    let mut tolerance = 1e-8;
+    for _ in 0..6 {
+        let (ta, tb) = (t_min - width, t_min + width);
+        if ta - 2.0 * eta < t_floor || tb + 2.0 * eta > t_ceil {
+            break;
+        }
+        let (da, db) = (d(ta)?, d(tb)?);
+        if da < 0.0 && db > 0.0 {
+            t_star = brent_root(&mut d, ta, tb, da, db, 1e-13)?;
+            tolerance = 1e-11;
+            break;
+        }
+        width *= 10.0;
+    }
+    let l = t_star.exp();
+    let v = family.load_value(l, liquid)?;
+    let force = v.load * scale(l);
+    Ok(Search {
+        force,
+        contact_size: l,
+        size_tolerance: tolerance,
+        bound: v.bound * scale(l),
+        liquid: v.liquid,
+    })
+}
+
+/// The load-controlled pull-off of a cylinder whose family is still decreasing at `S = 1e6`:
+/// the minimum of the liquid asymptote
+/// `f = (4μ/(πR))[sℓ − sa + 2(ℓ² − aℓ) ln(s/ℓ) + cℓ² − (c−1)aℓ]` over `ℓ`, at `λ = ln S`
+/// solving `s − 2aλ + (3 − c)a + ℓ(4λ − 2 + 2c) = 0` (Newton in `λ`).
+fn cylinder_liquid_pull_off(family: &Family) -> Result<Search> {
+    let m = family.material;
+    let (s, a) = (m.tension_length(), m.adhesion_length());
+    let c = CYLINDER_LIQUID_CONSTANT;
+    let k = 4.0 * m.shear_modulus / (PI * m.radius);
+    // dF/dℓ = 0 with ℓ = s e^{-λ}
+    let dfdl = |lam: f64| {
+        let l = s * (-lam).exp();
+        s - 2.0 * a * lam + (3.0 - c) * a + l * (4.0 * lam - 2.0 + 2.0 * c)
+    };
+    let mut lam = (s + (3.0 - c) * a) / (2.0 * a);
+    for _ in 0..50 {
+        let h = 1e-6 * lam.abs().max(1.0);
+        let der = (dfdl(lam + h) - dfdl(lam - h)) / (2.0 * h);
+        let step = dfdl(lam) / der;
+        lam -= step;
+        if step.abs() <= 1e-14 * lam.abs() {
+            break;
+        }
+    }
+    if !(lam.is_finite() && lam > TENSION_RANGE.1.ln()) {
+        return Err(Error::Numerical(format!(
+            "liquid asymptote of the cylinder: no minimum beyond S = 1e6 (ln S* = {lam})"
+        )));
+    }
+    let l = s * (-lam).exp();
+    // f − f_∞ with f_∞ = −(4μ/(πR)) s a = −2(2γW)^{1/2}, kept separate against cancellation
+    let excess = k * (l * (s - 2.0 * a * lam - (c - 1.0) * a) + l * l * (2.0 * lam + c));
+    let f_inf = m.liquid_pull_off_force(Indenter::Cylinder);
+    let (_, _, b) = liquid_load(Indenter::Cylinder, lam.exp().min(f64::MAX));
+    let bound = b * (1.0 + a / l.max(f64::MIN_POSITIVE)) * m.load_scale(Indenter::Cylinder, l);
+    Ok(Search {
+        force: f_inf + excess,
+        contact_size: l,
+        size_tolerance: 1e-6,
+        bound: bound.max(4.0 * f64::EPSILON * f_inf.abs()),
+        liquid: true,
+    })
+}
+
+/// The pull-off force against ω: `f_c/|f_JKR|` for a canonical material of that ω (the
+/// dimensionless problem depends on the material only through ω, module docs), with
+/// `R = μ = 1`, `γ = 0.1 ω^{3/2}` (so `W/γ = 4/(9π)·10⁻² ≪ 1` for the sphere) and `W` from ω.
+/// For the cylinder under displacement control, `reference_ratio = L/ℓ_*`.
+pub fn pull_off_against_omega(
+    indenter: Indenter,
+    control: Control,
+    omega: f64,
+    reference_ratio: Option<f64>,
+    step: Option<f64>,
+) -> Result<PullOff> {
+    crate::error::check_range(
+        "omega (elastocapillary number)",
+        omega,
+        OMEGA_RANGE.0,
+        OMEGA_RANGE.1,
+    )?;
+    let gamma = 0.1 * omega.powf(1.5);
+    // ω = γ/(μ ℓ_*), ℓ_*³ = k W R²/μ
+    let l_star = gamma / omega;
+    let w = l_star.powi(3) / indenter.reference_size_coefficient();
+    let material = Material::new(1.0, 1.0, gamma, w)?;
+    let options = Options {
+        step,
+        reference_length: reference_ratio.map(|r| r * l_star),
+    };
+    pull_off(indenter, &material, control, &options)
+}
