@@ -226,7 +226,9 @@ impl Geometry for Sphere {
     }
 }
 
+// (newer clippy: the `SurfaceDisplacement` impl follows the tests)
 #[cfg(test)]
+#[allow(clippy::items_after_test_module)]
 mod tests {
     use super::*;
 
