@@ -32,6 +32,46 @@ pub enum Error {
     /// The discretised problem could not be solved (singular or non-finite system).
     #[error("numerical failure: {0}")]
     Numerical(String),
+    /// Malformed input data, e.g. a data table ([`crate::physical::table`]): the message names
+    /// the source, the line and the column, e.g.
+    /// `invalid data.csv line 7, column contact_size: '1,5' is not a number (column 2)`.
+    #[error(
+        "invalid {source_name}{}: {message}{}",
+        data_location(*.line, .column.as_ref()),
+        data_column_number(.column.as_ref())
+    )]
+    InvalidData {
+        /// Where the data come from, e.g. the path the user typed.
+        source_name: String,
+        /// The line (1-based, in the original text, counting comment and blank lines).
+        line: Option<usize>,
+        /// The column: its number (1-based) and its name in the header.
+        column: Option<(usize, String)>,
+        /// What is wrong, e.g. `'abc' is not a number`.
+        message: String,
+    },
+}
+
+/// `" line 7, column contact_size"` (the parts that are known) for [`Error::InvalidData`].
+fn data_location(line: Option<usize>, column: Option<&(usize, String)>) -> String {
+    let mut s = String::new();
+    if let Some(l) = line {
+        s.push_str(&format!(" line {l}"));
+    }
+    if let Some((_, name)) = column {
+        s.push_str(if line.is_some() {
+            ", column "
+        } else {
+            " column "
+        });
+        s.push_str(name);
+    }
+    s
+}
+
+/// `" (column 2)"` for [`Error::InvalidData`] with a column.
+fn data_column_number(column: Option<&(usize, String)>) -> String {
+    column.map_or(String::new(), |(n, _)| format!(" (column {n})"))
 }
 
 /// `Result` with [`Error`](enum@Error).

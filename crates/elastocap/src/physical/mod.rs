@@ -62,6 +62,7 @@ pub const LIQUID_TENSION_LIMIT: f64 = 10.0;
 pub use crate::model::Indenter;
 
 pub mod fit;
+pub mod table;
 
 /// How the indenter is driven.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
