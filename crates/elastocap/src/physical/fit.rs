@@ -186,6 +186,53 @@ pub struct FitData {
     pub indentation: Option<Vec<f64>>,
 }
 
+/// Optional error bars of measured data (drawn by `elastocap fit --plot`; the fit is
+/// unweighted).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FitErrorBars {
+    /// Column `load_error` (N or N/m).
+    pub load: Option<Vec<f64>>,
+    /// Column `indentation_error` (m).
+    pub indentation: Option<Vec<f64>>,
+}
+
+/// Reads measured data from a table ([`crate::physical::table`]: CSV, also tab- or
+/// semicolon-separated, `#` comments): a header with `load`, `contact_size` (`> 0`) and
+/// optionally `indentation`, and the optional error-bar columns `load_error` and
+/// `indentation_error` (`>= 0`; `indentation_error` only with `indentation`, else ignored);
+/// other columns are ignored. `name` names the source in the errors
+/// ([`Error::InvalidData`], with line and column). A header without rows gives empty data.
+pub fn read_fit_data(text: &str, name: &str) -> Result<(FitData, FitErrorBars)> {
+    use crate::physical::table::{Column, DataTable, Delimiter};
+    let table = DataTable::parse(text, name, Delimiter::Auto)?;
+    let mut columns = vec![
+        Column::required("load"),
+        Column::required("contact_size").positive(),
+        Column::optional("indentation"),
+        Column::optional("load_error").non_negative(),
+    ];
+    if table.column_index("indentation")?.is_some() {
+        columns.push(Column::optional("indentation_error").non_negative());
+    }
+    let mut values = table.columns(&columns)?.into_iter();
+    let mut next = || values.next().flatten();
+    let load = next().unwrap_or_default();
+    let contact_size = next().unwrap_or_default();
+    let indentation = next();
+    let bars = FitErrorBars {
+        load: next(),
+        indentation: next(),
+    };
+    Ok((
+        FitData {
+            load,
+            contact_size,
+            indentation,
+        },
+        bars,
+    ))
+}
+
 /// Options of [`fit`].
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct FitOptions {
