@@ -4,7 +4,9 @@
 use crate::output::{csv_document, num, write_atomic};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
-use elastocap::fit::{fit, model_curve, FitData, FitOptions, FitResult};
+use elastocap::fit::{
+    fit, model_curve, read_fit_data, FitData, FitErrorBars, FitOptions, FitResult,
+};
 use elastocap::physical::{
     contact_at_load, contact_at_size, load_curve, omega, pull_off, pull_off_against_omega,
     wetting_angle, Contact, Control, CurveOptions, Indenter, LoadCurve, Material, Options, PullOff,
@@ -773,112 +775,13 @@ fn sweep(args: SweepArgs) -> Result<()> {
     Ok(())
 }
 
-/// Optional error-bar columns of the fit's CSV (drawn by `fit --plot`; the fit is unweighted).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct FitErrorBars {
-    /// Column `load_error` (N or N/m).
-    pub load: Option<Vec<f64>>,
-    /// Column `indentation_error` (m).
-    pub indentation: Option<Vec<f64>>,
-}
-
 /// Parses the fit's CSV: a header with `load`, `contact_size` and optionally `indentation`, and
 /// the optional error-bar columns `load_error` and `indentation_error` (finite, ≥ 0;
-/// `indentation_error` only with `indentation`).
+/// `indentation_error` only with `indentation`). The library's
+/// [`elastocap::fit::read_fit_data`] (also tab- or semicolon-separated, quoted cells, `#`
+/// comments, a byte-order mark).
 pub fn parse_fit_csv(text: &str, name: &str) -> Result<(FitData, FitErrorBars)> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let (hline, header) = lines
-        .next()
-        .with_context(|| format!("invalid {name}: empty file (needs a header line)"))?;
-    let cols: Vec<String> = header
-        .split(',')
-        .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
-        .collect();
-    let find = |key: &str| cols.iter().position(|c| c == key);
-    let (Some(il), Some(ic)) = (find("load"), find("contact_size")) else {
-        let missing: Vec<&str> = ["load", "contact_size"]
-            .into_iter()
-            .filter(|k| find(k).is_none())
-            .collect();
-        bail!(
-            "invalid {name} line {hline}: missing column {} in the header (found: {}); needs \
-             load, contact_size and optionally indentation",
-            missing.join(", "),
-            cols.join(", ")
-        );
-    };
-    let id = find("indentation");
-    let ile = find("load_error");
-    let ide = id.and(find("indentation_error"));
-    let need = [Some(il), Some(ic), id, ile, ide]
-        .into_iter()
-        .flatten()
-        .max()
-        .unwrap_or(0)
-        + 1;
-    let mut data = FitData {
-        indentation: id.map(|_| Vec::new()),
-        ..FitData::default()
-    };
-    let mut bars = FitErrorBars {
-        load: ile.map(|_| Vec::new()),
-        indentation: ide.map(|_| Vec::new()),
-    };
-    for (n, line) in lines {
-        let cells: Vec<&str> = line
-            .split(',')
-            .map(|c| c.trim().trim_matches('"'))
-            .collect();
-        if cells.len() < need {
-            bail!(
-                "invalid {name} line {n}: {} columns, the header has {} (needs at least {need})",
-                cells.len(),
-                cols.len()
-            );
-        }
-        let cell = |i: usize| -> Result<f64> {
-            let v: f64 = cells[i].parse().map_err(|_| {
-                anyhow::anyhow!(
-                    "invalid {name} line {n}, column {}: '{}' is not a number",
-                    cols[i],
-                    cells[i]
-                )
-            })?;
-            if !v.is_finite() {
-                bail!(
-                    "invalid {name} line {n}, column {}: {v} is not finite",
-                    cols[i]
-                );
-            }
-            Ok(v)
-        };
-        data.load.push(cell(il)?);
-        let l = cell(ic)?;
-        if l <= 0.0 {
-            bail!("invalid {name} line {n}, column contact_size: {l} must be > 0");
-        }
-        data.contact_size.push(l);
-        if let (Some(i), Some(v)) = (id, data.indentation.as_mut()) {
-            v.push(cell(i)?);
-        }
-        for (col, bar) in [(ile, bars.load.as_mut()), (ide, bars.indentation.as_mut())] {
-            if let (Some(i), Some(v)) = (col, bar) {
-                let e = cell(i)?;
-                if e < 0.0 {
-                    bail!(
-                        "invalid {name} line {n}, column {}: {e} must be >= 0",
-                        cols[i]
-                    );
-                }
-                v.push(e);
-            }
-        }
-    }
-    Ok((data, bars))
+    Ok(read_fit_data(text, name)?)
 }
 
 fn fit_command(args: FitArgs) -> Result<()> {

@@ -351,3 +351,67 @@ fn fit_recovers_parameters_and_checks_the_csv() {
         );
     }
 }
+
+/// `fit` reads the CSV with the library's table reader: a byte-order mark before the header,
+/// quoted cells and names, a quoted text cell with a comma in an ignored column, comments and
+/// CRLF line ends give the same fit as the plain file; a quoted `"1,5"` is one cell, refused with
+/// its line and column.
+#[test]
+fn fit_reads_a_bom_and_quoted_fields() {
+    use elastocap::fit::model_curve;
+    use elastocap::physical::{Indenter, Material};
+    let dir = TempDir::new("fit-bom");
+    let truth = Material::new(2e-3, 5e4, 0.03, 0.001).unwrap();
+    let sizes = elastocap::log_space(3e-6, 4e-4, 8);
+    let model = model_curve(Indenter::Cylinder, &truth, &sizes, false, None).unwrap();
+    let mut plain = String::from("contact_size,load\n");
+    let mut quoted = String::from("\u{feff}\"Contact_Size\",\"load\",\"note\"\r\n# measured\r\n");
+    for (i, (l, (f, _))) in sizes.iter().zip(&model).enumerate() {
+        let f = f * (1.0 + if i % 2 == 0 { 1e-4 } else { -1e-4 });
+        plain.push_str(&format!("{l:e},{f:e}\n"));
+        quoted.push_str(&format!("\"{l:e}\", \"{f:e}\",\"run {i}, ok\"\r\n"));
+    }
+    let args = |path: &str| -> Vec<String> {
+        [
+            "fit",
+            path,
+            "--geometry",
+            "cylinder",
+            "--radius",
+            "2e-3",
+            "--surface-tension",
+            "0.03",
+            "--json",
+        ]
+        .map(String::from)
+        .to_vec()
+    };
+    let fit_of = |name: &str, body: &str| -> Value {
+        fs::write(dir.path(name), body).unwrap();
+        let a = args(&dir.arg(name));
+        ok_json(&a.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let a = fit_of("plain.csv", &plain);
+    let b = fit_of("quoted.csv", &quoted);
+    for key in ["shear_modulus", "work_of_adhesion"] {
+        assert_eq!(num(&a, key), num(&b, key), "{key}");
+    }
+    assert!((num(&b, "shear_modulus") - 5e4).abs() < 1e-2 * 5e4);
+    // a quoted "1,5" in a used column: one cell, not a number; line 5 counts the BOM header
+    // line, the comment and the rows before it
+    let mut lines: Vec<&str> = quoted.split("\r\n").collect();
+    let bad = "\"1,5\", \"1\",\"x\"";
+    lines[4] = bad;
+    let path = dir.arg("bad.csv");
+    fs::write(&path, lines.join("\r\n")).unwrap();
+    let a = args(&path);
+    let a: Vec<&str> = a.iter().map(String::as_str).collect();
+    let out = run(&a);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    let line_and_column =
+        format!("invalid {path} line 5, column Contact_Size: '1,5' is not a number");
+    assert!(err.contains(&line_and_column), "{err}");
+    assert!(err.trim_end().ends_with("(column 1)"), "{err}");
+}
