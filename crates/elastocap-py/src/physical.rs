@@ -135,7 +135,7 @@ pub fn _contact<'py>(
         solutions.branches.len() - 1
     });
     let report = ContactReport::new(ind, &input, &m, &opts, &solutions, selected, given);
-    warnings.extend(m.contact_size_warning(report.selected.contact_size));
+    warnings.extend(m.contact_size_warning(report.selected.contact.contact_size));
     Ok((to_py_dict(py, &report, &["version"])?, warnings))
 }
 

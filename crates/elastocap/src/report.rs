@@ -170,66 +170,22 @@ impl SolutionReport {
     }
 }
 
-/// One contact of a material (a branch of `contact`, a point of `curve`).
+/// One contact of a material (a branch of `contact`): the [`Contact`] and its stability in words.
 #[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
 pub struct BranchReport {
-    /// Contact size `ℓ` (m): radius (sphere) or half-width (cylinder).
-    pub contact_size: f64,
-    /// Indentation `δ` (m), positive into the solid.
-    pub indentation: f64,
-    /// Estimated absolute error of `δ` (m).
-    pub indentation_error: f64,
-    /// Load `f` (N, or N/m for the cylinder); negative = tensile.
-    pub load: f64,
-    /// Estimated absolute error of `f`.
-    pub load_error: f64,
-    /// `S = πγ/(2μℓ)`.
-    #[serde(rename = "S")]
-    pub tension_number: f64,
-    /// `A = (2WR²/(γℓ²))^{1/2}`.
-    #[serde(rename = "A")]
-    pub adhesion_number: f64,
-    /// `F`, the load in units of the Hertz load.
-    #[serde(rename = "F")]
-    pub load_number: f64,
-    /// `δ` in units of `ℓ²/R`.
-    pub indentation_number: f64,
-    /// `df/dℓ`.
-    pub load_slope: f64,
-    /// `dδ/dℓ` (`null` for the cylinder without a reference length).
-    pub indentation_slope: Option<f64>,
-    /// Stable under load control (`df/dℓ > 0`).
-    pub stable_load_control: bool,
-    /// Stable under displacement control (`dδ/dℓ > 0`; `null` as for the slope).
-    pub stable_displacement_control: Option<bool>,
+    /// The contact.
+    #[serde(flatten)]
+    pub contact: Contact,
     /// `"stable"` or `"unstable"` under load control.
     pub branch: &'static str,
-    /// `"hertz"`, `"jkr"`, `"crossover"` or `"liquid"`.
-    pub regime: &'static str,
-    /// Unknowns of the discretisation.
-    pub unknowns: usize,
 }
 
 impl From<&Contact> for BranchReport {
     fn from(c: &Contact) -> BranchReport {
         BranchReport {
-            contact_size: c.contact_size,
-            indentation: c.indentation,
-            indentation_error: c.indentation_error,
-            load: c.load,
-            load_error: c.load_error,
-            tension_number: c.tension_number,
-            adhesion_number: c.adhesion_number,
-            load_number: c.load_number,
-            indentation_number: c.indentation_number,
-            load_slope: c.load_slope,
-            indentation_slope: c.indentation_slope,
-            stable_load_control: c.stable_load_control,
-            stable_displacement_control: c.stable_displacement_control,
+            contact: *c,
             branch: stability_name(c.stable_load_control),
-            regime: c.regime.name(),
-            unknowns: c.unknowns,
         }
     }
 }

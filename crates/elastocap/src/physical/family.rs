@@ -4,7 +4,10 @@
 use super::*;
 
 /// A contact in SI units, with its dimensionless numbers and stability.
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Serialised (the `contact`/`curve` JSON and the Python `Branch`) with the keys `S`, `A`, `F`
+/// for the dimensionless numbers.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct Contact {
     /// Contact size `ℓ` (m): radius (sphere) or half-width (cylinder).
     pub contact_size: f64,
@@ -19,10 +22,13 @@ pub struct Contact {
     /// Estimated absolute error of `f`.
     pub load_error: f64,
     /// `S = πγ/(2μℓ)`.
+    #[serde(rename = "S")]
     pub tension_number: f64,
     /// `A = (2WR²/(γℓ²))^{1/2}`.
+    #[serde(rename = "A")]
     pub adhesion_number: f64,
     /// `F`, the load in units of the Hertz load (`f R/(πμℓ²)` or `3fR/(16μℓ³)`).
+    #[serde(rename = "F")]
     pub load_number: f64,
     /// `δ̂`, the indentation in units of `ℓ²/R` (library gauge).
     pub indentation_number: f64,

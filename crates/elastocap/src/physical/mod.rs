@@ -107,7 +107,8 @@ impl Control {
 }
 
 /// The regime of a contact, from `S` and `A` (see [`regime`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
 pub enum Regime {
     /// `S < 0.1` and `A S^{1/2} < 0.01`: adhesion changes the load by less than about 1%.
     Hertz,
