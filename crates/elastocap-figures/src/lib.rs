@@ -39,6 +39,7 @@ mod fig3;
 mod fig4;
 mod fig5;
 mod output;
+pub mod physical;
 pub mod plot;
 mod render;
 mod text;
