@@ -1,6 +1,7 @@
 //! Writing results: atomic files that never clobber without `--force`, CSV and JSON.
 
 use anyhow::{bail, Context, Result};
+use elastocap_figures::plot::Chart;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -62,4 +63,75 @@ pub fn csv_document(header: &[&str], rows: &[Vec<String>]) -> Result<Vec<u8>> {
         w.write_record(r)?;
     }
     Ok(w.into_inner()?)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plots (`--plot FILE.svg`): drawn with the public chart API of elastocap-figures.
+
+/// The files of `--plot FILE.svg`: `FILE.svg` and `FILE.png` beside it.
+pub struct PlotTarget {
+    pub svg: PathBuf,
+    pub png: PathBuf,
+    force: bool,
+}
+
+impl PlotTarget {
+    /// Checks the name (an `.svg` file), that neither file exists (unless `force`) and that
+    /// neither is another output of the command; `None` without `--plot`.
+    pub fn new(
+        path: Option<&Path>,
+        force: bool,
+        others: &[&Option<PathBuf>],
+    ) -> Result<Option<Self>> {
+        let Some(svg) = path else {
+            return Ok(None);
+        };
+        let is_svg = svg
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+        if !is_svg || svg.file_stem().is_none_or(|s| s.is_empty()) {
+            bail!(
+                "invalid --plot {}: must name an .svg file (the PNG is written beside it)",
+                svg.display()
+            );
+        }
+        let png = svg.with_extension("png");
+        for p in [svg, png.as_path()] {
+            if others.iter().any(|o| o.as_deref() == Some(p)) {
+                bail!(
+                    "invalid --plot {}: the same file as another output of the command",
+                    p.display()
+                );
+            }
+            if p.is_dir() {
+                bail!("invalid --plot {}: is a directory", p.display());
+            }
+            if p.exists() && !force {
+                bail!(
+                    "invalid --plot {}: file exists (pass --force to overwrite)",
+                    p.display()
+                );
+            }
+        }
+        Ok(Some(PlotTarget {
+            svg: svg.to_path_buf(),
+            png,
+            force,
+        }))
+    }
+
+    /// Draws the chart and writes the SVG and the PNG (each atomically).
+    pub fn write(&self, chart: &Chart) -> Result<()> {
+        let (svg, png) = chart
+            .svg_and_png()
+            .context("invalid --plot: drawing failed")?;
+        write_atomic(&self.svg, "--plot", self.force, svg.as_bytes())?;
+        write_atomic(&self.png, "--plot", self.force, &png)?;
+        eprintln!(
+            "note: wrote the plot to {} and {}",
+            self.svg.display(),
+            self.png.display()
+        );
+        Ok(())
+    }
 }

@@ -7,7 +7,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 /// Range of the sinc step `h` (the CLI's `--step`).
-pub const STEP_RANGE: (f64, f64) = (0.05, 0.6);
+pub const STEP_RANGE: (f64, f64) = elastocap::solve::STEP_RANGE;
 /// Range of the number of profile points (the CLI's `--points` of `cylinder` / `sphere`).
 pub const PROFILE_POINTS: (i64, i64) = (2, 1_000_000);
 /// Range of the number of sweep points (the CLI's `--points` of `sweep`).

@@ -27,6 +27,10 @@ use crate::mesh::{Grid, GridOptions};
 use crate::problem::{load_above_nonadhesive, Condition, Geometry, Problem};
 use std::f64::consts::PI;
 
+/// The accepted range of the sinc step `h`: checked by [`crate::physical::Options`], the CLI's
+/// `--step` and the Python bindings' `step`.
+pub const STEP_RANGE: (f64, f64) = (0.05, 0.6);
+
 /// Options of the solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverOptions {

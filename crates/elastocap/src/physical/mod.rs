@@ -392,11 +392,12 @@ impl Options {
 
     fn validate(&self, indenter: Indenter) -> Result<()> {
         if let Some(h) = self.step {
-            if !(h.is_finite() && (0.05..=0.6).contains(&h)) {
+            let (lo, hi) = crate::solve::STEP_RANGE;
+            if !(h.is_finite() && (lo..=hi).contains(&h)) {
                 return Err(Error::InvalidParameter {
                     name: "h (sinc step)",
                     value: h,
-                    range: "finite and in [0.05, 0.6]".into(),
+                    range: format!("finite and in [{lo}, {hi}]"),
                 });
             }
         }

@@ -1,0 +1,125 @@
+//! Argument types and value parsers shared by the commands.
+
+use clap::Args;
+use elastocap::problem::{ADHESION_RANGE, LOAD_LIMIT, TENSION_RANGE};
+use elastocap::solve::STEP_RANGE;
+use elastocap::Condition;
+
+/// Given A or F: exactly one.
+#[derive(Args, Debug, Clone, Copy)]
+#[group(required = true, multiple = false)]
+pub struct GivenArgs {
+    /// Adhesion number A = (2WR²/(γℓ²))^{1/2} ≥ 0 (edge slope u(1⁺) = 1 − A); the load F is computed.
+    #[arg(short = 'A', long = "adhesion", value_name = "A", allow_hyphen_values = true,
+          value_parser = parse_adhesion)]
+    pub adhesion: Option<f64>,
+    /// Load F = f R/(πμℓ²) in units of the Hertz load (negative = tensile); A is computed.
+    #[arg(short = 'F', long = "load", value_name = "F", allow_hyphen_values = true,
+          value_parser = parse_load)]
+    pub load: Option<f64>,
+}
+
+impl GivenArgs {
+    /// The given condition.
+    pub fn condition(&self) -> Condition {
+        match (self.adhesion, self.load) {
+            (Some(a), _) => Condition::Adhesion(a),
+            (None, Some(f)) => Condition::Load(f),
+            (None, None) => unreachable!("clap requires one of -A/-F"),
+        }
+    }
+}
+
+/// Resolution of the solver.
+#[derive(Args, Debug, Clone, Copy)]
+pub struct ResolutionArgs {
+    /// Sinc step h of the solver (smaller = more accurate; the error falls like exp(−c/h)).
+    /// Default: 0.3 for the cylinder, 0.2 for the sphere.
+    #[arg(long = "step", value_name = "H", value_parser = parse_step)]
+    pub step: Option<f64>,
+}
+
+/// A number as people write it in a message: `0.05`, `0.6`, `1500`, `1e-6`, `1e300` (plain
+/// decimals for magnitudes in [1e-4, 1e6), else the shortest exponent form), not `5e-2` or
+/// 300 digits.
+pub fn human(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let e = v.abs().log10().floor();
+    if (-4.0..6.0).contains(&e) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// Parses a finite number satisfying `ok`; `must` is the requirement in words (after
+/// "must be"), in every message: `'x' is not a number; must be …`, `inf is not finite; must be
+/// …`; a finite number that fails `ok` gives `out_of_range(v)`.
+fn parse_checked(
+    s: &str,
+    must: &str,
+    ok: impl Fn(f64) -> bool,
+    out_of_range: impl Fn(f64) -> String,
+) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a number; must be {must}"))?;
+    if !v.is_finite() {
+        Err(format!("{v} is not finite; must be {must}"))
+    } else if ok(v) {
+        Ok(v)
+    } else {
+        Err(out_of_range(v))
+    }
+}
+
+/// Any finite number.
+pub fn parse_finite(s: &str) -> Result<f64, String> {
+    parse_checked(s, "finite", |_| true, |_| unreachable!())
+}
+
+/// A finite number > 0.
+pub fn parse_positive(s: &str) -> Result<f64, String> {
+    let must = "finite and > 0";
+    parse_checked(
+        s,
+        must,
+        |v| v > 0.0,
+        |v| format!("{}: must be {must}", human(v)),
+    )
+}
+
+/// A finite number in `[lo, hi]`.
+fn in_range(s: &str, lo: f64, hi: f64) -> Result<f64, String> {
+    let must = format!("finite and in [{}, {}]", human(lo), human(hi));
+    parse_checked(
+        s,
+        &must,
+        |v| (lo..=hi).contains(&v),
+        |_| format!("must be {must}"),
+    )
+}
+
+/// The surface tension number S.
+pub fn parse_tension(s: &str) -> Result<f64, String> {
+    in_range(s, TENSION_RANGE.0, TENSION_RANGE.1)
+}
+/// The adhesion number A.
+pub fn parse_adhesion(s: &str) -> Result<f64, String> {
+    in_range(s, ADHESION_RANGE.0, ADHESION_RANGE.1)
+}
+/// The dimensionless load F.
+pub fn parse_load(s: &str) -> Result<f64, String> {
+    in_range(s, -LOAD_LIMIT, LOAD_LIMIT)
+}
+/// The sinc step h.
+pub fn parse_step(s: &str) -> Result<f64, String> {
+    in_range(s, STEP_RANGE.0, STEP_RANGE.1)
+}
+/// The similarity variable ζ ≥ 0.
+pub fn parse_zeta(s: &str) -> Result<f64, String> {
+    in_range(s, 0.0, 1e300)
+}

@@ -1,0 +1,189 @@
+//! The asymptotic commands: `similarity` (the universal edge function 𝓗 of eqs. 12–14) and
+//! `collapse` (a full solution scaled onto 𝓗).
+
+use crate::args::{parse_load, parse_tension, parse_zeta};
+use crate::output::{csv_document, num, write_atomic};
+use anyhow::{bail, Result};
+use clap::Args;
+use elastocap::{Condition, Cylinder, Sphere};
+use serde_json::json;
+use std::path::PathBuf;
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum GeometryName {
+    Cylinder,
+    Sphere,
+}
+
+#[derive(Args, Debug)]
+pub struct CollapseArgs {
+    /// Surface tension number S = πγ/(2μℓ), in [1e-6, 1e6] (the collapse is exact as S → 0).
+    #[arg(short = 'S', long = "tension", value_name = "S", allow_hyphen_values = true,
+          value_parser = parse_tension)]
+    tension: f64,
+    /// The load F (default 0, the paper's Fig. 4).
+    #[arg(short = 'F', long = "load", value_name = "F", allow_hyphen_values = true,
+          default_value_t = 0.0, value_parser = parse_load)]
+    load: f64,
+    /// Geometry.
+    #[arg(long, value_enum, default_value_t = GeometryName::Cylinder)]
+    geometry: GeometryName,
+    /// Smallest ζ.
+    #[arg(long = "zeta-min", value_name = "Z", default_value_t = 1e-3, allow_hyphen_values = true,
+          value_parser = parse_zeta)]
+    zeta_min: f64,
+    /// Largest ζ.
+    #[arg(long = "zeta-max", value_name = "Z", default_value_t = 1e3, allow_hyphen_values = true,
+          value_parser = parse_zeta)]
+    zeta_max: f64,
+    /// Number of log-spaced ζ.
+    #[arg(long, value_name = "N", default_value_t = 121, allow_hyphen_values = true,
+          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    points: u32,
+    /// Write the CSV here (default: standard output).
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// Overwrite an existing output file.
+    #[arg(long)]
+    force: bool,
+    /// Print a JSON summary (S, A, F, the maximum deviations) instead of the CSV on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct SimilarityArgs {
+    /// Comma-separated ζ ≥ 0 (default: 1e-6, 1e-5, …, 1e6).
+    #[arg(long, value_name = "Z1,Z2,...", value_delimiter = ',', allow_hyphen_values = true,
+          value_parser = parse_zeta)]
+    at: Vec<f64>,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// `similarity`: 𝓗, 𝓗', 𝓗'' at the given ζ, as a table or JSON.
+pub fn similarity(args: SimilarityArgs) -> Result<()> {
+    let zetas: Vec<f64> = if args.at.is_empty() {
+        (-6..=6).map(|e| 10f64.powi(e)).collect()
+    } else {
+        args.at.clone()
+    };
+    let values = zetas
+        .iter()
+        .map(|&z| elastocap::similarity::evaluate(z))
+        .collect::<std::result::Result<Vec<_>, _>>()?;
+    let c = elastocap::similarity::log_constant();
+    let k = elastocap::similarity::asymptote_coefficient();
+    if args.json {
+        // 𝓗''(0) = +∞ is not a JSON number: written as null
+        let h2: Vec<Option<f64>> = values
+            .iter()
+            .map(|v| v.h2.is_finite().then_some(v.h2))
+            .collect();
+        let doc = json!({
+            "zeta": values.iter().map(|v| v.zeta).collect::<Vec<_>>(),
+            "H": values.iter().map(|v| v.h).collect::<Vec<_>>(),
+            "H1": values.iter().map(|v| v.h1).collect::<Vec<_>>(),
+            "H2": h2,
+            "log_constant": c,
+            "asymptote_coefficient": k,
+            "equation": "H''(zeta) = -PV int_0^inf H'(z)/(z - zeta) dz, H'(0) = -1 (paper eq. 13)",
+        });
+        println!("{}", serde_json::to_string_pretty(&doc)?);
+    } else {
+        println!("elastocap: universal edge function H(zeta), paper eqs. 12-14");
+        println!("  near the edge H''(zeta) ~ -ln zeta + c,  c = {c:.16} (= 1 - gamma - ln pi)");
+        println!("  far field     H'(zeta) ~ -k/(pi zeta^(1/2)),  k = {k:.16}");
+        println!(
+            "{:>14} {:>24} {:>24} {:>24}",
+            "zeta", "H", "H1 = H'", "H2 = H''"
+        );
+        for v in &values {
+            println!(
+                "{:>14e} {:>24.16e} {:>24.16e} {:>24.16e}",
+                v.zeta, v.h, v.h1, v.h2
+            );
+        }
+    }
+    Ok(())
+}
+
+/// `collapse`: the scaled solution against ζ as CSV (or a JSON summary).
+pub fn collapse(args: CollapseArgs) -> Result<()> {
+    if let Some(path) = &args.out {
+        if path.exists() && !args.force {
+            bail!(
+                "invalid --out {}: file exists (pass --force to overwrite)",
+                path.display()
+            );
+        }
+    }
+    let options = elastocap::CollapseOptions {
+        condition: Condition::Load(args.load),
+        zeta_min: args.zeta_min,
+        zeta_max: args.zeta_max,
+        points: args.points as usize,
+    };
+    let data = match args.geometry {
+        GeometryName::Cylinder => {
+            elastocap::collapse::collapse_with(Cylinder, args.tension, &options)?
+        }
+        GeometryName::Sphere => elastocap::collapse::collapse_with(Sphere, args.tension, &options)?,
+    };
+    let header = [
+        "zeta",
+        "X_minus_1",
+        "scaled_stress",
+        "paper_scaled_stress",
+        "H2",
+        "scaled_slope",
+        "H1",
+        "scaled_stress_error",
+        "scaled_slope_error",
+    ];
+    let rows: Vec<Vec<String>> = data
+        .points
+        .iter()
+        .map(|p| {
+            [
+                p.zeta,
+                p.gap,
+                p.stress,
+                p.paper_stress,
+                p.h2,
+                p.slope,
+                p.h1,
+                p.stress_error,
+                p.slope_error,
+            ]
+            .iter()
+            .map(|&v| num(v))
+            .collect()
+        })
+        .collect();
+    let doc = csv_document(&header, &rows)?;
+    if let Some(path) = &args.out {
+        write_atomic(path, "--out", args.force, &doc)?;
+    }
+    if args.json {
+        let summary = json!({
+            "geometry": data.geometry,
+            "S": data.tension,
+            "A": data.adhesion,
+            "F": data.load,
+            "points": data.points.len(),
+            "max_stress_deviation": data.max_stress_deviation,
+            "max_paper_stress_deviation": data.max_paper_stress_deviation,
+            "max_slope_deviation": data.max_slope_deviation,
+            "max_stress_error": data.max_stress_error,
+            "max_slope_error": data.max_slope_error,
+            "out": args.out.as_ref().map(|p| p.display().to_string()),
+        });
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+    } else if args.out.is_none() {
+        use std::io::Write;
+        std::io::stdout().write_all(&doc)?;
+    }
+    Ok(())
+}

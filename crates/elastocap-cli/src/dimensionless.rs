@@ -1,0 +1,286 @@
+//! The dimensionless commands: `cylinder`, `sphere` (one contact for one S) and `sweep` (a
+//! table over log-spaced S), in the paper's variables S, A, F.
+
+use crate::args::{parse_tension, GivenArgs, ResolutionArgs};
+use crate::output::{csv_document, num, write_atomic};
+use anyhow::{bail, Result};
+use clap::{Args, Subcommand};
+use elastocap::{Condition, Geometry, Problem, Solution, SolverOptions};
+use serde_json::json;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+#[derive(Subcommand, Debug)]
+pub enum SweepGeometry {
+    /// Sweep the cylinder.
+    Cylinder(SweepArgs),
+    /// Sweep the sphere.
+    Sphere(SweepArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct CylinderArgs {
+    /// Surface tension number S = πγ/(2μℓ), in [1e-6, 1e6].
+    #[arg(short = 'S', long = "tension", value_name = "S", allow_hyphen_values = true,
+          value_parser = parse_tension)]
+    tension: f64,
+    #[command(flatten)]
+    given: GivenArgs,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Write the profile X, H, u, H'', stress (inside and outside) with error estimates as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    profile: Option<PathBuf>,
+    /// Number of profile points (does not change the solver's resolution).
+    #[arg(long, value_name = "N", default_value_t = 401, allow_hyphen_values = true,
+          value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
+    points: u32,
+    /// Overwrite existing output files.
+    #[arg(long)]
+    force: bool,
+    #[command(flatten)]
+    resolution: ResolutionArgs,
+}
+
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    given: GivenArgs,
+    /// Smallest S, in [1e-6, 1e6].
+    #[arg(long = "tension-min", value_name = "S", allow_hyphen_values = true,
+          value_parser = parse_tension)]
+    tension_min: f64,
+    /// Largest S, in [1e-6, 1e6] and ≥ --tension-min.
+    #[arg(long = "tension-max", value_name = "S", allow_hyphen_values = true,
+          value_parser = parse_tension)]
+    tension_max: f64,
+    /// Number of log-spaced values of S.
+    #[arg(long, value_name = "N", allow_hyphen_values = true,
+          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    points: u32,
+    /// Write the CSV here (default: standard output).
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// Overwrite an existing output file.
+    #[arg(long)]
+    force: bool,
+    /// Worker threads (results do not depend on it).
+    #[arg(long, value_name = "N", default_value_t = 1,
+          value_parser = clap::value_parser!(u32).range(1..=256))]
+    threads: u32,
+    #[command(flatten)]
+    resolution: ResolutionArgs,
+}
+
+fn options<G: Geometry>(geometry: &G, r: &ResolutionArgs) -> SolverOptions {
+    SolverOptions::with_step(r.step.unwrap_or_else(|| geometry.default_step()))
+}
+
+/// `cylinder` / `sphere`: one solution, as a table or JSON, optionally the profile as CSV.
+pub fn contact<G: Geometry>(geometry: G, args: CylinderArgs) -> Result<()> {
+    let condition = args.given.condition();
+    let problem = Problem::new(geometry, args.tension, condition)?;
+    let opts = options(&geometry, &args.resolution);
+    let sol = elastocap::solve(&problem, &opts)?;
+    if let Some(path) = &args.profile {
+        let doc = profile_csv(&sol, args.points as usize)?;
+        write_atomic(path, "--profile", args.force, &doc)?;
+    }
+    if args.json {
+        let doc = solution_json(&sol, &args, opts.grid.step);
+        println!("{}", serde_json::to_string_pretty(&doc)?);
+    } else {
+        print_table(&sol);
+    }
+    Ok(())
+}
+
+fn given_name(c: Condition) -> &'static str {
+    match c {
+        Condition::Adhesion(_) => "A",
+        Condition::Load(_) => "F",
+    }
+}
+
+fn solution_json<G: Geometry>(
+    sol: &Solution<G>,
+    args: &CylinderArgs,
+    step: f64,
+) -> serde_json::Value {
+    let computed = match sol.given {
+        Condition::Adhesion(_) => sol.load,
+        Condition::Load(_) => sol.adhesion,
+    };
+    let load_unit = match sol.geometry.name() {
+        "cylinder" => "f_2D R/(pi mu l^2)",
+        _ => "3 f_3D R/(16 mu l^3)",
+    };
+    json!({
+        "geometry": sol.geometry.name(),
+        "S": sol.tension,
+        "A": sol.adhesion,
+        "F": sol.load,
+        "given": given_name(sol.given),
+        "u_edge": sol.edge_slope(),
+        "indentation": sol.indentation(),
+        "edge_height": sol.edge_height(),
+        "error_estimate": sol.error_estimate,
+        "relative_error_estimate": sol.error_estimate / computed.abs().max(f64::MIN_POSITIVE),
+        "decay_residual": sol.decay_residual,
+        "unknowns": sol.unknowns(),
+        "step": step,
+        "height_gauge": sol.height_gauge(),
+        "units": {
+            "X": "x/l", "H": "h R/l^2", "F": load_unit, "stress": "mu l/R",
+            "indentation": "l^2/R"
+        },
+        "profile": args.profile.as_ref().map(|p| p.display().to_string()),
+        "version": env!("CARGO_PKG_VERSION"),
+    })
+}
+
+fn print_table<G: Geometry>(sol: &Solution<G>) {
+    let (a_note, f_note) = match sol.given {
+        Condition::Adhesion(_) => ("(given)", "(computed)"),
+        Condition::Load(_) => ("(computed)", "(given)"),
+    };
+    let equation = match sol.geometry.name() {
+        "cylinder" => "local contact equation (paper eq. 9)",
+        _ => "axisymmetric local contact equation (THEORY.md)",
+    };
+    println!("elastocap: {}, {equation}", sol.geometry.name());
+    println!("  S  surface tension number   {:<22} (given)", sol.tension);
+    println!(
+        "  A  adhesion number          {:<22} {a_note}",
+        sol.adhesion
+    );
+    println!("  F  load / Hertz load        {:<22} {f_note}", sol.load);
+    println!("  u(1+) = 1 - A               {:<22}", sol.edge_slope());
+    println!(
+        "  indentation  -H(0)          {:<22} (gauge: {})",
+        sol.indentation(),
+        sol.height_gauge()
+    );
+    println!(
+        "  error estimate              {:<22.3e} (absolute, of the computed number)",
+        sol.error_estimate
+    );
+    println!("  unknowns                    {}", sol.unknowns());
+}
+
+fn profile_csv<G: Geometry>(sol: &Solution<G>, points: usize) -> Result<Vec<u8>> {
+    let header = [
+        "X",
+        "X_minus_1",
+        "region",
+        "H",
+        "u",
+        "H2",
+        "stress",
+        "H_error",
+        "u_error",
+        "H2_error",
+        "stress_error",
+    ];
+    let rows: Vec<Vec<String>> = sol
+        .profile(points)
+        .iter()
+        .map(|p| {
+            let e = sol.evaluate_error(p);
+            vec![
+                num(p.x),
+                num(p.gap),
+                if p.x < 1.0 { "inside" } else { "outside" }.to_string(),
+                num(p.height),
+                num(p.slope),
+                num(p.curvature),
+                num(p.stress),
+                num(e.height),
+                num(e.slope),
+                num(e.curvature),
+                num(e.stress),
+            ]
+        })
+        .collect();
+    csv_document(&header, &rows)
+}
+
+/// `sweep cylinder` / `sweep sphere`: the solutions over log-spaced S as CSV.
+pub fn sweep<G: Geometry>(geometry: G, args: SweepArgs) -> Result<()> {
+    if args.tension_min > args.tension_max {
+        bail!(
+            "invalid --tension-min {} > --tension-max {}: need tension-min <= tension-max",
+            args.tension_min,
+            args.tension_max
+        );
+    }
+    if let Some(path) = &args.out {
+        // fail before the work, not after it
+        if path.exists() && !args.force {
+            bail!(
+                "invalid --out {}: file exists (pass --force to overwrite)",
+                path.display()
+            );
+        }
+    }
+    let tensions = elastocap::log_space(args.tension_min, args.tension_max, args.points as usize);
+    let bar = if std::io::stderr().is_terminal() {
+        let b = indicatif::ProgressBar::new(tensions.len() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} S  eta {eta}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        Some(b)
+    } else {
+        None
+    };
+    let progress = |n: usize| {
+        if let Some(b) = &bar {
+            b.set_position(n as u64);
+        }
+    };
+    let rows = elastocap::sweep(
+        geometry,
+        &tensions,
+        args.given.condition(),
+        &options(&geometry, &args.resolution),
+        args.threads as usize,
+        &progress,
+    )?;
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let header = [
+        "S",
+        "A",
+        "F",
+        "error_estimate",
+        "u_edge",
+        "indentation",
+        "unknowns",
+    ];
+    let table: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| {
+            vec![
+                num(r.tension),
+                num(r.adhesion),
+                num(r.load),
+                num(r.error_estimate),
+                num(1.0 - r.adhesion),
+                num(r.indentation),
+                r.unknowns.to_string(),
+            ]
+        })
+        .collect();
+    let doc = csv_document(&header, &table)?;
+    match &args.out {
+        Some(path) => write_atomic(path, "--out", args.force, &doc)?,
+        None => {
+            use std::io::Write;
+            std::io::stdout().write_all(&doc)?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,131 @@
+//! `curve`: the load against contact size and indentation, as CSV and optionally a plot.
+
+use super::args::{MaterialArgs, PhysicalOptionsArgs};
+use crate::args::parse_positive;
+use crate::output::{csv_document, num, write_atomic, PlotTarget};
+use anyhow::{bail, Result};
+use clap::Args;
+use elastocap::physical::{load_curve, CurveOptions};
+use elastocap_figures::physical::curve_chart;
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct CurveArgs {
+    #[command(flatten)]
+    material: MaterialArgs,
+    #[command(flatten)]
+    options: PhysicalOptionsArgs,
+    /// Write the CSV here (default: standard output).
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// Overwrite an existing output file.
+    #[arg(long)]
+    force: bool,
+    /// Number of log-spaced contact sizes (the pull-off points are added).
+    #[arg(long, value_name = "N", default_value_t = 121,
+          value_parser = clap::value_parser!(u32).range(2..=100_000))]
+    points: u32,
+    /// Smallest contact size (m); default l_c/30 (l_c: pull-off size under load control).
+    #[arg(long = "size-min", value_name = "L", allow_hyphen_values = true,
+          value_parser = parse_positive)]
+    size_min: Option<f64>,
+    /// Largest contact size (m); default twice the zero-load contact size.
+    #[arg(long = "size-max", value_name = "L", allow_hyphen_values = true,
+          value_parser = parse_positive)]
+    size_max: Option<f64>,
+    /// Also plot the load against contact size and against indentation (stable branch solid,
+    /// unstable dashed, pull-off points marked) to FILE.svg and FILE.png (1920 px) beside it.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+}
+
+/// `curve`.
+pub fn curve(args: CurveArgs) -> Result<()> {
+    if let Some(path) = &args.out {
+        if path.exists() && !args.force {
+            bail!(
+                "invalid --out {}: file exists (pass --force to overwrite)",
+                path.display()
+            );
+        }
+    }
+    let plot = PlotTarget::new(args.plot.as_deref(), args.force, &[&args.out])?;
+    let m = args.material.material()?;
+    let ind = args.material.indenter();
+    let opts = args.options.options();
+    let c = load_curve(
+        ind,
+        &m,
+        &CurveOptions {
+            size_min: args.size_min,
+            size_max: args.size_max,
+            points: args.points as usize,
+        },
+        &opts,
+    )?;
+    let header = [
+        "contact_size",
+        "indentation",
+        "load",
+        "S",
+        "A",
+        "F",
+        "load_error",
+        "indentation_error",
+        "load_control",
+        "displacement_control",
+        "regime",
+        "marker",
+    ];
+    let rows: Vec<Vec<String>> = c
+        .points
+        .iter()
+        .map(|p| {
+            let marker = if c
+                .pull_off_load
+                .is_some_and(|q| q.contact_size == p.contact_size)
+            {
+                "pull_off_load"
+            } else if c
+                .pull_off_displacement
+                .is_some_and(|q| q.contact_size == p.contact_size)
+            {
+                "pull_off_displacement"
+            } else {
+                ""
+            };
+            vec![
+                num(p.contact_size),
+                num(p.indentation),
+                num(p.load),
+                num(p.tension_number),
+                num(p.adhesion_number),
+                num(p.load_number),
+                num(p.load_error),
+                num(p.indentation_error),
+                elastocap::physical::stability_name(p.stable_load_control).to_string(),
+                p.stable_displacement_control
+                    .map(elastocap::physical::stability_name)
+                    .unwrap_or("undefined")
+                    .to_string(),
+                p.regime.name().to_string(),
+                marker.to_string(),
+            ]
+        })
+        .collect();
+    let doc = csv_document(&header, &rows)?;
+    match &args.out {
+        Some(path) => {
+            write_atomic(path, "--out", args.force, &doc)?;
+            eprintln!("note: wrote {} points to {}", rows.len(), path.display());
+        }
+        None => {
+            use std::io::Write;
+            std::io::stdout().write_all(&doc)?;
+        }
+    }
+    if let Some(target) = &plot {
+        target.write(&curve_chart(ind, &m, &opts, &c))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,344 @@
+//! `fit`: least-squares fit of measured (load, contact size[, indentation]).
+
+use super::args::GeometryArg;
+use crate::args::{parse_positive, parse_step};
+use crate::output::{csv_document, num, write_atomic, PlotTarget};
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use elastocap::fit::{fit, model_curve, FitData, FitOptions};
+use elastocap::physical::{omega, wetting_angle};
+use elastocap_figures::physical::fit_chart;
+use serde_json::{json, Value};
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct FitArgs {
+    /// CSV with a header naming the columns `load` (N or N/m), `contact_size` (m) and
+    /// optionally `indentation` (m, sphere), `load_error`, `indentation_error` (error bars of
+    /// --plot only; the fit is unweighted); other columns are ignored, `#` lines skipped.
+    #[arg(value_name = "DATA.csv")]
+    data: PathBuf,
+    /// Indenter geometry.
+    #[arg(long, value_enum)]
+    geometry: GeometryArg,
+    /// Indenter radius R (m).
+    #[arg(long, value_name = "R", allow_hyphen_values = true, value_parser = parse_positive)]
+    radius: f64,
+    /// Fixed surface tension gamma (N/m); without it gamma is fitted too.
+    #[arg(long = "surface-tension", value_name = "G", allow_hyphen_values = true,
+          value_parser = parse_positive)]
+    surface_tension: Option<f64>,
+    /// Write data, model and residuals as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// Write the fitted load curve (200 sizes over the data's range) as CSV.
+    #[arg(long = "curve-out", value_name = "FILE.csv")]
+    curve_out: Option<PathBuf>,
+    /// Also plot the data (with error bars from optional columns load_error and
+    /// indentation_error) against the fitted curve, over the residuals, to FILE.svg and
+    /// FILE.png (1920 px) beside it.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+    /// Overwrite existing output files.
+    #[arg(long)]
+    force: bool,
+    /// Sinc step h of the solver.
+    #[arg(long = "step", value_name = "H", value_parser = parse_step)]
+    step: Option<f64>,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Optional error-bar columns of the fit's CSV (drawn by `fit --plot`; the fit is unweighted).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FitErrorBars {
+    /// Column `load_error` (N or N/m).
+    pub load: Option<Vec<f64>>,
+    /// Column `indentation_error` (m).
+    pub indentation: Option<Vec<f64>>,
+}
+
+/// Parses the fit's CSV: a header with `load`, `contact_size` and optionally `indentation`, and
+/// the optional error-bar columns `load_error` and `indentation_error` (finite, ≥ 0;
+/// `indentation_error` only with `indentation`).
+pub fn parse_fit_csv(text: &str, name: &str) -> Result<(FitData, FitErrorBars)> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let (hline, header) = lines
+        .next()
+        .with_context(|| format!("invalid {name}: empty file (needs a header line)"))?;
+    let cols: Vec<String> = header
+        .split(',')
+        .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
+        .collect();
+    let find = |key: &str| cols.iter().position(|c| c == key);
+    let (Some(il), Some(ic)) = (find("load"), find("contact_size")) else {
+        let missing: Vec<&str> = ["load", "contact_size"]
+            .into_iter()
+            .filter(|k| find(k).is_none())
+            .collect();
+        bail!(
+            "invalid {name} line {hline}: missing column {} in the header (found: {}); needs \
+             load, contact_size and optionally indentation",
+            missing.join(", "),
+            cols.join(", ")
+        );
+    };
+    let id = find("indentation");
+    let ile = find("load_error");
+    let ide = id.and(find("indentation_error"));
+    let need = [Some(il), Some(ic), id, ile, ide]
+        .into_iter()
+        .flatten()
+        .max()
+        .unwrap_or(0)
+        + 1;
+    let mut data = FitData {
+        indentation: id.map(|_| Vec::new()),
+        ..FitData::default()
+    };
+    let mut bars = FitErrorBars {
+        load: ile.map(|_| Vec::new()),
+        indentation: ide.map(|_| Vec::new()),
+    };
+    for (n, line) in lines {
+        let cells: Vec<&str> = line
+            .split(',')
+            .map(|c| c.trim().trim_matches('"'))
+            .collect();
+        if cells.len() < need {
+            bail!(
+                "invalid {name} line {n}: {} columns, the header has {} (needs at least {need})",
+                cells.len(),
+                cols.len()
+            );
+        }
+        let cell = |i: usize| -> Result<f64> {
+            let v: f64 = cells[i].parse().map_err(|_| {
+                anyhow::anyhow!(
+                    "invalid {name} line {n}, column {}: '{}' is not a number",
+                    cols[i],
+                    cells[i]
+                )
+            })?;
+            if !v.is_finite() {
+                bail!(
+                    "invalid {name} line {n}, column {}: {v} is not finite",
+                    cols[i]
+                );
+            }
+            Ok(v)
+        };
+        data.load.push(cell(il)?);
+        let l = cell(ic)?;
+        if l <= 0.0 {
+            bail!("invalid {name} line {n}, column contact_size: {l} must be > 0");
+        }
+        data.contact_size.push(l);
+        if let (Some(i), Some(v)) = (id, data.indentation.as_mut()) {
+            v.push(cell(i)?);
+        }
+        for (col, bar) in [(ile, bars.load.as_mut()), (ide, bars.indentation.as_mut())] {
+            if let (Some(i), Some(v)) = (col, bar) {
+                let e = cell(i)?;
+                if e < 0.0 {
+                    bail!(
+                        "invalid {name} line {n}, column {}: {e} must be >= 0",
+                        cols[i]
+                    );
+                }
+                v.push(e);
+            }
+        }
+    }
+    Ok((data, bars))
+}
+
+/// `fit`.
+pub fn fit_command(args: FitArgs) -> Result<()> {
+    let name = args.data.display().to_string();
+    for (flag, path) in [("--out", &args.out), ("--curve-out", &args.curve_out)] {
+        if let Some(p) = path {
+            if p.exists() && !args.force {
+                bail!(
+                    "invalid {flag} {}: file exists (pass --force to overwrite)",
+                    p.display()
+                );
+            }
+        }
+    }
+    let plot = PlotTarget::new(
+        args.plot.as_deref(),
+        args.force,
+        &[&args.out, &args.curve_out],
+    )?;
+    let text = std::fs::read_to_string(&args.data)
+        .with_context(|| format!("invalid DATA {name}: cannot read"))?;
+    let (data, bars) = parse_fit_csv(&text, &name)?;
+    let p_min = if args.surface_tension.is_some() { 3 } else { 4 };
+    if data.load.len() < p_min {
+        bail!(
+            "invalid {name}: {} data points; needs at least {p_min} to fit {} parameters with \
+             standard errors",
+            data.load.len(),
+            p_min - 1
+        );
+    }
+    let ind = args.geometry.indenter();
+    let r = fit(
+        ind,
+        args.radius,
+        &data,
+        &FitOptions {
+            surface_tension: args.surface_tension,
+            step: args.step,
+        },
+    )?;
+    for w in &r.warnings {
+        eprintln!("warning: {w}");
+    }
+    if let Some(path) = &args.out {
+        let mut header = vec!["contact_size", "load", "model_load", "load_residual"];
+        if data.indentation.is_some() {
+            header.extend(["indentation", "model_indentation", "indentation_residual"]);
+        }
+        let rows: Vec<Vec<String>> = (0..data.load.len())
+            .map(|i| {
+                let mut row = vec![
+                    num(data.contact_size[i]),
+                    num(data.load[i]),
+                    num(r.model_load[i]),
+                    num(r.load_residuals[i]),
+                ];
+                if let (Some(d), Some(md), Some(rd)) = (
+                    &data.indentation,
+                    &r.model_indentation,
+                    &r.indentation_residuals,
+                ) {
+                    row.extend([num(d[i]), num(md[i]), num(rd[i])]);
+                }
+                row
+            })
+            .collect();
+        write_atomic(path, "--out", args.force, &csv_document(&header, &rows)?)?;
+    }
+    // the fitted curve on 200 sizes over the data's range (for --curve-out and --plot)
+    let fitted = if args.curve_out.is_some() || plot.is_some() {
+        let lo = data
+            .contact_size
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        let hi = data.contact_size.iter().copied().fold(0.0, f64::max);
+        let sizes = elastocap::log_space(lo / 1.25, hi * 1.25, 200);
+        let model = model_curve(
+            ind,
+            &r.material,
+            &sizes,
+            data.indentation.is_some(),
+            args.step,
+        )?;
+        Some((sizes, model))
+    } else {
+        None
+    };
+    if let (Some(path), Some((sizes, model))) = (&args.curve_out, &fitted) {
+        let with_d = data.indentation.is_some();
+        let mut header = vec!["contact_size", "load"];
+        if with_d {
+            header.push("indentation");
+        }
+        let rows: Vec<Vec<String>> = sizes
+            .iter()
+            .zip(model)
+            .map(|(&l, &(f, d))| {
+                let mut row = vec![num(l), num(f)];
+                if let Some(d) = d {
+                    row.push(num(d));
+                }
+                row
+            })
+            .collect();
+        write_atomic(
+            path,
+            "--curve-out",
+            args.force,
+            &csv_document(&header, &rows)?,
+        )?;
+    }
+    if let (Some(target), Some((sizes, model))) = (&plot, &fitted) {
+        target.write(&fit_chart(
+            ind,
+            &data,
+            bars.load.as_deref(),
+            bars.indentation.as_deref(),
+            &r,
+            sizes,
+            model,
+        ))?;
+    }
+    let m = &r.material;
+    if args.json {
+        let est = |name: &str| r.parameters.iter().find(|e| e.name == name);
+        let names: Vec<&str> = r.parameters.iter().map(|e| e.name).collect();
+        let doc = json!({
+            "geometry": ind.name(),
+            "radius": args.radius,
+            "points": data.load.len(),
+            "shear_modulus": m.shear_modulus,
+            "shear_modulus_error": est("shear_modulus").map(|e| e.standard_error),
+            "work_of_adhesion": m.work_of_adhesion,
+            "work_of_adhesion_error": est("work_of_adhesion").map(|e| e.standard_error),
+            "surface_tension": m.surface_tension,
+            "surface_tension_error": est("surface_tension").map(|e| e.standard_error),
+            "surface_tension_fixed": args.surface_tension.is_some(),
+            "parameters": names,
+            "correlation": r.correlation,
+            "load_rms": r.load_rms,
+            "indentation_rms": r.indentation_rms,
+            "load_residuals": r.load_residuals,
+            "indentation_residuals": r.indentation_residuals,
+            "omega": omega(ind, m),
+            "wetting_angle": wetting_angle(m),
+            "evaluations": r.evaluations,
+            "warnings": r.warnings,
+            "plot": plot.as_ref().map_or(Value::Null, |t| json!({
+                "svg": t.svg.display().to_string(),
+                "png": t.png.display().to_string(),
+            })),
+            "version": env!("CARGO_PKG_VERSION"),
+        });
+        println!("{}", serde_json::to_string_pretty(&doc)?);
+    } else {
+        println!(
+            "elastocap: fit of {} points ({}, R = {:e} m)",
+            data.load.len(),
+            ind.name(),
+            args.radius
+        );
+        for e in &r.parameters {
+            println!(
+                "  {:<18} {:.8e} +- {:.2e}",
+                e.name, e.value, e.standard_error
+            );
+        }
+        if args.surface_tension.is_some() {
+            println!("  surface_tension    {:.8e} (fixed)", m.surface_tension);
+        }
+        println!("  correlation        {:?}", r.correlation);
+        println!(
+            "  load rms residual  {:.3e} {}",
+            r.load_rms,
+            ind.load_unit()
+        );
+        if let Some(d) = r.indentation_rms {
+            println!("  indentation rms    {d:.3e} m");
+        }
+        println!("  omega = {:.6e}", omega(ind, m));
+    }
+    Ok(())
+}

@@ -1,0 +1,55 @@
+//! The commands in physical (SI) units: `contact`, `curve`, `pulloff`, `pulloff-sweep`, `fit`
+//! (library: `elastocap::physical`, `elastocap::fit`; theory: docs/physical-units.md).
+
+mod args;
+mod contact;
+mod curve;
+mod fit;
+mod pulloff;
+
+use anyhow::Result;
+use clap::Subcommand;
+use serde_json::Value;
+
+use contact::ContactArgs;
+use curve::CurveArgs;
+use fit::FitArgs;
+use pulloff::{PulloffArgs, SweepArgs};
+
+/// The commands in SI units (flattened into the top-level command list).
+#[derive(Subcommand, Debug)]
+pub enum PhysicalCommand {
+    /// A contact in SI units: given the load or the contact size, every solution with its
+    /// stability, the indentation, S, A, F, omega, the wetting angle and the regime.
+    Contact(ContactArgs),
+    /// The load against contact size and indentation over the adhesive range, with the stable
+    /// and unstable branches, as CSV (and with --plot as an SVG/PNG plot).
+    Curve(CurveArgs),
+    /// The pull-off force under load or displacement control.
+    Pulloff(PulloffArgs),
+    /// The pull-off force against the elastocapillary number omega (universal curve), as CSV
+    /// (and with --plot as an SVG/PNG plot).
+    PulloffSweep(SweepArgs),
+    /// Least-squares fit of measured (load, contact size[, indentation]) for mu, W (and gamma).
+    Fit(FitArgs),
+}
+
+/// Runs one physical command.
+pub fn run(cmd: PhysicalCommand) -> Result<()> {
+    match cmd {
+        PhysicalCommand::Contact(a) => contact::contact(a),
+        PhysicalCommand::Curve(a) => curve::curve(a),
+        PhysicalCommand::Pulloff(a) => pulloff::pulloff(a),
+        PhysicalCommand::PulloffSweep(a) => pulloff::sweep(a),
+        PhysicalCommand::Fit(a) => fit::fit_command(a),
+    }
+}
+
+/// Prints `doc` with the keys of `extra` added (both JSON objects), pretty-printed.
+pub(crate) fn print_merged(mut doc: Value, extra: Value) -> Result<()> {
+    if let (Value::Object(a), Value::Object(b)) = (&mut doc, extra) {
+        a.extend(b);
+    }
+    println!("{}", serde_json::to_string_pretty(&doc)?);
+    Ok(())
+}

@@ -1,0 +1,265 @@
+//! `pulloff` (one pull-off force) and `pulloff-sweep` (against omega, universal curve).
+
+use super::args::{ControlArg, GeometryArg, MaterialArgs, PhysicalOptionsArgs};
+use super::print_merged;
+use crate::args::{parse_positive, parse_step};
+use crate::output::{csv_document, num, write_atomic, PlotTarget};
+use anyhow::{bail, Result};
+use clap::{Args, ValueEnum};
+use elastocap::physical::{
+    pull_off, pull_off_against_omega, wetting_angle, Control, Indenter, PullOff,
+};
+use elastocap_figures::physical::{sweep_chart, SweepCurve};
+use serde_json::{json, Value};
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct PulloffArgs {
+    #[command(flatten)]
+    material: MaterialArgs,
+    /// Load control (minimum of f) or displacement control (minimum of delta).
+    #[arg(long, value_enum, default_value = "load")]
+    control: ControlArg,
+    #[command(flatten)]
+    options: PhysicalOptionsArgs,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    /// Indenter geometry.
+    #[arg(long, value_enum)]
+    geometry: GeometryArg,
+    /// Load or displacement control, or both (then the CSV has a last column `control`).
+    #[arg(long, value_enum, default_value = "load")]
+    control: SweepControlArg,
+    /// Smallest omega.
+    #[arg(long = "omega-min", value_name = "OMEGA", default_value_t = 1e-4,
+          allow_hyphen_values = true, value_parser = parse_positive)]
+    omega_min: f64,
+    /// Largest omega.
+    #[arg(long = "omega-max", value_name = "OMEGA", default_value_t = 1e4,
+          allow_hyphen_values = true, value_parser = parse_positive)]
+    omega_max: f64,
+    /// Number of log-spaced omega.
+    #[arg(long, value_name = "N", default_value_t = 33,
+          value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    points: u32,
+    /// Cylinder under displacement control: the reference length in units of
+    /// l_* = (16WR^2/(pi mu))^(1/3).
+    #[arg(long = "reference-ratio", value_name = "L/l*", allow_hyphen_values = true,
+          value_parser = parse_positive)]
+    reference_ratio: Option<f64>,
+    /// Sinc step h of the solver.
+    #[arg(long = "step", value_name = "H", value_parser = parse_step)]
+    step: Option<f64>,
+    /// Write the CSV here (default: standard output).
+    #[arg(long, value_name = "FILE.csv")]
+    out: Option<PathBuf>,
+    /// Overwrite existing output files.
+    #[arg(long)]
+    force: bool,
+    /// Also plot f_c/f_JKR against omega (log axis; every computed control) to FILE.svg and
+    /// FILE.png (1920 px) beside it.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+}
+
+/// The control(s) of a pull-off sweep.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SweepControlArg {
+    /// Imposed load.
+    Load,
+    /// Imposed displacement.
+    Displacement,
+    /// Both (the cylinder's displacement control only with --reference-ratio).
+    Both,
+}
+
+fn pull_off_json(p: &PullOff, ind: Indenter) -> Value {
+    json!({
+        "control": p.control.name(),
+        "pull_off_force": p.force,
+        "pull_off_force_error": p.force_error,
+        "relative_error": p.force_error / p.force.abs(),
+        "contact_size_at_pull_off": p.contact_size,
+        "contact_size_error": p.contact_size_error,
+        "indentation_at_pull_off": p.indentation,
+        "S": p.tension_number,
+        "A": p.adhesion_number,
+        "F": if p.load_number.is_finite() { json!(p.load_number) } else { Value::Null },
+        "omega": p.omega,
+        "jkr_pull_off_force": p.jkr_force,
+        "ratio_to_jkr": p.force / p.jkr_force.abs(),
+        "liquid_asymptote": p.liquid_asymptote,
+        "load_unit": ind.load_unit(),
+    })
+}
+
+/// `pulloff`.
+pub fn pulloff(args: PulloffArgs) -> Result<()> {
+    let m = args.material.material()?;
+    let ind = args.material.indenter();
+    let opts = args.options.options();
+    let p = pull_off(ind, &m, args.control.control(), &opts)?;
+    if p.liquid_asymptote {
+        eprintln!(
+            "note: the pull-off lies beyond S = 1e6 (contact size {:e} m): its load is from the \
+             liquid asymptote of the solver (error bound included)",
+            p.contact_size
+        );
+    }
+    if args.json {
+        let doc = pull_off_json(&p, ind);
+        let extra = json!({
+            "geometry": ind.name(),
+            "liquid_pull_off_force": m.liquid_pull_off_force(ind),
+            "wetting_angle": wetting_angle(&m),
+            "material": args.material.material_json(&m),
+            "reference_length": opts.reference_length,
+            "version": env!("CARGO_PKG_VERSION"),
+        });
+        print_merged(doc, extra)?;
+    } else {
+        println!(
+            "elastocap: {} pull-off under {} control (omega = {:.6e})",
+            ind.name(),
+            p.control.name(),
+            p.omega
+        );
+        println!(
+            "  pull-off force        {:.12e} {} +- {:.1e} (relative {:.1e})",
+            p.force,
+            ind.load_unit(),
+            p.force_error,
+            p.force_error / p.force.abs()
+        );
+        println!(
+            "  contact size          {:.10e} m +- {:.1e}",
+            p.contact_size, p.contact_size_error
+        );
+        println!(
+            "  JKR (load control)    {:.12e} {}   ratio {:.10}",
+            p.jkr_force,
+            ind.load_unit(),
+            p.force / p.jkr_force.abs()
+        );
+        println!(
+            "  S = {:.6e}, A = {:.6e}, F = {:.10e}",
+            p.tension_number, p.adhesion_number, p.load_number
+        );
+    }
+    Ok(())
+}
+
+/// `pulloff-sweep`.
+pub fn sweep(args: SweepArgs) -> Result<()> {
+    if args.omega_min > args.omega_max {
+        bail!(
+            "invalid --omega-min {} > --omega-max {}: need omega-min <= omega-max",
+            args.omega_min,
+            args.omega_max
+        );
+    }
+    if let Some(path) = &args.out {
+        if path.exists() && !args.force {
+            bail!(
+                "invalid --out {}: file exists (pass --force to overwrite)",
+                path.display()
+            );
+        }
+    }
+    let plot = PlotTarget::new(args.plot.as_deref(), args.force, &[&args.out])?;
+    let ind = args.geometry.indenter();
+    let cylinder_without_reference = ind == Indenter::Cylinder && args.reference_ratio.is_none();
+    let controls = match args.control {
+        SweepControlArg::Load => vec![Control::Load],
+        SweepControlArg::Displacement => vec![Control::Displacement],
+        SweepControlArg::Both if cylinder_without_reference => {
+            eprintln!(
+                "note: --control both: the cylinder's displacement control is skipped (it needs \
+                 --reference-ratio L/l*)"
+            );
+            vec![Control::Load]
+        }
+        SweepControlArg::Both => vec![Control::Load, Control::Displacement],
+    };
+    if controls == [Control::Displacement] && cylinder_without_reference {
+        bail!(
+            "invalid --control displacement for the cylinder: needs --reference-ratio L/l* (the \
+             2-D indentation is defined only relative to a far-field point at distance L)"
+        );
+    }
+    let both = args.control == SweepControlArg::Both;
+    let omegas = elastocap::log_space(args.omega_min, args.omega_max, args.points as usize);
+    let mut header = vec![
+        "omega",
+        "pull_off_ratio",
+        "pull_off_ratio_error",
+        "contact_size_ratio",
+        "S",
+        "A",
+        "liquid_asymptote",
+        "status",
+    ];
+    if both {
+        header.push("control");
+    }
+    let mut rows = Vec::new();
+    let mut curves = Vec::new();
+    for &control in &controls {
+        let mut curve = SweepCurve {
+            control,
+            points: Vec::new(),
+        };
+        for &w in &omegas {
+            let result = pull_off_against_omega(ind, control, w, args.reference_ratio, args.step);
+            let mut row = match &result {
+                Ok(p) => {
+                    // canonical material: l_* = gamma/omega = 0.1 omega^{1/2}
+                    let l_star = 0.1 * w.sqrt();
+                    vec![
+                        num(w),
+                        num(p.force / p.jkr_force.abs()),
+                        num(p.force_error / p.jkr_force.abs()),
+                        num(p.contact_size / l_star),
+                        num(p.tension_number),
+                        num(p.adhesion_number),
+                        p.liquid_asymptote.to_string(),
+                        "ok".into(),
+                    ]
+                }
+                Err(e) => vec![
+                    num(w),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                    e.to_string().replace(',', ";"),
+                ],
+            };
+            if both {
+                row.push(control.name().to_string());
+            }
+            rows.push(row);
+            curve.points.push((w, result.ok()));
+        }
+        curves.push(curve);
+    }
+    let doc = csv_document(&header, &rows)?;
+    match &args.out {
+        Some(path) => write_atomic(path, "--out", args.force, &doc)?,
+        None => {
+            use std::io::Write;
+            std::io::stdout().write_all(&doc)?;
+        }
+    }
+    if let Some(target) = &plot {
+        target.write(&sweep_chart(ind, args.reference_ratio, &curves))?;
+    }
+    Ok(())
+}
