@@ -1,9 +1,9 @@
 //! Argument types and value parsers shared by the commands.
 
-use clap::Args;
+use clap::{ArgMatches, Args, Command, FromArgMatches};
 use elastocap::problem::{ADHESION_RANGE, LOAD_LIMIT, TENSION_RANGE};
 use elastocap::solve::STEP_RANGE;
-use elastocap::Condition;
+use elastocap::{Condition, Indenter};
 
 /// Given A or F: exactly one.
 #[derive(Args, Debug, Clone, Copy)]
@@ -13,7 +13,8 @@ pub struct GivenArgs {
     #[arg(short = 'A', long = "adhesion", value_name = "A", allow_hyphen_values = true,
           value_parser = parse_adhesion)]
     pub adhesion: Option<f64>,
-    /// Load F = f R/(πμℓ²) in units of the Hertz load (negative = tensile); A is computed.
+    /// Dimensionless load F in units of the Hertz load (negative = tensile); A is computed
+    /// (each geometry's help states its scale: `Scaled`).
     #[arg(short = 'F', long = "load", value_name = "F", allow_hyphen_values = true,
           value_parser = parse_load)]
     pub load: Option<f64>,
@@ -35,8 +36,81 @@ impl GivenArgs {
 pub struct ResolutionArgs {
     /// Sinc step h of the solver (smaller = more accurate; the error falls like exp(−c/h)).
     /// Default: 0.3 for the cylinder, 0.2 for the sphere.
-    #[arg(long = "step", value_name = "H", value_parser = parse_step)]
+    #[arg(long = "step", value_name = "H", allow_hyphen_values = true, value_parser = parse_step)]
     pub step: Option<f64>,
+}
+
+/// The arguments `A` of a dimensionless command with the help of S, A and F in the scales of
+/// one geometry (the sphere if `SPHERE`): `cylinder` and `sphere` (and the two `sweep`s) share
+/// their arguments but not their scales. Only the help differs (clap's `mut_arg`).
+#[derive(Debug)]
+pub struct Scaled<A, const SPHERE: bool>(pub A);
+
+impl<A, const SPHERE: bool> Scaled<A, SPHERE> {
+    fn indenter() -> Indenter {
+        if SPHERE {
+            Indenter::Sphere
+        } else {
+            Indenter::Cylinder
+        }
+    }
+}
+
+impl<A: FromArgMatches, const SPHERE: bool> FromArgMatches for Scaled<A, SPHERE> {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        A::from_arg_matches(m).map(Scaled)
+    }
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        self.0.update_from_arg_matches(m)
+    }
+}
+
+impl<A: Args, const SPHERE: bool> Args for Scaled<A, SPHERE> {
+    fn augment_args(cmd: Command) -> Command {
+        scale_help(A::augment_args(cmd), Self::indenter())
+    }
+    fn augment_args_for_update(cmd: Command) -> Command {
+        scale_help(A::augment_args_for_update(cmd), Self::indenter())
+    }
+}
+
+/// Sets the help of `-S`, `-A` and `-F` (those the command has) to the scales of `ind`.
+fn scale_help(cmd: Command, ind: Indenter) -> Command {
+    let size = ind.contact_size_name();
+    let helps = [
+        (
+            "tension",
+            format!(
+                "Surface tension number S = πγ/(2μℓ), ℓ the {size}, in [{}, {}]",
+                human(TENSION_RANGE.0),
+                human(TENSION_RANGE.1)
+            ),
+        ),
+        (
+            "adhesion",
+            format!(
+                "Adhesion number A = (2WR²/(γℓ²))^{{1/2}} ≥ 0, ℓ the {size} (edge slope u(1⁺) = \
+                 1 − A); the load F is computed"
+            ),
+        ),
+        (
+            "load",
+            format!(
+                "Dimensionless load {}, in units of the Hertz load (f in {}, ℓ the {size}; \
+                 negative = tensile); A is computed. A load in {} is `elastocap contact --load`",
+                ind.load_number_formula(),
+                ind.load_unit(),
+                ind.load_unit()
+            ),
+        ),
+    ];
+    helps.into_iter().fold(cmd, |cmd, (id, help)| {
+        if cmd.get_arguments().any(|a| a.get_id() == id) {
+            cmd.mut_arg(id, |a| a.help(help))
+        } else {
+            cmd
+        }
+    })
 }
 
 /// A number as people write it in a message: `0.05`, `0.6`, `1500`, `1e-6`, `1e300` (plain

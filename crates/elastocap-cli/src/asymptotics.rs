@@ -2,16 +2,19 @@
 //! `collapse` (a full solution scaled onto 𝓗).
 
 use crate::args::{parse_load, parse_tension, parse_zeta};
-use crate::output::{csv_document, num, write_atomic};
-use anyhow::{bail, Result};
+use crate::output::{csv_document, num, outln, write_stdout, Outputs};
+use anyhow::Result;
 use clap::Args;
 use elastocap::{Condition, Cylinder, Sphere};
 use serde_json::json;
 use std::path::PathBuf;
 
+/// The geometry of `collapse`.
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
 pub enum GeometryName {
+    /// The cylinder (paper eq. 9).
     Cylinder,
+    /// The sphere (THEORY.md).
     Sphere,
 }
 
@@ -21,7 +24,8 @@ pub struct CollapseArgs {
     #[arg(short = 'S', long = "tension", value_name = "S", allow_hyphen_values = true,
           value_parser = parse_tension)]
     tension: f64,
-    /// The load F (default 0, the paper's Fig. 4).
+    /// Dimensionless load F in units of the Hertz load (cylinder F = fR/(πμℓ²), sphere
+    /// F = 3fR/(16μℓ³); default 0, the paper's Fig. 4).
     #[arg(short = 'F', long = "load", value_name = "F", allow_hyphen_values = true,
           default_value_t = 0.0, value_parser = parse_load)]
     load: f64,
@@ -90,20 +94,26 @@ pub fn similarity(args: SimilarityArgs) -> Result<()> {
             "asymptote_coefficient": k,
             "equation": "H''(zeta) = -PV int_0^inf H'(z)/(z - zeta) dz, H'(0) = -1 (paper eq. 13)",
         });
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        outln!("{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
-        println!("elastocap: universal edge function H(zeta), paper eqs. 12-14");
-        println!("  near the edge H''(zeta) ~ -ln zeta + c,  c = {c:.16} (= 1 - gamma - ln pi)");
-        println!("  far field     H'(zeta) ~ -k/(pi zeta^(1/2)),  k = {k:.16}");
-        println!(
+        outln!("elastocap: universal edge function H(zeta), paper eqs. 12-14")?;
+        outln!("  near the edge H''(zeta) ~ -ln zeta + c,  c = {c:.16} (= 1 - gamma - ln pi)")?;
+        outln!("  far field     H'(zeta) ~ -k/(pi zeta^(1/2)),  k = {k:.16}")?;
+        outln!(
             "{:>14} {:>24} {:>24} {:>24}",
-            "zeta", "H", "H1 = H'", "H2 = H''"
-        );
+            "zeta",
+            "H",
+            "H1 = H'",
+            "H2 = H''"
+        )?;
         for v in &values {
-            println!(
+            outln!(
                 "{:>14e} {:>24.16e} {:>24.16e} {:>24.16e}",
-                v.zeta, v.h, v.h1, v.h2
-            );
+                v.zeta,
+                v.h,
+                v.h1,
+                v.h2
+            )?;
         }
     }
     Ok(())
@@ -111,14 +121,7 @@ pub fn similarity(args: SimilarityArgs) -> Result<()> {
 
 /// `collapse`: the scaled solution against ζ as CSV (or a JSON summary).
 pub fn collapse(args: CollapseArgs) -> Result<()> {
-    if let Some(path) = &args.out {
-        if path.exists() && !args.force {
-            bail!(
-                "invalid --out {}: file exists (pass --force to overwrite)",
-                path.display()
-            );
-        }
-    }
+    let outputs = Outputs::plan(&[("--out", args.out.as_deref())], args.force)?;
     let options = elastocap::CollapseOptions {
         condition: Condition::Load(args.load),
         zeta_min: args.zeta_min,
@@ -164,7 +167,7 @@ pub fn collapse(args: CollapseArgs) -> Result<()> {
         .collect();
     let doc = csv_document(&header, &rows)?;
     if let Some(path) = &args.out {
-        write_atomic(path, "--out", args.force, &doc)?;
+        outputs.commit(&[(path, &doc)])?;
     }
     if args.json {
         let summary = json!({
@@ -180,10 +183,9 @@ pub fn collapse(args: CollapseArgs) -> Result<()> {
             "max_slope_error": data.max_slope_error,
             "out": args.out.as_ref().map(|p| p.display().to_string()),
         });
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        outln!("{}", serde_json::to_string_pretty(&summary)?)?;
     } else if args.out.is_none() {
-        use std::io::Write;
-        std::io::stdout().write_all(&doc)?;
+        write_stdout(&doc)?;
     }
     Ok(())
 }

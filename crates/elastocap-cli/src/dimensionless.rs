@@ -1,8 +1,8 @@
 //! The dimensionless commands: `cylinder`, `sphere` (one contact for one S) and `sweep` (a
 //! table over log-spaced S), in the paper's variables S, A, F.
 
-use crate::args::{parse_tension, GivenArgs, ResolutionArgs};
-use crate::output::{csv_document, num, write_atomic};
+use crate::args::{human, parse_tension, GivenArgs, ResolutionArgs, Scaled};
+use crate::output::{csv_document, num, outln, write_stdout, Outputs};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
 use elastocap::{Condition, Geometry, Problem, Solution, SolverOptions};
@@ -13,13 +13,14 @@ use std::path::PathBuf;
 #[derive(Subcommand, Debug)]
 pub enum SweepGeometry {
     /// Sweep the cylinder.
-    Cylinder(SweepArgs),
+    Cylinder(Scaled<SweepArgs, false>),
     /// Sweep the sphere.
-    Sphere(SweepArgs),
+    Sphere(Scaled<SweepArgs, true>),
 }
 
 #[derive(Args, Debug)]
-pub struct CylinderArgs {
+/// The arguments of `cylinder` and `sphere` (the help of S, A, F per geometry: [`Scaled`]).
+pub struct SolveArgs {
     /// Surface tension number S = πγ/(2μℓ), in [1e-6, 1e6].
     #[arg(short = 'S', long = "tension", value_name = "S", allow_hyphen_values = true,
           value_parser = parse_tension)]
@@ -66,7 +67,7 @@ pub struct SweepArgs {
     #[arg(long)]
     force: bool,
     /// Worker threads (results do not depend on it).
-    #[arg(long, value_name = "N", default_value_t = 1,
+    #[arg(long, value_name = "N", default_value_t = 1, allow_hyphen_values = true,
           value_parser = clap::value_parser!(u32).range(1..=256))]
     threads: u32,
     #[command(flatten)]
@@ -78,20 +79,21 @@ fn options<G: Geometry>(geometry: &G, r: &ResolutionArgs) -> SolverOptions {
 }
 
 /// `cylinder` / `sphere`: one solution, as a table or JSON, optionally the profile as CSV.
-pub fn contact<G: Geometry>(geometry: G, args: CylinderArgs) -> Result<()> {
+pub fn contact<G: Geometry>(geometry: G, args: SolveArgs) -> Result<()> {
+    let outputs = Outputs::plan(&[("--profile", args.profile.as_deref())], args.force)?;
     let condition = args.given.condition();
     let problem = Problem::new(geometry, args.tension, condition)?;
     let opts = options(&geometry, &args.resolution);
     let sol = elastocap::solve(&problem, &opts)?;
     if let Some(path) = &args.profile {
         let doc = profile_csv(&sol, args.points as usize)?;
-        write_atomic(path, "--profile", args.force, &doc)?;
+        outputs.commit(&[(path, &doc)])?;
     }
     if args.json {
         let doc = solution_json(&sol, &args, opts.grid.step);
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        outln!("{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
-        print_table(&sol);
+        print_table(&sol)?;
     }
     Ok(())
 }
@@ -103,11 +105,7 @@ fn given_name(c: Condition) -> &'static str {
     }
 }
 
-fn solution_json<G: Geometry>(
-    sol: &Solution<G>,
-    args: &CylinderArgs,
-    step: f64,
-) -> serde_json::Value {
+fn solution_json<G: Geometry>(sol: &Solution<G>, args: &SolveArgs, step: f64) -> serde_json::Value {
     let computed = match sol.given {
         Condition::Adhesion(_) => sol.load,
         Condition::Load(_) => sol.adhesion,
@@ -140,7 +138,7 @@ fn solution_json<G: Geometry>(
     })
 }
 
-fn print_table<G: Geometry>(sol: &Solution<G>) {
+fn print_table<G: Geometry>(sol: &Solution<G>) -> Result<()> {
     let (a_note, f_note) = match sol.given {
         Condition::Adhesion(_) => ("(given)", "(computed)"),
         Condition::Load(_) => ("(computed)", "(given)"),
@@ -149,24 +147,25 @@ fn print_table<G: Geometry>(sol: &Solution<G>) {
         "cylinder" => "local contact equation (paper eq. 9)",
         _ => "axisymmetric local contact equation (THEORY.md)",
     };
-    println!("elastocap: {}, {equation}", sol.geometry.name());
-    println!("  S  surface tension number   {:<22} (given)", sol.tension);
-    println!(
+    outln!("elastocap: {}, {equation}", sol.geometry.name())?;
+    outln!("  S  surface tension number   {:<22} (given)", sol.tension)?;
+    outln!(
         "  A  adhesion number          {:<22} {a_note}",
         sol.adhesion
-    );
-    println!("  F  load / Hertz load        {:<22} {f_note}", sol.load);
-    println!("  u(1+) = 1 - A               {:<22}", sol.edge_slope());
-    println!(
+    )?;
+    outln!("  F  load / Hertz load        {:<22} {f_note}", sol.load)?;
+    outln!("  u(1+) = 1 - A               {:<22}", sol.edge_slope())?;
+    outln!(
         "  indentation  -H(0)          {:<22} (gauge: {})",
         sol.indentation(),
         sol.height_gauge()
-    );
-    println!(
+    )?;
+    outln!(
         "  error estimate              {:<22.3e} (absolute, of the computed number)",
         sol.error_estimate
-    );
-    println!("  unknowns                    {}", sol.unknowns());
+    )?;
+    outln!("  unknowns                    {}", sol.unknowns())?;
+    Ok(())
 }
 
 fn profile_csv<G: Geometry>(sol: &Solution<G>, points: usize) -> Result<Vec<u8>> {
@@ -211,19 +210,12 @@ pub fn sweep<G: Geometry>(geometry: G, args: SweepArgs) -> Result<()> {
     if args.tension_min > args.tension_max {
         bail!(
             "invalid --tension-min {} > --tension-max {}: need tension-min <= tension-max",
-            args.tension_min,
-            args.tension_max
+            human(args.tension_min),
+            human(args.tension_max)
         );
     }
-    if let Some(path) = &args.out {
-        // fail before the work, not after it
-        if path.exists() && !args.force {
-            bail!(
-                "invalid --out {}: file exists (pass --force to overwrite)",
-                path.display()
-            );
-        }
-    }
+    // fail before the work, not after it
+    let outputs = Outputs::plan(&[("--out", args.out.as_deref())], args.force)?;
     let tensions = elastocap::log_space(args.tension_min, args.tension_max, args.points as usize);
     let bar = if std::io::stderr().is_terminal() {
         let b = indicatif::ProgressBar::new(tensions.len() as u64);
@@ -276,10 +268,9 @@ pub fn sweep<G: Geometry>(geometry: G, args: SweepArgs) -> Result<()> {
         .collect();
     let doc = csv_document(&header, &table)?;
     match &args.out {
-        Some(path) => write_atomic(path, "--out", args.force, &doc)?,
+        Some(path) => outputs.commit(&[(path, &doc)])?,
         None => {
-            use std::io::Write;
-            std::io::stdout().write_all(&doc)?;
+            write_stdout(&doc)?;
         }
     }
     Ok(())

@@ -8,8 +8,10 @@ mod output;
 mod physical;
 
 use anyhow::Result;
+use args::Scaled;
 use clap::{Parser, Subcommand};
 use elastocap::{Cylinder, Sphere};
+use output::{check_output_dir, is_broken_pipe, outln, BROKEN_PIPE_STATUS};
 use std::path::PathBuf;
 
 #[derive(Parser, Debug)]
@@ -29,9 +31,9 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Solve the cylinder contact (paper eq. 9) for one S, given A or F.
-    Cylinder(dimensionless::CylinderArgs),
+    Cylinder(Scaled<dimensionless::SolveArgs, false>),
     /// Solve the sphere contact (axisymmetric, THEORY.md) for one S, given A or F.
-    Sphere(dimensionless::CylinderArgs),
+    Sphere(Scaled<dimensionless::SolveArgs, true>),
     /// Solve over log-spaced S at fixed A or F and write a CSV table.
     Sweep {
         #[command(subcommand)]
@@ -81,6 +83,10 @@ fn main() {
         }
     };
     if let Err(e) = run(cli) {
+        // standard output closed by the reader (`elastocap ... | head -1`): end quietly
+        if is_broken_pipe(&e) {
+            std::process::exit(BROKEN_PIPE_STATUS);
+        }
         eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
         std::process::exit(1);
     }
@@ -88,20 +94,21 @@ fn main() {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Cylinder(args) => dimensionless::contact(Cylinder, args),
-        Command::Sphere(args) => dimensionless::contact(Sphere, args),
+        Command::Cylinder(Scaled(args)) => dimensionless::contact(Cylinder, args),
+        Command::Sphere(Scaled(args)) => dimensionless::contact(Sphere, args),
         Command::Sweep {
-            geometry: dimensionless::SweepGeometry::Cylinder(args),
+            geometry: dimensionless::SweepGeometry::Cylinder(Scaled(args)),
         } => dimensionless::sweep(Cylinder, args),
         Command::Sweep {
-            geometry: dimensionless::SweepGeometry::Sphere(args),
+            geometry: dimensionless::SweepGeometry::Sphere(Scaled(args)),
         } => dimensionless::sweep(Sphere, args),
         Command::Similarity(args) => asymptotics::similarity(args),
         Command::Collapse(args) => asymptotics::collapse(args),
         Command::Physical(cmd) => physical::run(cmd),
         Command::Figures { out, force } => {
+            check_output_dir("--out", &out)?;
             for path in elastocap_figures::write_all(&out, force)? {
-                println!("{}", path.display());
+                outln!("{}", path.display())?;
             }
             Ok(())
         }

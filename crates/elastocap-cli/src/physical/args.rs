@@ -1,6 +1,6 @@
 //! The arguments shared by the physical commands: indenter, material, solver settings.
 
-use crate::args::{parse_finite, parse_positive, parse_step};
+use crate::args::{human, parse_finite, parse_positive, parse_step};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use elastocap::physical::{Control, Indenter, Material, Options};
@@ -84,8 +84,9 @@ impl MaterialArgs {
     pub fn material(&self) -> Result<Material> {
         if let (Some(nu), Some(_)) = (self.poisson, self.modulus.shear_modulus) {
             anyhow::bail!(
-                "invalid --poisson {nu}: only with --youngs-modulus (with --shear-modulus the \
-                 solid is described by mu alone)"
+                "invalid --poisson {}: only with --youngs-modulus (with --shear-modulus the \
+                 solid is described by mu alone)",
+                human(nu)
             );
         }
         let m = match (self.modulus.shear_modulus, self.modulus.youngs_modulus) {
@@ -133,7 +134,8 @@ pub struct PhysicalOptionsArgs {
           value_parser = parse_positive)]
     pub reference_length: Option<f64>,
     /// Sinc step h of the solver (default: 0.3 cylinder, 0.2 sphere).
-    #[arg(long = "step", value_name = "H", value_parser = parse_step)]
+    #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
+          value_parser = parse_step)]
     pub step: Option<f64>,
 }
 
@@ -150,7 +152,8 @@ impl PhysicalOptionsArgs {
 #[derive(Args, Debug, Clone, Copy)]
 #[group(required = true, multiple = false)]
 pub struct GivenPhysical {
-    /// Load P (N for the sphere, N/m for the cylinder; negative = tensile).
+    /// Load P in SI units: newtons (N) for the sphere, N/m for the cylinder (negative =
+    /// tensile); not the dimensionless F of `cylinder` and `sphere`.
     #[arg(long = "load", value_name = "P", allow_hyphen_values = true, value_parser = parse_finite)]
     pub load: Option<f64>,
     /// Contact size l (m): contact radius (sphere) or half-width (cylinder).

@@ -2,6 +2,7 @@
 
 use super::args::{GivenPhysical, MaterialArgs, PhysicalOptionsArgs};
 use super::print_merged;
+use crate::output::outln;
 use anyhow::Result;
 use clap::Args;
 use elastocap::physical::{
@@ -109,14 +110,14 @@ pub fn contact(args: ContactArgs) -> Result<()> {
         });
         print_merged(doc, extra)?;
     } else {
-        println!(
+        outln!(
             "elastocap: {} contact in SI units (omega = {om:.6e}, theta = {:.4} deg)",
             ind.name(),
             theta.to_degrees()
-        );
+        )?;
         for (i, b) in branches.iter().enumerate() {
             let mark = if i == selected { "*" } else { " " };
-            println!(
+            outln!(
                 "{mark} l = {:.10e} m  delta = {:.10e} m  f = {:.10e} {} (+- {:.1e})  S = {:.6e}  \
                  A = {:.6e}  F = {:.10e}  {} under load control, {}  [{}]",
                 b.contact_size,
@@ -136,13 +137,13 @@ pub fn contact(args: ContactArgs) -> Result<()> {
                     None => "displacement control undefined (no --reference-length)".into(),
                 },
                 b.regime.name()
-            );
+            )?;
         }
-        println!("  regime: {}", c.regime.description());
-        println!(
+        outln!("  regime: {}", c.regime.description())?;
+        outln!(
             "  indentation gauge: {}",
             elastocap::physical::indentation_gauge(ind, &opts)
-        );
+        )?;
     }
     Ok(())
 }

@@ -2,8 +2,10 @@
 
 use super::args::{MaterialArgs, PhysicalOptionsArgs};
 use crate::args::parse_positive;
-use crate::output::{csv_document, num, write_atomic, PlotTarget};
-use anyhow::{bail, Result};
+use crate::output::{
+    csv_document, num, plot_contents, plot_files, write_stdout, Outputs, PlotTarget,
+};
+use anyhow::Result;
 use clap::Args;
 use elastocap::physical::{load_curve, CurveOptions};
 use elastocap_figures::physical::curve_chart;
@@ -22,7 +24,7 @@ pub struct CurveArgs {
     #[arg(long)]
     force: bool,
     /// Number of log-spaced contact sizes (the pull-off points are added).
-    #[arg(long, value_name = "N", default_value_t = 121,
+    #[arg(long, value_name = "N", default_value_t = 121, allow_hyphen_values = true,
           value_parser = clap::value_parser!(u32).range(2..=100_000))]
     points: u32,
     /// Smallest contact size (m); default l_c/30 (l_c: pull-off size under load control).
@@ -41,15 +43,10 @@ pub struct CurveArgs {
 
 /// `curve`.
 pub fn curve(args: CurveArgs) -> Result<()> {
-    if let Some(path) = &args.out {
-        if path.exists() && !args.force {
-            bail!(
-                "invalid --out {}: file exists (pass --force to overwrite)",
-                path.display()
-            );
-        }
-    }
-    let plot = PlotTarget::new(args.plot.as_deref(), args.force, &[&args.out])?;
+    // every output checked before the work
+    let plot = PlotTarget::new(args.plot.as_deref())?;
+    let [svg, png] = plot_files(&plot);
+    let outputs = Outputs::plan(&[("--out", args.out.as_deref()), svg, png], args.force)?;
     let m = args.material.material()?;
     let ind = args.material.indenter();
     let opts = args.options.options();
@@ -114,18 +111,21 @@ pub fn curve(args: CurveArgs) -> Result<()> {
         })
         .collect();
     let doc = csv_document(&header, &rows)?;
+    let drawn = plot
+        .as_ref()
+        .map(|t| t.render(&curve_chart(ind, &m, &opts, &c)))
+        .transpose()?;
+    let mut files = plot_contents(&plot, &drawn);
+    if let Some(path) = &args.out {
+        files.insert(0, (path, &doc));
+    }
+    outputs.commit(&files)?;
     match &args.out {
-        Some(path) => {
-            write_atomic(path, "--out", args.force, &doc)?;
-            eprintln!("note: wrote {} points to {}", rows.len(), path.display());
-        }
-        None => {
-            use std::io::Write;
-            std::io::stdout().write_all(&doc)?;
-        }
+        Some(path) => eprintln!("note: wrote {} points to {}", rows.len(), path.display()),
+        None => write_stdout(&doc)?,
     }
     if let Some(target) = &plot {
-        target.write(&curve_chart(ind, &m, &opts, &c))?;
+        target.note();
     }
     Ok(())
 }

@@ -2,7 +2,7 @@
 
 use super::args::GeometryArg;
 use crate::args::{parse_positive, parse_step};
-use crate::output::{csv_document, num, write_atomic, PlotTarget};
+use crate::output::{csv_document, num, outln, plot_contents, plot_files, Outputs, PlotTarget};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use elastocap::fit::{fit, model_curve, FitData, FitOptions};
@@ -43,7 +43,8 @@ pub struct FitArgs {
     #[arg(long)]
     force: bool,
     /// Sinc step h of the solver.
-    #[arg(long = "step", value_name = "H", value_parser = parse_step)]
+    #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
+          value_parser = parse_step)]
     step: Option<f64>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
@@ -161,20 +162,17 @@ pub fn parse_fit_csv(text: &str, name: &str) -> Result<(FitData, FitErrorBars)> 
 /// `fit`.
 pub fn fit_command(args: FitArgs) -> Result<()> {
     let name = args.data.display().to_string();
-    for (flag, path) in [("--out", &args.out), ("--curve-out", &args.curve_out)] {
-        if let Some(p) = path {
-            if p.exists() && !args.force {
-                bail!(
-                    "invalid {flag} {}: file exists (pass --force to overwrite)",
-                    p.display()
-                );
-            }
-        }
-    }
-    let plot = PlotTarget::new(
-        args.plot.as_deref(),
+    // every output checked before the work
+    let plot = PlotTarget::new(args.plot.as_deref())?;
+    let [svg, png] = plot_files(&plot);
+    let outputs = Outputs::plan(
+        &[
+            ("--out", args.out.as_deref()),
+            ("--curve-out", args.curve_out.as_deref()),
+            svg,
+            png,
+        ],
         args.force,
-        &[&args.out, &args.curve_out],
     )?;
     let text = std::fs::read_to_string(&args.data)
         .with_context(|| format!("invalid DATA {name}: cannot read"))?;
@@ -201,6 +199,7 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
     for w in &r.warnings {
         eprintln!("warning: {w}");
     }
+    let mut files: Vec<(&std::path::Path, Vec<u8>)> = Vec::new();
     if let Some(path) = &args.out {
         let mut header = vec!["contact_size", "load", "model_load", "load_residual"];
         if data.indentation.is_some() {
@@ -224,7 +223,7 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
                 row
             })
             .collect();
-        write_atomic(path, "--out", args.force, &csv_document(&header, &rows)?)?;
+        files.push((path, csv_document(&header, &rows)?));
     }
     // the fitted curve on 200 sizes over the data's range (for --curve-out and --plot)
     let fitted = if args.curve_out.is_some() || plot.is_some() {
@@ -263,15 +262,10 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
                 row
             })
             .collect();
-        write_atomic(
-            path,
-            "--curve-out",
-            args.force,
-            &csv_document(&header, &rows)?,
-        )?;
+        files.push((path, csv_document(&header, &rows)?));
     }
-    if let (Some(target), Some((sizes, model))) = (&plot, &fitted) {
-        target.write(&fit_chart(
+    let drawn = match (&plot, &fitted) {
+        (Some(target), Some((sizes, model))) => Some(target.render(&fit_chart(
             ind,
             &data,
             bars.load.as_deref(),
@@ -279,7 +273,15 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
             &r,
             sizes,
             model,
-        ))?;
+        ))?),
+        _ => None,
+    };
+    let mut contents: Vec<(&std::path::Path, &[u8])> =
+        files.iter().map(|(p, b)| (*p, b.as_slice())).collect();
+    contents.extend(plot_contents(&plot, &drawn));
+    outputs.commit(&contents)?;
+    if let Some(target) = &plot {
+        target.note();
     }
     let m = &r.material;
     if args.json {
@@ -312,33 +314,35 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
             })),
             "version": env!("CARGO_PKG_VERSION"),
         });
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        outln!("{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
-        println!(
+        outln!(
             "elastocap: fit of {} points ({}, R = {:e} m)",
             data.load.len(),
             ind.name(),
             args.radius
-        );
+        )?;
         for e in &r.parameters {
-            println!(
+            outln!(
                 "  {:<18} {:.8e} +- {:.2e}",
-                e.name, e.value, e.standard_error
-            );
+                e.name,
+                e.value,
+                e.standard_error
+            )?;
         }
         if args.surface_tension.is_some() {
-            println!("  surface_tension    {:.8e} (fixed)", m.surface_tension);
+            outln!("  surface_tension    {:.8e} (fixed)", m.surface_tension)?;
         }
-        println!("  correlation        {:?}", r.correlation);
-        println!(
+        outln!("  correlation        {:?}", r.correlation)?;
+        outln!(
             "  load rms residual  {:.3e} {}",
             r.load_rms,
             ind.load_unit()
-        );
+        )?;
         if let Some(d) = r.indentation_rms {
-            println!("  indentation rms    {d:.3e} m");
+            outln!("  indentation rms    {d:.3e} m")?;
         }
-        println!("  omega = {:.6e}", omega(ind, m));
+        outln!("  omega = {:.6e}", omega(ind, m))?;
     }
     Ok(())
 }

@@ -7,6 +7,7 @@ mod curve;
 mod fit;
 mod pulloff;
 
+use crate::output::outln;
 use anyhow::Result;
 use clap::Subcommand;
 use serde_json::Value;
@@ -50,6 +51,6 @@ pub(crate) fn print_merged(mut doc: Value, extra: Value) -> Result<()> {
     if let (Value::Object(a), Value::Object(b)) = (&mut doc, extra) {
         a.extend(b);
     }
-    println!("{}", serde_json::to_string_pretty(&doc)?);
+    outln!("{}", serde_json::to_string_pretty(&doc)?)?;
     Ok(())
 }

@@ -2,8 +2,10 @@
 
 use super::args::{ControlArg, GeometryArg, MaterialArgs, PhysicalOptionsArgs};
 use super::print_merged;
-use crate::args::{parse_positive, parse_step};
-use crate::output::{csv_document, num, write_atomic, PlotTarget};
+use crate::args::{human, parse_positive, parse_step};
+use crate::output::{
+    csv_document, num, outln, plot_contents, plot_files, write_stdout, Outputs, PlotTarget,
+};
 use anyhow::{bail, Result};
 use clap::{Args, ValueEnum};
 use elastocap::physical::{
@@ -44,7 +46,7 @@ pub struct SweepArgs {
           allow_hyphen_values = true, value_parser = parse_positive)]
     omega_max: f64,
     /// Number of log-spaced omega.
-    #[arg(long, value_name = "N", default_value_t = 33,
+    #[arg(long, value_name = "N", default_value_t = 33, allow_hyphen_values = true,
           value_parser = clap::value_parser!(u32).range(1..=10_000))]
     points: u32,
     /// Cylinder under displacement control: the reference length in units of
@@ -53,7 +55,8 @@ pub struct SweepArgs {
           value_parser = parse_positive)]
     reference_ratio: Option<f64>,
     /// Sinc step h of the solver.
-    #[arg(long = "step", value_name = "H", value_parser = parse_step)]
+    #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
+          value_parser = parse_step)]
     step: Option<f64>,
     /// Write the CSV here (default: standard output).
     #[arg(long, value_name = "FILE.csv")]
@@ -123,33 +126,36 @@ pub fn pulloff(args: PulloffArgs) -> Result<()> {
         });
         print_merged(doc, extra)?;
     } else {
-        println!(
+        outln!(
             "elastocap: {} pull-off under {} control (omega = {:.6e})",
             ind.name(),
             p.control.name(),
             p.omega
-        );
-        println!(
+        )?;
+        outln!(
             "  pull-off force        {:.12e} {} +- {:.1e} (relative {:.1e})",
             p.force,
             ind.load_unit(),
             p.force_error,
             p.force_error / p.force.abs()
-        );
-        println!(
+        )?;
+        outln!(
             "  contact size          {:.10e} m +- {:.1e}",
-            p.contact_size, p.contact_size_error
-        );
-        println!(
+            p.contact_size,
+            p.contact_size_error
+        )?;
+        outln!(
             "  JKR (load control)    {:.12e} {}   ratio {:.10}",
             p.jkr_force,
             ind.load_unit(),
             p.force / p.jkr_force.abs()
-        );
-        println!(
+        )?;
+        outln!(
             "  S = {:.6e}, A = {:.6e}, F = {:.10e}",
-            p.tension_number, p.adhesion_number, p.load_number
-        );
+            p.tension_number,
+            p.adhesion_number,
+            p.load_number
+        )?;
     }
     Ok(())
 }
@@ -159,19 +165,14 @@ pub fn sweep(args: SweepArgs) -> Result<()> {
     if args.omega_min > args.omega_max {
         bail!(
             "invalid --omega-min {} > --omega-max {}: need omega-min <= omega-max",
-            args.omega_min,
-            args.omega_max
+            human(args.omega_min),
+            human(args.omega_max)
         );
     }
-    if let Some(path) = &args.out {
-        if path.exists() && !args.force {
-            bail!(
-                "invalid --out {}: file exists (pass --force to overwrite)",
-                path.display()
-            );
-        }
-    }
-    let plot = PlotTarget::new(args.plot.as_deref(), args.force, &[&args.out])?;
+    // every output checked before the work
+    let plot = PlotTarget::new(args.plot.as_deref())?;
+    let [svg, png] = plot_files(&plot);
+    let outputs = Outputs::plan(&[("--out", args.out.as_deref()), svg, png], args.force)?;
     let ind = args.geometry.indenter();
     let cylinder_without_reference = ind == Indenter::Cylinder && args.reference_ratio.is_none();
     let controls = match args.control {
@@ -251,15 +252,20 @@ pub fn sweep(args: SweepArgs) -> Result<()> {
         curves.push(curve);
     }
     let doc = csv_document(&header, &rows)?;
-    match &args.out {
-        Some(path) => write_atomic(path, "--out", args.force, &doc)?,
-        None => {
-            use std::io::Write;
-            std::io::stdout().write_all(&doc)?;
-        }
+    let drawn = plot
+        .as_ref()
+        .map(|t| t.render(&sweep_chart(ind, args.reference_ratio, &curves)))
+        .transpose()?;
+    let mut files = plot_contents(&plot, &drawn);
+    if let Some(path) = &args.out {
+        files.insert(0, (path, &doc));
+    }
+    outputs.commit(&files)?;
+    if args.out.is_none() {
+        write_stdout(&doc)?;
     }
     if let Some(target) = &plot {
-        target.write(&sweep_chart(ind, args.reference_ratio, &curves))?;
+        target.note();
     }
     Ok(())
 }

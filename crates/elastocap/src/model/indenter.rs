@@ -54,6 +54,24 @@ impl Indenter {
         }
     }
 
+    /// The dimensionless load in the notation of the help texts: `F = 3fR/(16μℓ³)` (sphere),
+    /// `F = fR/(πμℓ²)` (cylinder); `F = 1` is the Hertz load.
+    pub fn load_number_formula(&self) -> &'static str {
+        match self {
+            Indenter::Sphere => "F = 3fR/(16μℓ³)",
+            Indenter::Cylinder => "F = fR/(πμℓ²)",
+        }
+    }
+
+    /// What the contact size `ℓ` is: `"contact radius"` (sphere) or `"contact half-width"`
+    /// (cylinder).
+    pub fn contact_size_name(&self) -> &'static str {
+        match self {
+            Indenter::Sphere => "contact radius",
+            Indenter::Cylinder => "contact half-width",
+        }
+    }
+
     /// The exponent `d` of `f ∝ F ℓ^d` at fixed material: 3 (sphere), 2 (cylinder).
     pub fn load_exponent(&self) -> i32 {
         match self {

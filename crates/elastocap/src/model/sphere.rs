@@ -226,6 +226,46 @@ impl Geometry for Sphere {
     }
 }
 
+impl SurfaceDisplacement for Sphere {
+    /// Boussinesq: `h = (1/(4πμ)) ∫∫ σ/|x − y| dA`, i.e. `H(X) = (2/π²) ∫_0^∞ Σ(T) T K(m)/(X+T) dT`;
+    /// gauge `H → 0` far away.
+    fn prefactor(&self) -> f64 {
+        2.0 / (PI * PI)
+    }
+
+    /// `G(X,T) = T K(m)/(X + T)`.
+    fn kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64 {
+        let (x, d) = match *at {
+            Abscissa::Inside { x, depth } => (x, one_minus_t - depth),
+            Abscissa::Outside { gap, .. } => (1.0 + gap, gap + one_minus_t),
+        };
+        let s = x + t;
+        let m1 = (d / s).powi(2);
+        let split = log_split(4.0 * x * t / (s * s), m1);
+        t / s * (split.bk * (16.0 / m1).ln() + split.ak)
+    }
+
+    /// `T_k K(m)/(X+T_k)` split as `−(2 T_k b_K/(X+T_k)) ln|T_k − X| + smooth`.
+    fn weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
+        let (s, d) = sum_and_difference(grid, at, k);
+        let x = at.x();
+        let t = 1.0 + grid.gap[k];
+        let split = log_split(4.0 * x * t / (s * s), (d / s).powi(2));
+        let smooth = t / s * (split.bk * (16f64.ln() + 2.0 * s.ln()) + split.ak);
+        let log_coefficient = -2.0 * t * split.bk / s;
+        match at {
+            Abscissa::Outside { .. } => {
+                log_coefficient * log_gap_weight(grid, tables, at, k) + grid.step * smooth
+            }
+            Abscissa::Inside { .. } => grid.step * (log_coefficient * d.abs().ln() + smooth),
+        }
+    }
+
+    fn gauge(&self) -> &'static str {
+        crate::model::Indenter::Sphere.height_gauge()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -311,45 +351,5 @@ mod tests {
             sum += w * x * Sphere.contact_stress(&Abscissa::Inside { x, depth: omx });
         }
         assert!((sum + 2.0 / 3.0).abs() < 1e-10, "{sum}");
-    }
-}
-
-impl SurfaceDisplacement for Sphere {
-    /// Boussinesq: `h = (1/(4πμ)) ∫∫ σ/|x − y| dA`, i.e. `H(X) = (2/π²) ∫_0^∞ Σ(T) T K(m)/(X+T) dT`;
-    /// gauge `H → 0` far away.
-    fn prefactor(&self) -> f64 {
-        2.0 / (PI * PI)
-    }
-
-    /// `G(X,T) = T K(m)/(X + T)`.
-    fn kernel_contact(&self, at: &Abscissa, t: f64, one_minus_t: f64) -> f64 {
-        let (x, d) = match *at {
-            Abscissa::Inside { x, depth } => (x, one_minus_t - depth),
-            Abscissa::Outside { gap, .. } => (1.0 + gap, gap + one_minus_t),
-        };
-        let s = x + t;
-        let m1 = (d / s).powi(2);
-        let split = log_split(4.0 * x * t / (s * s), m1);
-        t / s * (split.bk * (16.0 / m1).ln() + split.ak)
-    }
-
-    /// `T_k K(m)/(X+T_k)` split as `−(2 T_k b_K/(X+T_k)) ln|T_k − X| + smooth`.
-    fn weight(&self, grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
-        let (s, d) = sum_and_difference(grid, at, k);
-        let x = at.x();
-        let t = 1.0 + grid.gap[k];
-        let split = log_split(4.0 * x * t / (s * s), (d / s).powi(2));
-        let smooth = t / s * (split.bk * (16f64.ln() + 2.0 * s.ln()) + split.ak);
-        let log_coefficient = -2.0 * t * split.bk / s;
-        match at {
-            Abscissa::Outside { .. } => {
-                log_coefficient * log_gap_weight(grid, tables, at, k) + grid.step * smooth
-            }
-            Abscissa::Inside { .. } => grid.step * (log_coefficient * d.abs().ln() + smooth),
-        }
-    }
-
-    fn gauge(&self) -> &'static str {
-        crate::model::Indenter::Sphere.height_gauge()
     }
 }
