@@ -7,17 +7,25 @@ use serde_json::Value;
 use std::path::PathBuf;
 
 fn schema(name: &str) -> Value {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../docs/schema/{name}.json"));
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../docs/schema/{name}.json"));
     serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap()
 }
 
 fn check(name: &str, args: &[&str]) -> Value {
     let out = ok(args);
-    let doc: Value = serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("{args:?}: not JSON ({e}): {}", String::from_utf8_lossy(&out.stdout)));
+    let doc: Value = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "{args:?}: not JSON ({e}): {}",
+            String::from_utf8_lossy(&out.stdout)
+        )
+    });
     let validator = jsonschema::validator_for(&schema(name)).unwrap();
     let errors: Vec<String> = validator.iter_errors(&doc).map(|e| e.to_string()).collect();
-    assert!(errors.is_empty(), "{args:?} against {name}: {errors:?}\n{doc:#}");
+    assert!(
+        errors.is_empty(),
+        "{args:?} against {name}: {errors:?}\n{doc:#}"
+    );
     doc
 }
 
@@ -54,14 +62,38 @@ fn dimensionless_commands_validate() {
     }
     let doc = check(
         "solution",
-        &["cylinder", "-S", "0.1", "-A", "2", "--json", "--profile", &profile],
+        &[
+            "cylinder",
+            "-S",
+            "0.1",
+            "-A",
+            "2",
+            "--json",
+            "--profile",
+            &profile,
+        ],
     );
     assert_eq!(doc["profile"], profile.as_str());
-    check("similarity", &["similarity", "--json", "--at", "0,1e-3,1,1e3"]);
-    check("collapse", &["collapse", "-S", "1e-2", "--json", "--points", "11"]);
+    check(
+        "similarity",
+        &["similarity", "--json", "--at", "0,1e-3,1,1e3"],
+    );
     check(
         "collapse",
-        &["collapse", "-S", "1e-2", "--geometry", "sphere", "--json", "--points", "11"],
+        &["collapse", "-S", "1e-2", "--json", "--points", "11"],
+    );
+    check(
+        "collapse",
+        &[
+            "collapse",
+            "-S",
+            "1e-2",
+            "--geometry",
+            "sphere",
+            "--json",
+            "--points",
+            "11",
+        ],
     );
 }
 
@@ -70,7 +102,10 @@ fn physical_commands_validate() {
     for geometry in ["sphere", "cylinder"] {
         let mut base = SPHERE;
         base[1] = geometry;
-        let doc = check("contact", &cmd("contact", &base, &["--load", "0", "--json"]));
+        let doc = check(
+            "contact",
+            &cmd("contact", &base, &["--load", "0", "--json"]),
+        );
         assert_eq!(doc["geometry"], geometry);
         assert!(!doc["branches"].as_array().unwrap().is_empty());
         check(
@@ -102,7 +137,10 @@ fn fit_validates() {
     let mut text = String::from("load,contact_size\n");
     // loads of the model itself at 6 sizes (from `contact --contact-size`)
     for l in ["1.5e-4", "2e-4", "2.5e-4", "3e-4", "4e-4", "5e-4"] {
-        let doc = check("contact", &cmd("contact", &SPHERE, &["--contact-size", l, "--json"]));
+        let doc = check(
+            "contact",
+            &cmd("contact", &SPHERE, &["--contact-size", l, "--json"]),
+        );
         text.push_str(&format!("{},{l}\n", doc["load"]));
     }
     std::fs::write(&data, text).unwrap();
@@ -126,7 +164,14 @@ fn fit_validates() {
 
 #[test]
 fn schema_command_prints_the_published_schemas() {
-    for name in ["solution", "contact", "pulloff", "fit", "similarity", "collapse"] {
+    for name in [
+        "solution",
+        "contact",
+        "pulloff",
+        "fit",
+        "similarity",
+        "collapse",
+    ] {
         let out = ok(&["schema", name]);
         let printed: Value = serde_json::from_slice(&out.stdout).unwrap();
         assert_eq!(printed, schema(name), "{name}");
