@@ -197,3 +197,16 @@ pub fn parse_step(s: &str) -> Result<f64, String> {
 pub fn parse_zeta(s: &str) -> Result<f64, String> {
     in_range(s, 0.0, 1e300)
 }
+
+/// The value parser of `--geometry`: the library's [`elastocap::Indenter`] by name, with each
+/// one's description in the help.
+pub fn indenter_parser() -> impl clap::builder::TypedValueParser<Value = elastocap::Indenter> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    PossibleValuesParser::new(
+        elastocap::Indenter::ALL.map(|i| PossibleValue::new(i.name()).help(i.description())),
+    )
+    .map(|name| {
+        name.parse::<elastocap::Indenter>()
+            .expect("a possible value is an indenter")
+    })
+}

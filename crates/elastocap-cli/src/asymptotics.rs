@@ -1,22 +1,13 @@
 //! The asymptotic commands: `similarity` (the universal edge function 𝓗 of eqs. 12–14) and
 //! `collapse` (a full solution scaled onto 𝓗).
 
-use crate::args::{parse_load, parse_tension, parse_zeta};
+use crate::args::{indenter_parser, parse_load, parse_tension, parse_zeta};
 use crate::output::{csv_document, num, outln, write_stdout, Outputs};
 use anyhow::Result;
 use clap::Args;
-use elastocap::{Condition, Cylinder, Sphere};
-use serde_json::json;
+use elastocap::report::{self, CollapseReport, SimilarityReport};
+use elastocap::{Condition, Indenter, Model};
 use std::path::PathBuf;
-
-/// The geometry of `collapse`.
-#[derive(clap::ValueEnum, Clone, Copy, Debug)]
-pub enum GeometryName {
-    /// The cylinder (paper eq. 9).
-    Cylinder,
-    /// The sphere (THEORY.md).
-    Sphere,
-}
 
 #[derive(Args, Debug)]
 pub struct CollapseArgs {
@@ -30,8 +21,8 @@ pub struct CollapseArgs {
           default_value_t = 0.0, value_parser = parse_load)]
     load: f64,
     /// Geometry.
-    #[arg(long, value_enum, default_value_t = GeometryName::Cylinder)]
-    geometry: GeometryName,
+    #[arg(long, value_parser = indenter_parser(), default_value = "cylinder")]
+    geometry: Indenter,
     /// Smallest ζ.
     #[arg(long = "zeta-min", value_name = "Z", default_value_t = 1e-3, allow_hyphen_values = true,
           value_parser = parse_zeta)]
@@ -80,21 +71,7 @@ pub fn similarity(args: SimilarityArgs) -> Result<()> {
     let c = elastocap::similarity::log_constant();
     let k = elastocap::similarity::asymptote_coefficient();
     if args.json {
-        // 𝓗''(0) = +∞ is not a JSON number: written as null
-        let h2: Vec<Option<f64>> = values
-            .iter()
-            .map(|v| v.h2.is_finite().then_some(v.h2))
-            .collect();
-        let doc = json!({
-            "zeta": values.iter().map(|v| v.zeta).collect::<Vec<_>>(),
-            "H": values.iter().map(|v| v.h).collect::<Vec<_>>(),
-            "H1": values.iter().map(|v| v.h1).collect::<Vec<_>>(),
-            "H2": h2,
-            "log_constant": c,
-            "asymptote_coefficient": k,
-            "equation": "H''(zeta) = -PV int_0^inf H'(z)/(z - zeta) dz, H'(0) = -1 (paper eq. 13)",
-        });
-        outln!("{}", serde_json::to_string_pretty(&doc)?)?;
+        outln!("{}", report::to_json(&SimilarityReport::new(&values))?)?;
     } else {
         outln!("elastocap: universal edge function H(zeta), paper eqs. 12-14")?;
         outln!("  near the edge H''(zeta) ~ -ln zeta + c,  c = {c:.16} (= 1 - gamma - ln pi)")?;
@@ -128,12 +105,11 @@ pub fn collapse(args: CollapseArgs) -> Result<()> {
         zeta_max: args.zeta_max,
         points: args.points as usize,
     };
-    let data = match args.geometry {
-        GeometryName::Cylinder => {
-            elastocap::collapse::collapse_with(Cylinder, args.tension, &options)?
-        }
-        GeometryName::Sphere => elastocap::collapse::collapse_with(Sphere, args.tension, &options)?,
-    };
+    let data = elastocap::collapse::collapse_with(
+        Model::half_space(args.geometry),
+        args.tension,
+        &options,
+    )?;
     let header = [
         "zeta",
         "X_minus_1",
@@ -170,20 +146,9 @@ pub fn collapse(args: CollapseArgs) -> Result<()> {
         outputs.commit(&[(path, &doc)])?;
     }
     if args.json {
-        let summary = json!({
-            "geometry": data.geometry,
-            "S": data.tension,
-            "A": data.adhesion,
-            "F": data.load,
-            "points": data.points.len(),
-            "max_stress_deviation": data.max_stress_deviation,
-            "max_paper_stress_deviation": data.max_paper_stress_deviation,
-            "max_slope_deviation": data.max_slope_deviation,
-            "max_stress_error": data.max_stress_error,
-            "max_slope_error": data.max_slope_error,
-            "out": args.out.as_ref().map(|p| p.display().to_string()),
-        });
-        outln!("{}", serde_json::to_string_pretty(&summary)?)?;
+        let mut summary = CollapseReport::new(&data);
+        summary.out = args.out.as_ref().map(|p| p.display().to_string());
+        outln!("{}", report::to_json(&summary)?)?;
     } else if args.out.is_none() {
         write_stdout(&doc)?;
     }

@@ -5,8 +5,8 @@ use crate::args::{human, parse_tension, GivenArgs, ResolutionArgs, Scaled};
 use crate::output::{csv_document, num, outln, write_stdout, Outputs};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
+use elastocap::report::{self, SolutionReport};
 use elastocap::{Condition, Geometry, Problem, Solution, SolverOptions};
-use serde_json::json;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
@@ -90,52 +90,13 @@ pub fn contact<G: Geometry>(geometry: G, args: SolveArgs) -> Result<()> {
         outputs.commit(&[(path, &doc)])?;
     }
     if args.json {
-        let doc = solution_json(&sol, &args, opts.grid.step);
-        outln!("{}", serde_json::to_string_pretty(&doc)?)?;
+        let mut doc = SolutionReport::new(&sol);
+        doc.profile = args.profile.as_ref().map(|p| p.display().to_string());
+        outln!("{}", report::to_json(&doc)?)?;
     } else {
         print_table(&sol)?;
     }
     Ok(())
-}
-
-fn given_name(c: Condition) -> &'static str {
-    match c {
-        Condition::Adhesion(_) => "A",
-        Condition::Load(_) => "F",
-    }
-}
-
-fn solution_json<G: Geometry>(sol: &Solution<G>, args: &SolveArgs, step: f64) -> serde_json::Value {
-    let computed = match sol.given {
-        Condition::Adhesion(_) => sol.load,
-        Condition::Load(_) => sol.adhesion,
-    };
-    let load_unit = match sol.geometry.name() {
-        "cylinder" => "f_2D R/(pi mu l^2)",
-        _ => "3 f_3D R/(16 mu l^3)",
-    };
-    json!({
-        "geometry": sol.geometry.name(),
-        "S": sol.tension,
-        "A": sol.adhesion,
-        "F": sol.load,
-        "given": given_name(sol.given),
-        "u_edge": sol.edge_slope(),
-        "indentation": sol.indentation(),
-        "edge_height": sol.edge_height(),
-        "error_estimate": sol.error_estimate,
-        "relative_error_estimate": sol.error_estimate / computed.abs().max(f64::MIN_POSITIVE),
-        "decay_residual": sol.decay_residual,
-        "unknowns": sol.unknowns(),
-        "step": step,
-        "height_gauge": sol.height_gauge(),
-        "units": {
-            "X": "x/l", "H": "h R/l^2", "F": load_unit, "stress": "mu l/R",
-            "indentation": "l^2/R"
-        },
-        "profile": args.profile.as_ref().map(|p| p.display().to_string()),
-        "version": env!("CARGO_PKG_VERSION"),
-    })
 }
 
 fn print_table<G: Geometry>(sol: &Solution<G>) -> Result<()> {
@@ -143,10 +104,7 @@ fn print_table<G: Geometry>(sol: &Solution<G>) -> Result<()> {
         Condition::Adhesion(_) => ("(given)", "(computed)"),
         Condition::Load(_) => ("(computed)", "(given)"),
     };
-    let equation = match sol.geometry.name() {
-        "cylinder" => "local contact equation (paper eq. 9)",
-        _ => "axisymmetric local contact equation (THEORY.md)",
-    };
+    let equation = sol.geometry.equation();
     outln!("elastocap: {}, {equation}", sol.geometry.name())?;
     outln!("  S  surface tension number   {:<22} (given)", sol.tension)?;
     outln!(

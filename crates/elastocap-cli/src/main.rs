@@ -10,7 +10,7 @@ mod physical;
 use anyhow::Result;
 use args::Scaled;
 use clap::{Parser, Subcommand};
-use elastocap::{Cylinder, Sphere};
+use elastocap::{Indenter, Model};
 use output::{check_output_dir, is_broken_pipe, outln, BROKEN_PIPE_STATUS};
 use std::path::PathBuf;
 
@@ -45,6 +45,14 @@ enum Command {
     Collapse(asymptotics::CollapseArgs),
     #[command(flatten)]
     Physical(physical::PhysicalCommand),
+    /// Print the JSON Schema of a `--json` document (solution, contact, pulloff, fit,
+    /// similarity, collapse), or list the names.
+    Schema {
+        /// The document: solution (cylinder, sphere), contact, pulloff, fit, similarity or
+        /// collapse. Without it, the names are listed.
+        #[arg(value_name = "NAME")]
+        name: Option<String>,
+    },
     /// Reproduce the paper's Figures 1–5: SVG, PNG, CSV and a gallery page.
     Figures {
         /// Output directory.
@@ -94,17 +102,39 @@ fn main() {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Cylinder(Scaled(args)) => dimensionless::contact(Cylinder, args),
-        Command::Sphere(Scaled(args)) => dimensionless::contact(Sphere, args),
+        Command::Cylinder(Scaled(args)) => {
+            dimensionless::contact(Model::half_space(Indenter::Cylinder), args)
+        }
+        Command::Sphere(Scaled(args)) => {
+            dimensionless::contact(Model::half_space(Indenter::Sphere), args)
+        }
         Command::Sweep {
             geometry: dimensionless::SweepGeometry::Cylinder(Scaled(args)),
-        } => dimensionless::sweep(Cylinder, args),
+        } => dimensionless::sweep(Model::half_space(Indenter::Cylinder), args),
         Command::Sweep {
             geometry: dimensionless::SweepGeometry::Sphere(Scaled(args)),
-        } => dimensionless::sweep(Sphere, args),
+        } => dimensionless::sweep(Model::half_space(Indenter::Sphere), args),
         Command::Similarity(args) => asymptotics::similarity(args),
         Command::Collapse(args) => asymptotics::collapse(args),
         Command::Physical(cmd) => physical::run(cmd),
+        Command::Schema { name } => {
+            let schemas = elastocap::report::schemas();
+            match name {
+                None => {
+                    for (n, _) in &schemas {
+                        outln!("{n}")?;
+                    }
+                }
+                Some(name) => {
+                    let Some((_, schema)) = schemas.iter().find(|(n, _)| *n == name) else {
+                        let names: Vec<&str> = schemas.iter().map(|(n, _)| *n).collect();
+                        anyhow::bail!("invalid NAME '{name}': must be one of {}", names.join(", "));
+                    };
+                    outln!("{schema}")?;
+                }
+            }
+            Ok(())
+        }
         Command::Figures { out, force } => {
             check_output_dir("--out", &out)?;
             for path in elastocap_figures::write_all(&out, force)? {

@@ -29,16 +29,19 @@ fn with<'a>(head: &[&'a str], tail: &[&'a str]) -> Vec<&'a str> {
     head.iter().chain(tail).copied().collect()
 }
 
-/// Runs `args` with standard output a pipe whose read end is closed before the program writes:
-/// every write meets a broken pipe. Returns the exit code and standard error.
+/// Runs `args` with standard output a stream whose other end is closed before the program
+/// starts (a socket pair with one end dropped: unlike a pipe closed after the spawn, there is no
+/// race with the program's first write), so every write meets a broken pipe. Returns the exit
+/// code and standard error.
 fn closed_stdout(args: &[&str]) -> (Option<i32>, String) {
+    let (ours, theirs) = std::os::unix::net::UnixStream::pair().expect("socket pair");
+    drop(ours);
     let mut child = Command::new(BIN)
         .args(args)
-        .stdout(Stdio::piped())
+        .stdout(Stdio::from(std::os::fd::OwnedFd::from(theirs)))
         .stderr(Stdio::piped())
         .spawn()
         .expect("run elastocap");
-    drop(child.stdout.take());
     let mut err = String::new();
     child
         .stderr

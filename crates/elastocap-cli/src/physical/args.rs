@@ -1,27 +1,10 @@
 //! The arguments shared by the physical commands: indenter, material, solver settings.
 
-use crate::args::{human, parse_finite, parse_positive, parse_step};
+use crate::args::{human, indenter_parser, parse_finite, parse_positive, parse_step};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
-use elastocap::physical::{Control, Indenter, Material, Options};
-use serde_json::{json, Value};
-
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum GeometryArg {
-    /// A sphere of radius R (load in N).
-    Sphere,
-    /// A cylinder of radius R (load per unit length, N/m).
-    Cylinder,
-}
-
-impl GeometryArg {
-    pub fn indenter(self) -> Indenter {
-        match self {
-            GeometryArg::Sphere => Indenter::Sphere,
-            GeometryArg::Cylinder => Indenter::Cylinder,
-        }
-    }
-}
+use elastocap::physical::{Control, Indenter, Material, MaterialSpec, Options};
+use elastocap::report::MaterialReport;
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ControlArg {
@@ -59,8 +42,8 @@ pub struct ModulusArgs {
 #[derive(Args, Debug, Clone, Copy)]
 pub struct MaterialArgs {
     /// Indenter geometry.
-    #[arg(long, value_enum)]
-    pub geometry: GeometryArg,
+    #[arg(long, value_parser = indenter_parser())]
+    pub geometry: Indenter,
     /// Indenter radius R (m).
     #[arg(long, value_name = "R", allow_hyphen_values = true, value_parser = parse_positive)]
     pub radius: f64,
@@ -81,7 +64,9 @@ pub struct MaterialArgs {
 }
 
 impl MaterialArgs {
-    pub fn material(&self) -> Result<Material> {
+    /// The material (the library's `MaterialSpec`) and its report; warns on stderr when
+    /// `(W/γ)^{1/2}` is not small.
+    pub fn material(&self) -> Result<(Material, MaterialReport)> {
         if let (Some(nu), Some(_)) = (self.poisson, self.modulus.shear_modulus) {
             anyhow::bail!(
                 "invalid --poisson {}: only with --youngs-modulus (with --shear-modulus the \
@@ -89,38 +74,23 @@ impl MaterialArgs {
                 human(nu)
             );
         }
-        let m = match (self.modulus.shear_modulus, self.modulus.youngs_modulus) {
-            (Some(mu), _) => {
-                Material::new(self.radius, mu, self.surface_tension, self.work_of_adhesion)?
-            }
-            (None, Some(e)) => Material::from_youngs_modulus(
-                self.radius,
-                e,
-                self.poisson.unwrap_or(0.5),
-                self.surface_tension,
-                self.work_of_adhesion,
-            )?,
-            (None, None) => unreachable!("clap requires one modulus"),
+        let spec = MaterialSpec {
+            radius: self.radius,
+            shear_modulus: self.modulus.shear_modulus,
+            youngs_modulus: self.modulus.youngs_modulus,
+            poisson: self.poisson,
+            surface_tension: self.surface_tension,
+            work_of_adhesion: self.work_of_adhesion,
         };
+        let (m, report) = spec.resolve()?;
         if let Some(w) = m.small_slope_warning() {
             eprintln!("warning: {w}");
         }
-        Ok(m)
+        Ok((m, report))
     }
 
     pub fn indenter(&self) -> Indenter {
-        self.geometry.indenter()
-    }
-
-    pub fn material_json(&self, m: &Material) -> Value {
-        json!({
-            "radius": m.radius,
-            "shear_modulus": m.shear_modulus,
-            "surface_tension": m.surface_tension,
-            "work_of_adhesion": m.work_of_adhesion,
-            "youngs_modulus": self.modulus.youngs_modulus,
-            "poisson": self.modulus.youngs_modulus.map(|_| self.poisson.unwrap_or(0.5)),
-        })
+        self.geometry
     }
 }
 

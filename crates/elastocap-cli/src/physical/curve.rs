@@ -47,7 +47,7 @@ pub fn curve(args: CurveArgs) -> Result<()> {
     let plot = PlotTarget::new(args.plot.as_deref())?;
     let [svg, png] = plot_files(&plot);
     let outputs = Outputs::plan(&[("--out", args.out.as_deref()), svg, png], args.force)?;
-    let m = args.material.material()?;
+    let (m, _) = args.material.material()?;
     let ind = args.material.indenter();
     let opts = args.options.options();
     let c = load_curve(
@@ -60,6 +60,10 @@ pub fn curve(args: CurveArgs) -> Result<()> {
         },
         &opts,
     )?;
+    let largest = c.points.iter().map(|p| p.contact_size).fold(0.0, f64::max);
+    if let Some(w) = m.contact_size_warning(largest) {
+        eprintln!("warning: at the largest contact of the curve, {w}");
+    }
     let header = [
         "contact_size",
         "indentation",

@@ -1,14 +1,13 @@
 //! `fit`: least-squares fit of measured (load, contact size[, indentation]).
 
-use super::args::GeometryArg;
-use crate::args::{parse_positive, parse_step};
+use crate::args::{indenter_parser, parse_positive, parse_step};
 use crate::output::{csv_document, num, outln, plot_contents, plot_files, Outputs, PlotTarget};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use elastocap::fit::{fit, model_curve, read_fit_data, FitData, FitErrorBars, FitOptions};
-use elastocap::physical::{omega, wetting_angle};
+use elastocap::physical::{omega, Indenter};
+use elastocap::report::{self, FitReport, PlotFiles};
 use elastocap_figures::physical::fit_chart;
-use serde_json::{json, Value};
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -19,8 +18,8 @@ pub struct FitArgs {
     #[arg(value_name = "DATA.csv")]
     data: PathBuf,
     /// Indenter geometry.
-    #[arg(long, value_enum)]
-    geometry: GeometryArg,
+    #[arg(long, value_parser = indenter_parser())]
+    geometry: Indenter,
     /// Indenter radius R (m).
     #[arg(long, value_name = "R", allow_hyphen_values = true, value_parser = parse_positive)]
     radius: f64,
@@ -85,7 +84,7 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
             p_min - 1
         );
     }
-    let ind = args.geometry.indenter();
+    let ind = args.geometry;
     let r = fit(
         ind,
         args.radius,
@@ -184,36 +183,18 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
     }
     let m = &r.material;
     if args.json {
-        let est = |name: &str| r.parameters.iter().find(|e| e.name == name);
-        let names: Vec<&str> = r.parameters.iter().map(|e| e.name).collect();
-        let doc = json!({
-            "geometry": ind.name(),
-            "radius": args.radius,
-            "points": data.load.len(),
-            "shear_modulus": m.shear_modulus,
-            "shear_modulus_error": est("shear_modulus").map(|e| e.standard_error),
-            "work_of_adhesion": m.work_of_adhesion,
-            "work_of_adhesion_error": est("work_of_adhesion").map(|e| e.standard_error),
-            "surface_tension": m.surface_tension,
-            "surface_tension_error": est("surface_tension").map(|e| e.standard_error),
-            "surface_tension_fixed": args.surface_tension.is_some(),
-            "parameters": names,
-            "correlation": r.correlation,
-            "load_rms": r.load_rms,
-            "indentation_rms": r.indentation_rms,
-            "load_residuals": r.load_residuals,
-            "indentation_residuals": r.indentation_residuals,
-            "omega": omega(ind, m),
-            "wetting_angle": wetting_angle(m),
-            "evaluations": r.evaluations,
-            "warnings": r.warnings,
-            "plot": plot.as_ref().map_or(Value::Null, |t| json!({
-                "svg": t.svg.display().to_string(),
-                "png": t.png.display().to_string(),
-            })),
-            "version": env!("CARGO_PKG_VERSION"),
+        let mut doc = FitReport::new(
+            ind,
+            args.radius,
+            data.load.len(),
+            args.surface_tension.is_some(),
+            &r,
+        );
+        doc.plot = plot.as_ref().map(|t| PlotFiles {
+            svg: t.svg.display().to_string(),
+            png: t.png.display().to_string(),
         });
-        outln!("{}", serde_json::to_string_pretty(&doc)?)?;
+        outln!("{}", report::to_json(&doc)?)?;
     } else {
         outln!(
             "elastocap: fit of {} points ({}, R = {:e} m)",

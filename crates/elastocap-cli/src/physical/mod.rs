@@ -7,10 +7,8 @@ mod curve;
 mod fit;
 mod pulloff;
 
-use crate::output::outln;
 use anyhow::Result;
 use clap::Subcommand;
-use serde_json::Value;
 
 use contact::ContactArgs;
 use curve::CurveArgs;
@@ -44,13 +42,4 @@ pub fn run(cmd: PhysicalCommand) -> Result<()> {
         PhysicalCommand::PulloffSweep(a) => pulloff::sweep(a),
         PhysicalCommand::Fit(a) => fit::fit_command(a),
     }
-}
-
-/// Prints `doc` with the keys of `extra` added (both JSON objects), pretty-printed.
-pub(crate) fn print_merged(mut doc: Value, extra: Value) -> Result<()> {
-    if let (Value::Object(a), Value::Object(b)) = (&mut doc, extra) {
-        a.extend(b);
-    }
-    outln!("{}", serde_json::to_string_pretty(&doc)?)?;
-    Ok(())
 }

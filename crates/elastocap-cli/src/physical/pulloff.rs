@@ -1,18 +1,15 @@
 //! `pulloff` (one pull-off force) and `pulloff-sweep` (against omega, universal curve).
 
-use super::args::{ControlArg, GeometryArg, MaterialArgs, PhysicalOptionsArgs};
-use super::print_merged;
-use crate::args::{human, parse_positive, parse_step};
+use super::args::{ControlArg, MaterialArgs, PhysicalOptionsArgs};
+use crate::args::{human, indenter_parser, parse_positive, parse_step};
 use crate::output::{
     csv_document, num, outln, plot_contents, plot_files, write_stdout, Outputs, PlotTarget,
 };
 use anyhow::{bail, Result};
 use clap::{Args, ValueEnum};
-use elastocap::physical::{
-    pull_off, pull_off_against_omega, wetting_angle, Control, Indenter, PullOff,
-};
+use elastocap::physical::{pull_off, pull_off_against_omega, Control, Indenter};
+use elastocap::report::{self, PullOffReport};
 use elastocap_figures::physical::{sweep_chart, SweepCurve};
-use serde_json::{json, Value};
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -32,8 +29,8 @@ pub struct PulloffArgs {
 #[derive(Args, Debug)]
 pub struct SweepArgs {
     /// Indenter geometry.
-    #[arg(long, value_enum)]
-    geometry: GeometryArg,
+    #[arg(long, value_parser = indenter_parser())]
+    geometry: Indenter,
     /// Load or displacement control, or both (then the CSV has a last column `control`).
     #[arg(long, value_enum, default_value = "load")]
     control: SweepControlArg,
@@ -81,32 +78,15 @@ pub enum SweepControlArg {
     Both,
 }
 
-fn pull_off_json(p: &PullOff, ind: Indenter) -> Value {
-    json!({
-        "control": p.control.name(),
-        "pull_off_force": p.force,
-        "pull_off_force_error": p.force_error,
-        "relative_error": p.force_error / p.force.abs(),
-        "contact_size_at_pull_off": p.contact_size,
-        "contact_size_error": p.contact_size_error,
-        "indentation_at_pull_off": p.indentation,
-        "S": p.tension_number,
-        "A": p.adhesion_number,
-        "F": if p.load_number.is_finite() { json!(p.load_number) } else { Value::Null },
-        "omega": p.omega,
-        "jkr_pull_off_force": p.jkr_force,
-        "ratio_to_jkr": p.force / p.jkr_force.abs(),
-        "liquid_asymptote": p.liquid_asymptote,
-        "load_unit": ind.load_unit(),
-    })
-}
-
 /// `pulloff`.
 pub fn pulloff(args: PulloffArgs) -> Result<()> {
-    let m = args.material.material()?;
+    let (m, material) = args.material.material()?;
     let ind = args.material.indenter();
     let opts = args.options.options();
     let p = pull_off(ind, &m, args.control.control(), &opts)?;
+    if let Some(w) = m.contact_size_warning(p.contact_size) {
+        eprintln!("warning: {w}");
+    }
     if p.liquid_asymptote {
         eprintln!(
             "note: the pull-off lies beyond S = 1e6 (contact size {:e} m): its load is from the \
@@ -115,16 +95,8 @@ pub fn pulloff(args: PulloffArgs) -> Result<()> {
         );
     }
     if args.json {
-        let doc = pull_off_json(&p, ind);
-        let extra = json!({
-            "geometry": ind.name(),
-            "liquid_pull_off_force": m.liquid_pull_off_force(ind),
-            "wetting_angle": wetting_angle(&m),
-            "material": args.material.material_json(&m),
-            "reference_length": opts.reference_length,
-            "version": env!("CARGO_PKG_VERSION"),
-        });
-        print_merged(doc, extra)?;
+        let doc = PullOffReport::new(ind, &material, &m, &opts, &p);
+        outln!("{}", report::to_json(&doc)?)?;
     } else {
         outln!(
             "elastocap: {} pull-off under {} control (omega = {:.6e})",
@@ -173,7 +145,7 @@ pub fn sweep(args: SweepArgs) -> Result<()> {
     let plot = PlotTarget::new(args.plot.as_deref())?;
     let [svg, png] = plot_files(&plot);
     let outputs = Outputs::plan(&[("--out", args.out.as_deref()), svg, png], args.force)?;
-    let ind = args.geometry.indenter();
+    let ind = args.geometry;
     let cylinder_without_reference = ind == Indenter::Cylinder && args.reference_ratio.is_none();
     let controls = match args.control {
         SweepControlArg::Load => vec![Control::Load],

@@ -32,6 +32,14 @@ impl Indenter {
         }
     }
 
+    /// One line for help texts: the shape and the unit of its load.
+    pub fn description(&self) -> &'static str {
+        match self {
+            Indenter::Sphere => "A sphere of radius R (load in N)",
+            Indenter::Cylinder => "A cylinder of radius R (load per unit length, N/m)",
+        }
+    }
+
     /// The names of [`Self::ALL`].
     pub fn names() -> [&'static str; 2] {
         Indenter::ALL.map(|i| i.name())
