@@ -6,10 +6,7 @@
 use crate::args::{indenter, value_error};
 use crate::report::to_py_dict;
 use elastocap::fit::{fit, model_curve, FitData, FitOptions};
-use elastocap::physical::{
-    contact_at_load, contact_at_size, pull_off, Control, LoadSolutions, Material, MaterialSpec,
-    Options,
-};
+use elastocap::physical::{contacts, pull_off, Control, Given, Material, MaterialSpec, Options};
 use elastocap::report::{ContactReport, FitReport, MaterialReport, PullOffReport};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -108,23 +105,13 @@ pub fn _contact<'py>(
         step,
         reference_length,
     };
-    let (solutions, given) = py
-        .detach(|| -> elastocap::Result<_> {
-            Ok(match (load, contact_size) {
-                (_, Some(l)) => {
-                    let c = contact_at_size(ind, &m, l, &opts)?;
-                    let s = LoadSolutions {
-                        load: c.load,
-                        branches: vec![c],
-                        selected: Some(0),
-                        notes: Vec::new(),
-                    };
-                    (s, "contact_size")
-                }
-                (Some(p), None) => (contact_at_load(ind, &m, p, &opts)?, "load"),
-                (None, None) => unreachable!("checked above"),
-            })
-        })
+    let given = match (load, contact_size) {
+        (_, Some(l)) => Given::ContactSize(l),
+        (Some(p), None) => Given::Load(p),
+        (None, None) => unreachable!("checked above"),
+    };
+    let solutions = py
+        .detach(|| contacts(ind, &m, given, &opts))
         .map_err(value_error)?;
     let selected = solutions.selected.unwrap_or_else(|| {
         warnings.push(
@@ -134,7 +121,7 @@ pub fn _contact<'py>(
         );
         solutions.branches.len() - 1
     });
-    let report = ContactReport::new(ind, &input, &m, &opts, &solutions, selected, given);
+    let report = ContactReport::new(ind, &input, &m, &opts, &solutions, selected, given.name());
     warnings.extend(m.contact_size_warning(report.selected.contact.contact_size));
     Ok((to_py_dict(py, &report, &["version"])?, warnings))
 }

@@ -4,7 +4,7 @@ use super::args::{GivenPhysical, MaterialArgs, PhysicalOptionsArgs};
 use crate::output::outln;
 use anyhow::Result;
 use clap::Args;
-use elastocap::physical::{contact_at_load, contact_at_size, omega, wetting_angle, LoadSolutions};
+use elastocap::physical::{contacts, omega, wetting_angle, Given};
 use elastocap::report::{self, ContactReport};
 
 #[derive(Args, Debug)]
@@ -25,33 +25,19 @@ pub fn contact(args: ContactArgs) -> Result<()> {
     let (m, material) = args.material.material()?;
     let ind = args.material.indenter();
     let opts = args.options.options();
-    let (solutions, selected, given) = match (args.given.load, args.given.contact_size) {
-        (_, Some(l)) => {
-            let c = contact_at_size(ind, &m, l, &opts)?;
-            let s = LoadSolutions {
-                load: c.load,
-                branches: vec![c],
-                selected: Some(0),
-                notes: Vec::new(),
-            };
-            (s, 0, "contact_size")
-        }
-        (Some(p), None) => {
-            let r = contact_at_load(ind, &m, p, &opts)?;
-            let sel = match r.selected {
-                Some(i) => i,
-                None => {
-                    eprintln!(
-                        "warning: no stable branch carries this load under load control; \
-                             reporting the largest contact"
-                    );
-                    r.branches.len() - 1
-                }
-            };
-            (r, sel, "load")
-        }
+    let given = match (args.given.load, args.given.contact_size) {
+        (_, Some(l)) => Given::ContactSize(l),
+        (Some(p), None) => Given::Load(p),
         (None, None) => unreachable!("clap requires --load or --contact-size"),
     };
+    let solutions = contacts(ind, &m, given, &opts)?;
+    let selected = solutions.selected.unwrap_or_else(|| {
+        eprintln!(
+            "warning: no stable branch carries this load under load control; reporting the \
+             largest contact"
+        );
+        solutions.branches.len() - 1
+    });
     let (branches, notes) = (&solutions.branches, &solutions.notes);
     for n in notes {
         eprintln!("note: {n}");
@@ -71,7 +57,15 @@ pub fn contact(args: ContactArgs) -> Result<()> {
         eprintln!("warning: {w}");
     }
     if args.json {
-        let doc = ContactReport::new(ind, &material, &m, &opts, &solutions, selected, given);
+        let doc = ContactReport::new(
+            ind,
+            &material,
+            &m,
+            &opts,
+            &solutions,
+            selected,
+            given.name(),
+        );
         outln!("{}", report::to_json(&doc)?)?;
     } else {
         outln!(

@@ -37,6 +37,48 @@ impl LoadSolutions {
     }
 }
 
+/// What is given of a physical contact: the load or the contact size.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Given {
+    /// The load `P` (N, or N/m for the cylinder).
+    Load(f64),
+    /// The contact size `ℓ` (m).
+    ContactSize(f64),
+}
+
+impl Given {
+    /// `"load"` or `"contact_size"` (the `given` of the JSON).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Given::Load(_) => "load",
+            Given::ContactSize(_) => "contact_size",
+        }
+    }
+}
+
+/// The contacts of a material at a given load ([`contact_at_load`]: every branch) or contact
+/// size ([`contact_at_size`]: the one contact, selected).
+pub fn contacts(
+    indenter: Indenter,
+    material: &Material,
+    given: Given,
+    options: &Options,
+) -> Result<LoadSolutions> {
+    match given {
+        Given::Load(p) => contact_at_load(indenter, material, p, options),
+        Given::ContactSize(l) => {
+            let c = contact_at_size(indenter, material, l, options)?;
+            Ok(LoadSolutions {
+                load: c.load,
+                branches: vec![c],
+                selected: Some(0),
+                notes: Vec::new(),
+            })
+        }
+    }
+}
+
 /// A log-spaced scan of `g(ln ℓ)`.
 pub(super) fn scan(
     t_lo: f64,
