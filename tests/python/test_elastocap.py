@@ -241,21 +241,26 @@ def test_similarity_shapes():
 # ------------------------------------------------------------------------------------------
 
 RANGE_S = "must be finite and in [1e-6, 1e6]"
-RANGE_A = "must be finite and in [0e0, 1e9]"
+RANGE_A = "must be finite and in [0, 1e9]"
 RANGE_F = "must be finite and in [-1e12, 1e12]"
-RANGE_STEP = "must be finite and in [5e-2, 6e-1]"
+RANGE_STEP = "must be finite and in [0.05, 0.6]"
 NAMES = {"S": "S (surface tension number)", "A": "A (adhesion number)", "F": "F (load)"}
 CLI_FLAGS = {"S": "--tension <S>", "A": "--adhesion <A>", "F": "--load <F>"}
 RANGES = {"S": RANGE_S, "A": RANGE_A, "F": RANGE_F}
 
 
 def shown(v: float) -> str:
-    """Rust's Display of an f64: shortest round trip, never an exponent; NaN, inf, -inf."""
+    """The library's numbers in messages (``elastocap::format::exact``): the shortest round
+    trip, plain for 1e-4 <= |v| < 1e6, otherwise with an exponent (``5e-7``, ``2e9``); NaN, inf,
+    -inf."""
     if math.isnan(v):
         return "NaN"
     if math.isinf(v):
         return "inf" if v > 0 else "-inf"
-    return np.format_float_positional(v, trim="-")
+    if v == 0 or 1e-4 <= abs(v) < 1e6:
+        return np.format_float_positional(v, trim="-")
+    mantissa, exponent = np.format_float_scientific(v, trim="-").split("e")
+    return f"{mantissa.rstrip('.')}e{int(exponent)}"
 
 
 # (geometry, S, given, value, bad parameter)

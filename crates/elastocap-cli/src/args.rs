@@ -117,15 +117,7 @@ fn scale_help(cmd: Command, ind: Indenter) -> Command {
 /// decimals for magnitudes in [1e-4, 1e6), else the shortest exponent form), not `5e-2` or
 /// 300 digits.
 pub fn human(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
-    }
-    let e = v.abs().log10().floor();
-    if (-4.0..6.0).contains(&e) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
-    }
+    elastocap::format::exact(v)
 }
 
 /// Parses a finite number satisfying `ok`; `must` is the requirement in words (after

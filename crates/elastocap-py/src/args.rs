@@ -33,7 +33,11 @@ pub fn check_range(name: &'static str, value: f64, lo: f64, hi: f64) -> PyResult
         Err(invalid(
             name,
             value,
-            format!("finite and in [{lo:e}, {hi:e}]"),
+            format!(
+                "finite and in [{}, {}]",
+                elastocap::format::exact(lo),
+                elastocap::format::exact(hi)
+            ),
         ))
     }
 }

@@ -89,7 +89,11 @@ pub(crate) fn check_range(name: &'static str, value: f64, lo: f64, hi: f64) -> R
         Err(Error::InvalidParameter {
             name,
             value,
-            range: format!("finite and in [{lo:e}, {hi:e}]"),
+            range: format!(
+                "finite and in [{}, {}]",
+                crate::format::exact(lo),
+                crate::format::exact(hi)
+            ),
         })
     }
 }

@@ -38,13 +38,13 @@ pub fn significant(v: f64, digits: usize) -> String {
 }
 
 /// `v` exactly (the shortest representation that reads back as `v`), as people write it:
-/// plain decimals for `1e-4 ≤ |v| < 1e15` (`0.3`, `-1`, `250000`), otherwise the exponent form
-/// (`1e-6`, `1e300`, `6.644867773e9` is written `6644867773`).
+/// plain decimals for `1e-4 ≤ |v| < 1e6` (`0.3`, `-1`, `250000`), otherwise the exponent form
+/// (`1e-6`, `1e6`, `1e300`, `6.644867773e9`). The CLI's messages use the same form.
 pub fn exact(v: f64) -> String {
     let a = v.abs();
     if !v.is_finite() {
         significant(v, 1)
-    } else if a == 0.0 || (1e-4..1e15).contains(&a) {
+    } else if a == 0.0 || (1e-4..1e6).contains(&a) {
         format!("{v}")
     } else {
         format!("{v:e}")
@@ -79,7 +79,9 @@ mod tests {
         assert_eq!(exact(0.3), "0.3");
         assert_eq!(exact(-1.0), "-1");
         assert_eq!(exact(1e-7), "1e-7");
-        assert_eq!(exact(6644867773.0), "6644867773");
+        assert_eq!(exact(6644867773.0), "6.644867773e9");
+        assert_eq!(exact(1e6), "1e6");
+        assert_eq!(exact(0.05), "0.05");
         assert_eq!(exact(f64::INFINITY), "inf");
     }
 }
