@@ -415,3 +415,42 @@ fn fit_reads_a_bom_and_quoted_fields() {
     assert!(err.contains(&line_and_column), "{err}");
     assert!(err.trim_end().ends_with("(column 1)"), "{err}");
 }
+
+/// Inputs whose derived scales the solver cannot cover are refused at once, in terms of what the
+/// user typed (not of S, A, l or gamma the user never gave), as one line.
+#[test]
+fn derived_quantities_are_reported_by_the_inputs() {
+    let base = |mu: &'static str, r: &'static str| {
+        vec![
+            "contact",
+            "--geometry",
+            "sphere",
+            "--radius",
+            r,
+            "--shear-modulus",
+            mu,
+            "--surface-tension",
+            "0.03",
+            "--work-of-adhesion",
+            "1e-3",
+            "--load",
+            "0",
+        ]
+    };
+    fails_with(&base("1e300", "1e-3"), "mu = 1e300 Pa");
+    fails_with(&base("1e3", "1e-300"), "R = 1e-300 m");
+    fails_with(
+        &[
+            "pulloff-sweep",
+            "--geometry",
+            "sphere",
+            "--omega-min",
+            "1e300",
+            "--omega-max",
+            "1e300",
+            "--points",
+            "1",
+        ],
+        "omega",
+    );
+}

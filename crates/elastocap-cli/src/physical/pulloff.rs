@@ -134,6 +134,21 @@ pub fn pulloff(args: PulloffArgs) -> Result<()> {
 
 /// `pulloff-sweep`.
 pub fn sweep(args: SweepArgs) -> Result<()> {
+    let (lo, hi) = elastocap::physical::OMEGA_RANGE;
+    for (flag, w) in [
+        ("--omega-min", args.omega_min),
+        ("--omega-max", args.omega_max),
+    ] {
+        if !(lo..=hi).contains(&w) {
+            bail!(
+                "invalid {flag} {}: must be in [{}, {}] (the range of the elastocapillary number \
+                 omega)",
+                human(w),
+                human(lo),
+                human(hi)
+            );
+        }
+    }
     if args.omega_min > args.omega_max {
         bail!(
             "invalid --omega-min {} > --omega-max {}: need omega-min <= omega-max",
