@@ -113,35 +113,43 @@ impl<G: Geometry> Response<G> {
                 }
             })
             .collect();
+        // The kernel on the density (−W) and on the slope at the nodes (−V + S κ on the
+        // diagonal); the slope acts through u = e u(1⁺) + U ρ, so the matrix is −W + C U, formed
+        // as one dense product (the cylinder has no slope terms).
         let mut matrix = vec![0.0; n * n];
-        let mut rhs = vec![vec![0.0; n], vec![0.0; n]];
-        let mut slope_row = vec![0.0; n];
+        let mut slope = vec![0.0; n * n];
+        geometry.node_kernel_weights(&grid, &tables, &mut matrix, &mut slope);
+        let mut any_slope = false;
+        matrix.iter_mut().for_each(|m| *m = -*m);
+        for c in slope.iter_mut() {
+            any_slope |= *c != 0.0;
+            *c = -*c;
+        }
         for j in 0..n {
-            let at = Abscissa::node(&grid, j);
             let kappa = geometry.curvature_weight(1.0 + grid.gap[j]);
+            slope[j * n + j] += tension * kappa;
+            any_slope |= kappa != 0.0;
+        }
+        if any_slope {
+            crate::linalg::add_product(n, &mut matrix, &slope, &integration);
+        }
+        let (contact_stresses, functional) = geometry.node_contact_terms(tension, &grid);
+        let mut rhs = vec![vec![0.0; n], vec![0.0; n]];
+        for j in 0..n {
+            let at = &Abscissa::node(&grid, j);
             let row = &mut matrix[j * n..(j + 1) * n];
-            let mut any_slope = kappa != 0.0;
-            for (k, m) in row.iter_mut().enumerate() {
-                let (w, v) = geometry.kernel_weights(&grid, &tables, &at, k);
-                *m = -w;
-                slope_row[k] = -v;
-                any_slope |= v != 0.0;
-            }
-            slope_row[j] += tension * kappa;
-            // the slope acts through u = u(1⁺) + I ρ
-            let mut slope_edge = 0.0;
-            if any_slope {
-                for (l, &c) in slope_row.iter().enumerate() {
-                    if c != 0.0 {
-                        slope_edge += c * edge_indicator[l];
-                        let irow = &integration[l * n..(l + 1) * n];
-                        row.iter_mut().zip(irow).for_each(|(m, i)| *m += c * i);
-                    }
-                }
-            }
+            let slope_edge: f64 = if any_slope {
+                slope[j * n..(j + 1) * n]
+                    .iter()
+                    .zip(&edge_indicator)
+                    .map(|(c, e)| c * e)
+                    .sum()
+            } else {
+                0.0
+            };
             row[j] += tension / grid.jacobian(j);
-            let contact = geometry.contact_stress(&at);
-            let edge = geometry.edge_stress(&at);
+            let contact = contact_stresses[j];
+            let edge = geometry.edge_stress(at);
             rhs[0][j] = contact + edge - slope_edge;
             rhs[1][j] = -(edge - slope_edge);
             let scale = 1.0 / row[j].abs().max(1.0);
@@ -167,7 +175,6 @@ impl<G: Geometry> Response<G> {
                 "singular or ill-conditioned system at S = {tension}"
             )));
         }
-        let functional = geometry.load_functional(tension, &grid);
         // fold the slope weights into density weights: v·u = u(1⁺) Σv + (vᵀ I) ρ
         let mut weights = functional.weights.clone();
         let mut edge_coefficient = functional.edge;
@@ -265,13 +272,22 @@ pub struct Solution<G: Geometry> {
     edge: f64,
     /// `u_k = e_k u(1⁺) + (U ρ)_k` at the nodes (as in the discrete equations).
     node_slopes: Vec<f64>,
+    /// The stresses of the displacement integral and `H(1)`, formed on first use (a solve
+    /// that needs only `A`, `F` and their error does not pay for them).
+    height: std::sync::OnceLock<HeightData>,
+    /// The same solution on the coarse grid, for pointwise error estimates.
+    reference: Option<Box<Solution<G>>>,
+}
+
+/// What the displacement integral needs: the stress on the contact quadrature and outside.
+#[derive(Clone, Debug)]
+struct HeightData {
     /// Contact quadrature `(T_i, 1 − T_i, w_i Σ(T_i))` for the displacement integral.
     contact_stress: Vec<(f64, f64, f64)>,
     /// Outside density `Σ dX/dt = S(ρ + κ u dX/dt)` for the displacement integral.
     outside_stress: Vec<f64>,
+    /// `H(1)`.
     edge_height: f64,
-    /// The same solution on the coarse grid, for pointwise error estimates.
-    reference: Option<Box<Solution<G>>>,
 }
 
 /// Estimated absolute errors of a [`ProfilePoint`]: the difference between the fine and the
@@ -381,19 +397,16 @@ impl<G: Geometry> Solution<G> {
             node_slopes: Vec::new(),
             density,
             edge,
-            contact_stress: Vec::new(),
-            outside_stress: Vec::new(),
-            edge_height: 0.0,
+            height: std::sync::OnceLock::new(),
             reference: None,
             response,
         };
-        solution.prepare_height();
+        solution.prepare_slopes();
         solution
     }
 
-    /// Precomputes the stress on the contact quadrature and outside, and `H(1)`.
-    fn prepare_height(&mut self) {
-        let g = self.geometry;
+    /// `u` at the nodes.
+    fn prepare_slopes(&mut self) {
         let n = self.density.len();
         self.node_slopes = (0..n)
             .map(|j| {
@@ -406,16 +419,27 @@ impl<G: Geometry> Solution<G> {
                         .sum::<f64>()
             })
             .collect();
+    }
+
+    /// The stress on the contact quadrature and outside, and `H(1)` (formed once, on demand).
+    fn height_data(&self) -> &HeightData {
+        self.height.get_or_init(|| self.compute_height())
+    }
+
+    fn compute_height(&self) -> HeightData {
+        let g = self.geometry;
         let grid = &self.response.grid;
-        self.contact_stress = TanhSinh::default()
+        let stresses = g.contact_rule_stresses();
+        let contact_stress = TanhSinh::default_rule()
             .nodes
             .iter()
-            .map(|&(t, omt, w)| {
+            .zip(stresses.iter())
+            .map(|(&(t, omt, w), &(contact, edge))| {
                 let at = Abscissa::Inside { x: t, depth: omt };
-                (t, omt, w * self.stress_sigma(&at))
+                (t, omt, w * self.stress_sigma_with(&at, contact, edge))
             })
             .collect();
-        self.outside_stress = (0..grid.len())
+        let outside_stress = (0..grid.len())
             .map(|k| {
                 let kappa = g.curvature_weight(1.0 + grid.gap[k]);
                 let mut d = self.density[k];
@@ -425,22 +449,32 @@ impl<G: Geometry> Solution<G> {
                 self.tension * d
             })
             .collect();
-        self.edge_height = self.displacement(&Abscissa::inside(1.0));
+        let mut data = HeightData {
+            contact_stress,
+            outside_stress,
+            edge_height: 0.0,
+        };
+        data.edge_height = self.displacement_with(&data, &Abscissa::inside(1.0));
+        data
     }
 
     /// `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`, for `X = 1` (`Inside { x: 1 }`) or outside; NaN for a
     /// geometry without a surface displacement ([`Geometry::surface`]).
     fn displacement(&self, at: &Abscissa) -> f64 {
+        self.displacement_with(self.height_data(), at)
+    }
+
+    fn displacement_with(&self, data: &HeightData, at: &Abscissa) -> f64 {
         let Some(surface) = self.geometry.surface() else {
             return f64::NAN;
         };
         let grid = &self.response.grid;
-        let contact: f64 = self
+        let contact: f64 = data
             .contact_stress
             .iter()
             .map(|&(t, omt, ws)| ws * surface.kernel_contact(at, t, omt))
             .sum();
-        let outside: f64 = self
+        let outside: f64 = data
             .outside_stress
             .iter()
             .enumerate()
@@ -473,7 +507,7 @@ impl<G: Geometry> Solution<G> {
 
     /// Height at the contact edge, `H(1) = c_H ∫_0^∞ Σ(T) G(1,T) dT`.
     pub fn edge_height(&self) -> f64 {
-        self.edge_height
+        self.height_data().edge_height
     }
 
     /// Indentation depth `δ = −H(0) = 1/2 − H(1)` in units of `ℓ²/R`, measured from the
@@ -486,8 +520,14 @@ impl<G: Geometry> Solution<G> {
     /// `Σ(X)`, the stress in units of `2μℓ/(πR)`, at any abscissa.
     pub fn stress_sigma(&self, at: &Abscissa) -> f64 {
         let g = &self.geometry;
+        self.stress_sigma_with(at, g.contact_stress(at), g.edge_stress(at))
+    }
+
+    /// [`Self::stress_sigma`] with `Σ_c(X)` and `E(X)` given.
+    fn stress_sigma_with(&self, at: &Abscissa, contact: f64, edge_stress: f64) -> f64 {
+        let g = &self.geometry;
         let grid = &self.response.grid;
-        let mut sum = g.contact_stress(at) + self.edge * g.edge_stress(at);
+        let mut sum = contact + self.edge * edge_stress;
         for (k, (rho, u)) in self.density.iter().zip(&self.node_slopes).enumerate() {
             let (w, v) = g.kernel_weights(grid, &self.response.tables, at, k);
             sum += rho * w + if v != 0.0 { u * v } else { 0.0 };

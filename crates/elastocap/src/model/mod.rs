@@ -100,8 +100,17 @@ impl Geometry for Model {
     ) -> (f64, f64) {
         dispatch!(self, g => g.kernel_weights(grid, tables, at, k))
     }
+    fn contact_rule_stresses(&self) -> std::borrow::Cow<'static, [(f64, f64)]> {
+        dispatch!(self, g => g.contact_rule_stresses())
+    }
     fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional {
         dispatch!(self, g => g.load_functional(tension, grid))
+    }
+    fn node_kernel_weights(&self, grid: &Grid, tables: &SincTables, w: &mut [f64], v: &mut [f64]) {
+        dispatch!(self, g => g.node_kernel_weights(grid, tables, w, v))
+    }
+    fn node_contact_terms(&self, tension: f64, grid: &Grid) -> (Vec<f64>, LoadFunctional) {
+        dispatch!(self, g => g.node_contact_terms(tension, grid))
     }
     fn surface(&self) -> Option<&dyn SurfaceDisplacement> {
         dispatch!(self, g => g.surface())

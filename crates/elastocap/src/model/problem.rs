@@ -37,6 +37,19 @@ pub struct LoadFunctional {
     pub slope_weights: Vec<f64>,
 }
 
+/// `(Σ_c, E)` of a geometry at the nodes of the default tanh–sinh rule (see
+/// [`Geometry::contact_rule_stresses`]).
+pub fn contact_rule_stresses_of<G: Geometry + ?Sized>(geometry: &G) -> Vec<(f64, f64)> {
+    crate::kernel::TanhSinh::default_rule()
+        .nodes
+        .iter()
+        .map(|&(t, omt, _)| {
+            let at = Abscissa::Inside { x: t, depth: omt };
+            (geometry.contact_stress(&at), geometry.edge_stress(&at))
+        })
+        .collect()
+}
+
 /// What distinguishes one indenter geometry from another: kernel, curvature operator, load.
 pub trait Geometry: Copy + Send + Sync + std::fmt::Debug + 'static {
     /// `"cylinder"` or `"sphere"` (the `geometry` of the outputs).
@@ -66,8 +79,36 @@ pub trait Geometry: Copy + Send + Sync + std::fmt::Debug + 'static {
         at: &Abscissa,
         k: usize,
     ) -> (f64, f64);
+    /// `(Σ_c, E)` ([`Self::contact_stress`], [`Self::edge_stress`]) at the nodes of the
+    /// default [`TanhSinh`](crate::kernel::TanhSinh) rule inside the contact, on which every
+    /// solution integrates its displacement. They do not depend on `S`: a geometry whose `Σ_c`
+    /// is costly (the sphere) returns a cached copy.
+    fn contact_rule_stresses(&self) -> std::borrow::Cow<'static, [(f64, f64)]> {
+        std::borrow::Cow::Owned(contact_rule_stresses_of(self))
+    }
     /// The load functional at surface tension number `tension`.
     fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional;
+    /// The node-to-node weights of [`Self::kernel_weights`] on the whole grid, row-major with
+    /// the target node `j` as the row: `w[j n + k] = W_k(X_j)`, `v[j n + k] = V_k(X_j)`. A
+    /// geometry may share the work of `(j, k)` and `(k, j)` (the sphere's elliptic integrals
+    /// are symmetric).
+    fn node_kernel_weights(&self, grid: &Grid, tables: &SincTables, w: &mut [f64], v: &mut [f64]) {
+        let n = grid.len();
+        for j in 0..n {
+            let at = Abscissa::node(grid, j);
+            for k in 0..n {
+                (w[j * n + k], v[j * n + k]) = self.kernel_weights(grid, tables, &at, k);
+            }
+        }
+    }
+    /// `Σ_c` ([`Self::contact_stress`]) at every node of the grid, and the load functional
+    /// ([`Self::load_functional`]): a geometry may share work between the two.
+    fn node_contact_terms(&self, tension: f64, grid: &Grid) -> (Vec<f64>, LoadFunctional) {
+        let contact = (0..grid.len())
+            .map(|j| self.contact_stress(&Abscissa::node(grid, j)))
+            .collect();
+        (contact, self.load_functional(tension, grid))
+    }
     /// The surface displacement `H` (Boussinesq–Flamant), where it is meaningful (`None` for the
     /// inner problem of [`crate::edge::EdgeLayer`], whose stress is not integrable).
     fn surface(&self) -> Option<&dyn SurfaceDisplacement> {

@@ -16,8 +16,8 @@
 //! slope weights of [`Geometry::kernel_weights`]; its log singularity is integrated with the same
 //! sinc product rule.
 
-use crate::elliptic::log_split;
-use crate::kernel::{log_gap_weight, log_kernel_weight, sum_and_difference, Abscissa, SincTables};
+use crate::elliptic::{log_split, LogSplit};
+use crate::kernel::{log_gap_weight, sum_and_difference, Abscissa, SincTables};
 use crate::mesh::Grid;
 use crate::problem::{Geometry, LoadFunctional, SurfaceDisplacement};
 use std::f64::consts::PI;
@@ -29,6 +29,11 @@ pub struct Sphere;
 /// `(a, b)` of the remainder kernel `k_r(X,T) = a ln|X − T| + b`, from `X`, `T`, `d = X − T`
 /// and `s = X + T` (the last two formed without cancellation by the caller).
 pub fn remainder_parts(x: f64, t: f64, d: f64, s: f64) -> (f64, f64) {
+    remainder_parts_with_log(x, t, d, s, s.ln())
+}
+
+/// [`remainder_parts`] with `ln s` given (the kernel weights need it for the image term too).
+fn remainder_parts_with_log(x: f64, t: f64, d: f64, s: f64, ln_s: f64) -> (f64, f64) {
     // m = 0: k(0,T) = E(0)/(−T) − K(0)/T = −π/T, so k_r(0,T) = (2 − π)/T; k_r(X,0) = 0
     if x == 0.0 {
         return (0.0, (2.0 - PI) / t);
@@ -36,14 +41,69 @@ pub fn remainder_parts(x: f64, t: f64, d: f64, s: f64) -> (f64, f64) {
     if t == 0.0 {
         return (0.0, 0.0);
     }
+    remainder_from_split(&remainder_split(x, t, d, s), d, s, ln_s)
+}
+
+/// The elliptic split of the remainder kernel at `(X, T)` (`X, T > 0`). It is symmetric: the
+/// same numbers at `(T, X)` with `−d` and the same `s` (`4XT` is formed exactly alike, the
+/// factor 4 being exact).
+fn remainder_split(x: f64, t: f64, d: f64, s: f64) -> LogSplit {
     let m1 = (d / s).powi(2);
     let m = 4.0 * x * t / (s * s);
-    let split = log_split(m, m1);
-    let l = 16f64.ln() + 2.0 * s.ln();
+    log_split(m, m1)
+}
+
+/// `(a, b)` of [`remainder_parts`] from the split, `d = X − T`, `s = X + T` and `ln s`.
+fn remainder_from_split(split: &LogSplit, d: f64, s: f64, ln_s: f64) -> (f64, f64) {
+    let l = 16f64.ln() + 2.0 * ln_s;
     let ds2 = d / (s * s);
     let a = -2.0 * (split.be_over_m1 * ds2 - split.bk / s);
     let b = (split.be_over_m1 * l + split.ae_over_m1) * ds2 - (split.bk * l + split.ak - 1.0) / s;
     (a, b)
+}
+
+/// `Σ_c(X)` at `X = 1 + ξ` outside (as [`Geometry::contact_stress`]) and the moment
+/// [`contact_moment`]`(ξ)`, computed together: their remainder integrals visit the same pairs
+/// `(1 + ξ, y_i)` of the contact rule, with the same elliptic split and logarithms, so these are
+/// formed once (the numbers are those of the two functions).
+fn contact_stress_and_moment(at: &Abscissa) -> (f64, f64) {
+    let Abscissa::Outside { gap, .. } = *at else {
+        unreachable!("a node lies outside the contact")
+    };
+    let rule = contact_rule();
+    if rule.iter().any(|&(y, _, _)| y == 0.0) {
+        return (Sphere.contact_stress(at), contact_moment(gap));
+    }
+    let x = 1.0 + gap;
+    // the pair (X, 1): remainder_parts(X, 1, ξ, 2 + ξ) and remainder_parts(1, X, −ξ, 2 + ξ)
+    let s1 = 2.0 + gap;
+    let ln_s1 = s1.ln();
+    let split1 = remainder_split(x, 1.0, gap, s1);
+    let (a1, _) = remainder_from_split(&split1, gap, s1, ln_s1);
+    let (a1m, _) = remainder_from_split(&split1, -gap, s1, ln_s1);
+    let c = a1 * 1.0;
+    let (mut sum, mut moment) = (0.0, 0.0);
+    for &(y, omy, w) in rule {
+        let d = gap + omy; // X − y (stress) and −(y − X) (moment)
+        let s = x + y;
+        let ln_s = s.ln();
+        let ln_d = d.ln();
+        let split = remainder_split(x, y, d, s);
+        let (a, b) = remainder_from_split(&split, d, s, ln_s);
+        sum += w * ((y * a - c) * ln_d + y * b);
+        let (am, bm) = remainder_from_split(&split, -d, s, ln_s);
+        moment += w * ((y * am - a1m) * ln_d + y * bm);
+    }
+    let stress = cylinder_contact(at) + (sum + c * log_integral_outside(gap));
+    // the cylinder part of the moment, as in contact_moment
+    let t = x;
+    let tau = gap.ln();
+    let cyl = if gap < 1.0 {
+        t * (tau + (2.0 + gap).ln() - 2.0 * gap.ln_1p())
+    } else {
+        t * (-1.0 / (t * t)).ln_1p()
+    };
+    (stress, cyl + moment + a1m * log_integral_outside(gap))
 }
 
 /// `k_r(X,T)`, away from `T = X`.
@@ -190,30 +250,79 @@ impl Geometry for Sphere {
         at: &Abscissa,
         k: usize,
     ) -> (f64, f64) {
-        let w = log_kernel_weight(grid, tables, at, k);
+        // the same numbers as `log_kernel_weight` and `remainder_parts`, with the logarithms
+        // they share (ln(T_k + X), the log weight, ln|T_k − X|) formed once
+        let h = grid.step;
         let (s, d) = sum_and_difference(grid, at, k); // T_k + X, T_k − X
+        let ln_s = s.ln();
         let x = at.x();
         let t = 1.0 + grid.gap[k];
-        let (a, b) = remainder_parts(x, t, -d, s);
-        let v = match at {
-            Abscissa::Outside { .. } => a * log_gap_weight(grid, tables, at, k) + grid.step * b,
-            Abscissa::Inside { .. } => grid.step * (a * d.abs().ln() + b),
+        let (a, b) = remainder_parts_with_log(x, t, -d, s, ln_s);
+        let (w, v) = match at {
+            Abscissa::Outside { .. } => {
+                let g = log_gap_weight(grid, tables, at, k);
+                (g + h * ln_s, a * g + h * b)
+            }
+            Abscissa::Inside { .. } => {
+                // log_gap_weight inside is h ln(T_k − X), T_k − X = d > 0
+                let ln_d = d.abs().ln();
+                (h * ln_d + h * ln_s, h * (a * ln_d + b))
+            }
         };
         (w, v * grid.jacobian(k))
+    }
+
+    /// Cached: `Σ_c` of the sphere costs two tanh–sinh sums of elliptic integrals per node.
+    fn contact_rule_stresses(&self) -> std::borrow::Cow<'static, [(f64, f64)]> {
+        use std::sync::OnceLock;
+        static STRESSES: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+        std::borrow::Cow::Borrowed(
+            STRESSES.get_or_init(|| crate::problem::contact_rule_stresses_of(&Sphere)),
+        )
+    }
+
+    /// The node-to-node weights, one elliptic split, `ln(T + X)` and log weight per pair
+    /// `{j, k}` (see [`remainder_split`]); the numbers are those of [`Self::kernel_weights`]
+    /// (for `k < j` with `s` formed as for `(k, j)`).
+    fn node_kernel_weights(&self, grid: &Grid, tables: &SincTables, w: &mut [f64], v: &mut [f64]) {
+        let n = grid.len();
+        let h = grid.step;
+        for j in 0..n {
+            let at = Abscissa::node(grid, j);
+            let x = 1.0 + grid.gap[j];
+            for k in j..n {
+                let (s, d) = sum_and_difference(grid, &at, k); // T_k + X_j, T_k − X_j
+                let ln_s = s.ln();
+                let t = 1.0 + grid.gap[k];
+                let split = remainder_split(x, t, -d, s);
+                let g = log_gap_weight(grid, tables, &at, k);
+                let wk = g + h * ln_s;
+                let (a, b) = remainder_from_split(&split, -d, s, ln_s);
+                w[j * n + k] = wk;
+                v[j * n + k] = (a * g + h * b) * grid.jacobian(k);
+                if k != j {
+                    let (a, b) = remainder_from_split(&split, d, s, ln_s);
+                    w[k * n + j] = wk;
+                    v[k * n + j] = (a * g + h * b) * grid.jacobian(j);
+                }
+            }
+        }
+    }
+
+    /// Shares the remainder integrals of `Σ_c` and of the moment (see
+    /// [`contact_stress_and_moment`]).
+    fn node_contact_terms(&self, tension: f64, grid: &Grid) -> (Vec<f64>, LoadFunctional) {
+        let (contact, moments): (Vec<f64>, Vec<f64>) = (0..grid.len())
+            .map(|j| contact_stress_and_moment(&Abscissa::node(grid, j)))
+            .unzip();
+        (contact, self.load_functional_from(tension, grid, &moments))
     }
 
     /// `F = (3/4) S u(1⁺) − (3/4)∫_0^1 Σ X dX = (3/4) S u(1⁺) + 1/2 − (3/4)∫_1^∞ u M dT`
     /// (THEORY.md, with `∫∫ X T k = −2/3` for the contact), `M` from [`contact_moment`].
     fn load_functional(&self, tension: f64, grid: &Grid) -> LoadFunctional {
-        let slope_weights = (0..grid.len())
-            .map(|k| -0.75 * grid.step * grid.jacobian(k) * contact_moment(grid.gap[k]))
-            .collect();
-        LoadFunctional {
-            contact: 0.5,
-            edge: 0.75 * tension,
-            weights: vec![0.0; grid.len()],
-            slope_weights,
-        }
+        let moments: Vec<f64> = grid.gap.iter().map(|&g| contact_moment(g)).collect();
+        self.load_functional_from(tension, grid, &moments)
     }
 
     fn surface(&self) -> Option<&dyn SurfaceDisplacement> {
@@ -223,6 +332,21 @@ impl Geometry for Sphere {
     /// `F = (3π/4) lim X² u(X)`.
     fn load_from_far_field(&self, x: f64, slope: f64) -> f64 {
         0.75 * PI * x * x * slope
+    }
+}
+
+impl Sphere {
+    /// The load functional from the moments `M(T_k)` at the nodes.
+    fn load_functional_from(&self, tension: f64, grid: &Grid, moments: &[f64]) -> LoadFunctional {
+        let slope_weights = (0..grid.len())
+            .map(|k| -0.75 * grid.step * grid.jacobian(k) * moments[k])
+            .collect();
+        LoadFunctional {
+            contact: 0.5,
+            edge: 0.75 * tension,
+            weights: vec![0.0; grid.len()],
+            slope_weights,
+        }
     }
 }
 

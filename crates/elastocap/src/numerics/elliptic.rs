@@ -54,22 +54,57 @@ pub fn log_split(m: f64, m1: f64) -> LogSplit {
     }
 }
 
-/// The series of the split, for `m₁ < 0.3`.
+/// Terms of the series: `m₁ⁿ` falls below 1e-19 by `n = 37` for `m₁ < 0.3`.
+const SERIES_TERMS: usize = 48;
+
+/// The coefficients of `m₁ⁿ` in `b_K`, `a_K`, `b_E/m₁` and `a_E/m₁`, `n = 1 … 47` (index n),
+/// formed once by exactly the recurrences (and the same rounding) of the term-by-term sum.
+#[derive(Debug)]
+struct SeriesCoefficients {
+    bk: [f64; SERIES_TERMS],
+    ak: [f64; SERIES_TERMS],
+    be: [f64; SERIES_TERMS],
+    ae: [f64; SERIES_TERMS],
+}
+
+fn series_coefficients() -> &'static SeriesCoefficients {
+    use std::sync::OnceLock;
+    static COEFFICIENTS: OnceLock<SeriesCoefficients> = OnceLock::new();
+    COEFFICIENTS.get_or_init(|| {
+        let mut c = SeriesCoefficients {
+            bk: [0.0; SERIES_TERMS],
+            ak: [0.0; SERIES_TERMS],
+            be: [0.0; SERIES_TERMS],
+            ae: [0.0; SERIES_TERMS],
+        };
+        let (mut c2, mut e, mut alpha) = (1.0f64, 1.0f64, 0.0f64);
+        for n in 1..SERIES_TERMS {
+            let nf = n as f64;
+            c2 *= ((nf - 0.5) / nf).powi(2);
+            e *= (nf - 0.5) * (nf + 0.5) / (nf * (nf + 1.0));
+            alpha -= 1.0 / (nf * (2.0 * nf - 1.0));
+            let beta = alpha - 1.0 / ((2.0 * nf + 1.0) * (2.0 * nf + 2.0));
+            // the products in the order of `0.5 * c2 * p`, `c2 * alpha * p`, … (left to right)
+            c.bk[n] = 0.5 * c2;
+            c.ak[n] = c2 * alpha;
+            c.be[n] = 0.25 * e;
+            c.ae[n] = 0.5 * e * beta;
+        }
+        c
+    })
+}
+
+/// The series of the split, for `m₁ < 0.3`, summed term by term up to `m₁ⁿ < 1e-19`.
 fn series(m1: f64) -> LogSplit {
-    let (mut c2, mut e, mut alpha) = (1.0f64, 1.0f64, 0.0f64);
+    let c = series_coefficients();
     let (mut bk, mut ak, mut be, mut ae) = (0.5, 0.0, 0.25, -0.25);
     let mut p = 1.0; // m1^n
-    for n in 1..48 {
-        let nf = f64::from(n);
-        c2 *= ((nf - 0.5) / nf).powi(2);
-        e *= (nf - 0.5) * (nf + 0.5) / (nf * (nf + 1.0));
-        alpha -= 1.0 / (nf * (2.0 * nf - 1.0));
-        let beta = alpha - 1.0 / ((2.0 * nf + 1.0) * (2.0 * nf + 2.0));
+    for n in 1..SERIES_TERMS {
         p *= m1;
-        bk += 0.5 * c2 * p;
-        ak += c2 * alpha * p;
-        be += 0.25 * e * p;
-        ae += 0.5 * e * beta * p;
+        bk += c.bk[n] * p;
+        ak += c.ak[n] * p;
+        be += c.be[n] * p;
+        ae += c.ae[n] * p;
         if p < 1e-19 {
             break;
         }

@@ -156,6 +156,15 @@ impl TanhSinh {
     }
 }
 
+impl TanhSinh {
+    /// The [`Default`] rule, built once.
+    pub fn default_rule() -> &'static TanhSinh {
+        use std::sync::OnceLock;
+        static RULE: OnceLock<TanhSinh> = OnceLock::new();
+        RULE.get_or_init(TanhSinh::default)
+    }
+}
+
 impl Default for TanhSinh {
     /// `δ = 1/10`, `s_max = 3.5` (71 nodes; `1 − T` down to 1e-22).
     fn default() -> Self {
