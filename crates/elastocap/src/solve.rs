@@ -114,8 +114,8 @@ impl<G: Geometry> Response<G> {
             })
             .collect();
         // The kernel on the density (−W) and on the slope at the nodes (−V + S κ on the
-        // diagonal); the slope acts through u = e u(1⁺) + U ρ, so the matrix is −W + C U, formed
-        // as one dense product (the cylinder has no slope terms).
+        // diagonal); the slope acts through u = e u(1⁺) + U ρ, so the matrix is −W + C U (the
+        // cylinder has no slope terms).
         let mut matrix = vec![0.0; n * n];
         let mut slope = vec![0.0; n * n];
         geometry.node_kernel_weights(&grid, &tables, &mut matrix, &mut slope);
@@ -131,7 +131,16 @@ impl<G: Geometry> Response<G> {
             any_slope |= kappa != 0.0;
         }
         if any_slope {
-            crate::linalg::add_product(n, &mut matrix, &slope, &integration);
+            // row by row, skipping the zero coefficients (the far tails): measured faster here
+            // than a dense faer product, whose blocked kernel multiplies the tails' subnormal
+            // entries too (and bit-identical to the per-row fold)
+            for (row, slope_row) in matrix.chunks_exact_mut(n).zip(slope.chunks_exact(n)) {
+                for (&c, irow) in slope_row.iter().zip(integration.chunks_exact(n)) {
+                    if c != 0.0 {
+                        row.iter_mut().zip(irow).for_each(|(m, i)| *m += c * i);
+                    }
+                }
+            }
         }
         let (contact_stresses, functional) = geometry.node_contact_terms(tension, &grid);
         let mut rhs = vec![vec![0.0; n], vec![0.0; n]];

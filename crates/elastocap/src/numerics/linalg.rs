@@ -34,16 +34,6 @@ impl Lu {
     }
 }
 
-/// `c += a b` for `n × n` matrices in row-major order: one dense product (sequential, so the
-/// result does not depend on the number of threads).
-pub fn add_product(n: usize, c: &mut [f64], a: &[f64], b: &[f64]) {
-    assert!(c.len() == n * n && a.len() == n * n && b.len() == n * n);
-    let dst = faer::MatMut::from_row_major_slice_mut(c, n, n);
-    let lhs = faer::MatRef::from_row_major_slice(a, n, n);
-    let rhs = faer::MatRef::from_row_major_slice(b, n, n);
-    faer::linalg::matmul::matmul(dst, faer::Accum::Add, lhs, rhs, 1.0, faer::Par::Seq);
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -55,12 +45,5 @@ mod tests {
         let mut rhs = vec![vec![1.0, 2.0]];
         lu.solve_in_place(&mut rhs);
         assert!((rhs[0][0] - 0.1).abs() < 1e-15 && (rhs[0][1] - 0.6).abs() < 1e-15);
-    }
-
-    #[test]
-    fn adds_a_product() {
-        let mut c = vec![1.0, 0.0, 0.0, 1.0];
-        add_product(2, &mut c, &[1.0, 2.0, 3.0, 4.0], &[5.0, 6.0, 7.0, 8.0]);
-        assert_eq!(c, vec![20.0, 22.0, 43.0, 51.0]);
     }
 }
