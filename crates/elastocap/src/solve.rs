@@ -341,6 +341,32 @@ pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Resu
     Ok(solution)
 }
 
+/// The fine-grid solution of a validated problem given `A`, without the coarse solve of the
+/// error estimate (its `error_estimate` is the round-off floor only): the same `F` and fields
+/// as [`solve`], for callers that need only the value (e.g. difference quotients).
+pub(crate) fn solve_fine_at_adhesion<G: Geometry>(
+    geometry: G,
+    tension: f64,
+    adhesion: f64,
+    options: &SolverOptions,
+) -> Result<Solution<G>> {
+    let fine = Response::new(geometry, tension, &options.grid)?;
+    let load = fine.load(adhesion);
+    let floor = fine.roundoff(adhesion);
+    if !(load.is_finite() && floor.is_finite()) {
+        return Err(Error::Numerical(format!(
+            "non-finite result at S = {tension}"
+        )));
+    }
+    Ok(Solution::assemble(
+        fine,
+        Condition::Adhesion(adhesion),
+        adhesion,
+        load,
+        floor,
+    ))
+}
+
 /// Solves the cylinder problem at surface tension number `tension` with default options.
 pub fn solve_cylinder(
     tension: f64,

@@ -39,7 +39,7 @@ pub struct LoadFunctional {
 
 /// `(Σ_c, E)` of a geometry at the nodes of the default tanh–sinh rule (see
 /// [`Geometry::contact_rule_stresses`]).
-pub fn contact_rule_stresses_of<G: Geometry + ?Sized>(geometry: &G) -> Vec<(f64, f64)> {
+pub fn contact_rule_stresses_of<G: Geometry>(geometry: &G) -> Vec<(f64, f64)> {
     crate::kernel::TanhSinh::default_rule()
         .nodes
         .iter()

@@ -210,7 +210,22 @@ impl Family {
     /// `δ(ℓ)` in the fixed gauge.
     pub(super) fn indentation_at(&self, l: f64) -> Result<f64> {
         self.check_reference(l)?;
-        let p = self.point(l)?;
+        // the value only: the fine solution of `point` (the same numbers) without its coarse
+        // error estimate
+        self.check_size(l)?;
+        let (s, a) = self.numbers(l);
+        Problem::new(self.model(), s, Condition::Adhesion(a))?;
+        let opts = self.options.solver(self.indenter);
+        let sol = crate::solve::solve_fine_at_adhesion(self.model(), s, a, &opts)?;
+        let p = Point {
+            tension: s,
+            adhesion: a,
+            load_number: sol.load,
+            load_number_error: 0.0,
+            indentation_number: sol.indentation(),
+            indentation_number_error: 0.0,
+            unknowns: sol.unknowns(),
+        };
         Ok(self.indentation(l, &p).0)
     }
 

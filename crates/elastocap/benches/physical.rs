@@ -1,0 +1,123 @@
+//! Benchmarks of the library calls behind the physical CLI commands:
+//! `cargo bench -p elastocap --features bench --bench physical`.
+//!
+//! Material R = 1 mm (and 10 µm), μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m², both geometries:
+//! `contact` (`contact_at_load` at zero load), `pulloff` (load and displacement control),
+//! `curve` (`load_curve`, 200 points), `fit` (9 synthetic points, γ free) and `pulloff-sweep`
+//! (`pull_off_against_omega` over 50 ω in [1e-4, 1e4], per control).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use elastocap::fit::{fit, model_curve, FitData, FitOptions};
+use elastocap::physical::{
+    contact_at_load, load_curve, pull_off, pull_off_against_omega, Control, CurveOptions, Indenter,
+    Material, Options,
+};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn materials() -> [(&'static str, Material); 2] {
+    [
+        ("R1mm", Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap()),
+        ("R10um", Material::new(1e-5, 1e3, 0.03, 1e-3).unwrap()),
+    ]
+}
+
+/// Options of a geometry: the cylinder's displacement control needs a reference length.
+fn options(indenter: Indenter, material: &Material) -> Options {
+    match indenter {
+        Indenter::Sphere => Options::default(),
+        Indenter::Cylinder => Options {
+            reference_length: Some(100.0 * material.reference_size(indenter)),
+            ..Options::default()
+        },
+    }
+}
+
+fn commands(c: &mut Criterion) {
+    let mut group = c.benchmark_group("physical");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(4));
+    for indenter in [Indenter::Cylinder, Indenter::Sphere] {
+        for (name, m) in materials() {
+            let o = options(indenter, &m);
+            let id = |what: &str| format!("{what}/{}/{name}", indenter.name());
+            group.bench_function(id("contact_zero_load"), |b| {
+                b.iter(|| contact_at_load(indenter, black_box(&m), 0.0, &o).unwrap())
+            });
+            for control in [Control::Load, Control::Displacement] {
+                group.bench_function(id(&format!("pulloff_{}", control.name())), |b| {
+                    b.iter(|| pull_off(indenter, black_box(&m), control, &o).unwrap())
+                });
+            }
+            let curve = CurveOptions {
+                points: 200,
+                ..CurveOptions::default()
+            };
+            group.bench_function(id("curve_200"), |b| {
+                b.iter(|| load_curve(indenter, black_box(&m), &curve, &o).unwrap())
+            });
+        }
+    }
+    group.finish();
+}
+
+fn fits(c: &mut Criterion) {
+    let mut group = c.benchmark_group("physical_fit");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(6));
+    for indenter in [Indenter::Cylinder, Indenter::Sphere] {
+        let (_, truth) = materials()[0];
+        let l_star = truth.reference_size(indenter);
+        let sizes = elastocap::log_space(0.3 * l_star, 1.5 * l_star, 9);
+        let exact = model_curve(indenter, &truth, &sizes, false, None).unwrap();
+        // a fixed, deterministic perturbation of 1% of the largest load
+        let scale = exact.iter().map(|e| e.0.abs()).fold(0.0, f64::max);
+        let data = FitData {
+            load: exact
+                .iter()
+                .enumerate()
+                .map(|(i, e)| e.0 + 0.01 * scale * ((i as f64 * 2.3).sin()))
+                .collect(),
+            contact_size: sizes,
+            indentation: None,
+        };
+        group.bench_function(format!("fit_gamma_free/{}", indenter.name()), |b| {
+            b.iter(|| fit(indenter, 1e-3, black_box(&data), &FitOptions::default()).unwrap())
+        });
+    }
+    group.finish();
+}
+
+fn sweeps(c: &mut Criterion) {
+    let mut group = c.benchmark_group("physical_sweep");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(10));
+    let omegas = elastocap::log_space(1e-4, 1e4, 50);
+    for indenter in [Indenter::Cylinder, Indenter::Sphere] {
+        for control in [Control::Load, Control::Displacement] {
+            let ratio = (indenter == Indenter::Cylinder).then_some(100.0);
+            group.bench_function(
+                format!("pulloff_sweep_50/{}/{}", indenter.name(), control.name()),
+                |b| {
+                    b.iter(|| {
+                        omegas
+                            .iter()
+                            .map(|&w| pull_off_against_omega(indenter, control, w, ratio, None))
+                            .filter(|r| r.is_ok())
+                            .count()
+                    })
+                },
+            );
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, commands, fits, sweeps);
+criterion_main!(benches);
