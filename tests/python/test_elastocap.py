@@ -251,13 +251,13 @@ RANGES = {"S": RANGE_S, "A": RANGE_A, "F": RANGE_F}
 
 def shown(v: float) -> str:
     """The library's numbers in messages (``elastocap::format::exact``): the shortest round
-    trip, plain for 1e-4 <= |v| < 1e6, otherwise with an exponent (``5e-7``, ``2e9``); NaN, inf,
-    -inf."""
+    trip, plain for 1e-4 <= |v| < 1e6 and whole numbers below 1e15, otherwise with an exponent
+    (``5e-7``, ``2.5e9``); NaN, inf, -inf."""
     if math.isnan(v):
         return "NaN"
     if math.isinf(v):
         return "inf" if v > 0 else "-inf"
-    if v == 0 or 1e-4 <= abs(v) < 1e6:
+    if v == 0 or 1e-4 <= abs(v) < 1e6 or (float(v).is_integer() and abs(v) < 1e15):
         return np.format_float_positional(v, trim="-")
     mantissa, exponent = np.format_float_scientific(v, trim="-").split("e")
     return f"{mantissa.rstrip('.')}e{int(exponent)}"

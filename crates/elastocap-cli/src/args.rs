@@ -82,8 +82,8 @@ fn scale_help(cmd: Command, ind: Indenter) -> Command {
             "tension",
             format!(
                 "Surface tension number S = πγ/(2μℓ), ℓ the {size}, in [{}, {}]",
-                human(TENSION_RANGE.0),
-                human(TENSION_RANGE.1)
+                elastocap::format::number(TENSION_RANGE.0),
+                elastocap::format::number(TENSION_RANGE.1)
             ),
         ),
         (
@@ -160,7 +160,11 @@ pub fn parse_positive(s: &str) -> Result<f64, String> {
 
 /// A finite number in `[lo, hi]`.
 fn in_range(s: &str, lo: f64, hi: f64) -> Result<f64, String> {
-    let must = format!("finite and in [{}, {}]", human(lo), human(hi));
+    let must = format!(
+        "finite and in [{}, {}]",
+        elastocap::format::number(lo),
+        elastocap::format::number(hi)
+    );
     parse_checked(
         s,
         &must,

@@ -35,8 +35,8 @@ pub fn check_range(name: &'static str, value: f64, lo: f64, hi: f64) -> PyResult
             value,
             format!(
                 "finite and in [{}, {}]",
-                elastocap::format::exact(lo),
-                elastocap::format::exact(hi)
+                elastocap::format::number(lo),
+                elastocap::format::number(hi)
             ),
         ))
     }

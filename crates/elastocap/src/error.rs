@@ -91,8 +91,8 @@ pub(crate) fn check_range(name: &'static str, value: f64, lo: f64, hi: f64) -> R
             value,
             range: format!(
                 "finite and in [{}, {}]",
-                crate::format::exact(lo),
-                crate::format::exact(hi)
+                crate::format::number(lo),
+                crate::format::number(hi)
             ),
         })
     }

@@ -38,13 +38,15 @@ pub fn significant(v: f64, digits: usize) -> String {
 }
 
 /// `v` exactly (the shortest representation that reads back as `v`), as people write it:
-/// plain decimals for `1e-4 ≤ |v| < 1e6` (`0.3`, `-1`, `250000`), otherwise the exponent form
-/// (`1e-6`, `1e6`, `1e300`, `6.644867773e9`). The CLI's messages use the same form.
+/// plain decimals for `1e-4 ≤ |v| < 1e6` (`0.3`, `-1`, `250000`) and for whole numbers below
+/// `1e15` (`2000000`, a count `1000001`), otherwise the exponent form (`1e-6`, `1e300`,
+/// `6.644867773e9`). The CLI's messages use the same form; ranges are written with
+/// [`number`] (`[1e-6, 1e6]`).
 pub fn exact(v: f64) -> String {
     let a = v.abs();
     if !v.is_finite() {
         significant(v, 1)
-    } else if a == 0.0 || (1e-4..1e6).contains(&a) {
+    } else if a == 0.0 || (1e-4..1e6).contains(&a) || (v.fract() == 0.0 && a < 1e15) {
         format!("{v}")
     } else {
         format!("{v:e}")
@@ -79,8 +81,12 @@ mod tests {
         assert_eq!(exact(0.3), "0.3");
         assert_eq!(exact(-1.0), "-1");
         assert_eq!(exact(1e-7), "1e-7");
-        assert_eq!(exact(6644867773.0), "6.644867773e9");
-        assert_eq!(exact(1e6), "1e6");
+        assert_eq!(exact(6644867773.0), "6644867773");
+        assert_eq!(exact(6644867773.5), "6.6448677735e9");
+        assert_eq!(exact(1e6), "1000000");
+        assert_eq!(exact(1e15), "1e15");
+        assert_eq!(exact(2.5e6), "2500000");
+        assert_eq!(exact(2.5e-7), "2.5e-7");
         assert_eq!(exact(0.05), "0.05");
         assert_eq!(exact(f64::INFINITY), "inf");
     }

@@ -144,8 +144,8 @@ pub fn sweep(args: SweepArgs) -> Result<()> {
                 "invalid {flag} {}: must be in [{}, {}] (the range of the elastocapillary number \
                  omega)",
                 human(w),
-                human(lo),
-                human(hi)
+                elastocap::format::number(lo),
+                elastocap::format::number(hi)
             );
         }
     }
