@@ -272,3 +272,17 @@ def test_small_slope_warning_is_a_python_warning(cli):
     assert r.returncode == 0 and f"warning: {c.small_slope_warning}" in r.stderr
     with pytest.warns(elastocap.ElastocapWarning):
         elastocap.pulloff("sphere", **wet)
+
+
+def test_contact_size_warning_is_a_python_warning(cli):
+    # l = 1 m on R = 1 mm: l/R = 1000 is not small; both validity numbers are in the results
+    big = GEL["radius"] * 1000
+    with pytest.warns(elastocap.ElastocapWarning, match="l/R = 1000 is not small"):
+        c = elastocap.contact("sphere", **GEL, contact_size=big)
+    assert c.contact_size_ratio == pytest.approx(1000.0, rel=1e-15)
+    assert any("l/R" in w for w in c.validity_warnings)
+    r = cli.run(*argv("contact", "sphere", **GEL, contact_size=big), "--json")
+    assert r.returncode == 0 and "warning: l/R = 1000 is not small" in r.stderr
+    p = quiet(elastocap.pulloff, "sphere", **GEL)
+    assert p.contact_size_ratio == p.contact_size_at_pull_off / GEL["radius"]
+    assert p.slope_parameter == pytest.approx((GEL["work_of_adhesion"] / GEL["surface_tension"]) ** 0.5)
