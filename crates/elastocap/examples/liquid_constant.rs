@@ -24,37 +24,11 @@ fn fit(points: &[(f64, f64)]) -> f64 {
         let q = 1.0 / (s * s);
         [1.0, l * l / s, l / s, 1.0 / s, l * l * q, l * q, q]
     };
-    let mut a = [[0.0f64; K]; K];
-    let mut b = [0.0f64; K];
-    for &(s, g) in points {
-        let v = basis(s);
-        for i in 0..K {
-            for j in 0..K {
-                a[i][j] += v[i] * v[j];
-            }
-            b[i] += v[i] * g;
-        }
-    }
-    // Gaussian elimination with partial pivoting
-    for k in 0..K {
-        let p = (k..K)
-            .max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))
-            .unwrap();
-        a.swap(k, p);
-        b.swap(k, p);
-        for i in k + 1..K {
-            let f = a[i][k] / a[k][k];
-            for j in k..K {
-                a[i][j] -= f * a[k][j];
-            }
-            b[i] -= f * b[k];
-        }
-    }
-    let mut x = [0.0f64; K];
-    for k in (0..K).rev() {
-        let s: f64 = (k + 1..K).map(|j| a[k][j] * x[j]).sum();
-        x[k] = (b[k] - s) / a[k][k];
-    }
+    // least squares by the SVD of nalgebra (a dependency of the library)
+    let rows: Vec<f64> = points.iter().flat_map(|&(s, _)| basis(s)).collect();
+    let a = nalgebra::DMatrix::from_row_slice(points.len(), K, &rows);
+    let g = nalgebra::DVector::from_iterator(points.len(), points.iter().map(|p| p.1));
+    let x = a.svd(true, true).solve(&g, 1e-14).expect("least squares");
     x[0]
 }
 
