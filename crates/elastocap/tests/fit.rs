@@ -203,3 +203,29 @@ fn bad_data_is_refused() {
     };
     assert!(fit(Indenter::Cylinder, 1e-3, &cyl, &o).is_err());
 }
+
+/// Degenerate data get a message that says what is wrong with the data, and a fit that does not
+/// reach a verified optimum is an error (never a result with standard errors at a random point).
+#[test]
+fn degenerate_data_are_reported() {
+    let zero = FitData {
+        load: vec![0.0; 5],
+        contact_size: vec![1e-4, 2e-4, 3e-4, 4e-4, 5e-4],
+        indentation: None,
+    };
+    let e = fit(Indenter::Sphere, 1e-3, &zero, &FitOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("not zero at every point"), "{e}");
+    // loads unrelated to any contact law (decreasing with the size): no optimum to verify, or
+    // one the optimiser reports; never a panic
+    let nonsense = FitData {
+        load: vec![5e-6, -4e-6, 3e-6, -2e-6, 1e-6, -5e-7],
+        contact_size: vec![1e-4, 2e-4, 3e-4, 4e-4, 5e-4, 6e-4],
+        indentation: None,
+    };
+    if let Err(e) = fit(Indenter::Sphere, 1e-3, &nonsense, &FitOptions::default()) {
+        let e = e.to_string();
+        assert!(!e.is_empty() && !e.contains("singular"), "{e}");
+    }
+}

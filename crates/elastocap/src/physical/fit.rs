@@ -434,6 +434,23 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem3<'_> {
     }
 }
 
+/// Whether the least-squares gradient `Jᵀr` vanishes at the current point: `|Jᵀr|_k ≤ 1e-8
+/// |J_k| |r|` for every parameter `k` (the cosine between the residual and each column of the
+/// Jacobian is below 1e-8), or the residual is zero.
+fn stationary(problem: &Problem3<'_>) -> bool {
+    let (Some(r), Some(j)) = (problem.residuals.as_ref(), problem.jacobian.as_ref()) else {
+        return false;
+    };
+    let rn = r.norm();
+    if rn == 0.0 {
+        return true;
+    }
+    (0..j.ncols()).all(|k| {
+        let col = j.column(k);
+        col.dot(r).abs() <= 1e-8 * col.norm() * rn
+    })
+}
+
 /// The JKR linear fit for a start: sphere `P = μ·16ℓ³/(3R) − (μW)^{1/2}·4(2π)^{1/2}ℓ^{3/2}`
 /// (eq. 16), cylinder `P = μ·πℓ²/R − (μW)^{1/2}·(8π)^{1/2}ℓ^{1/2}` (eq. 15). Returns `(μ, W)`.
 fn jkr_start(indenter: Indenter, radius: f64, data: &FitData) -> (f64, f64) {
@@ -535,6 +552,15 @@ fn validate(indenter: Indenter, radius: f64, data: &FitData, options: &FitOption
             });
         }
     }
+    if data.load.iter().all(|&f| f == 0.0) {
+        return Err(Error::InvalidParameter {
+            name: "load (data)",
+            value: 0.0,
+            range: "not zero at every point (loads that are all zero determine neither mu nor W: \
+                    every contact size would be a zero-load contact)"
+                .into(),
+        });
+    }
     if let Some(d) = &data.indentation {
         if indenter == Indenter::Cylinder {
             return Err(Error::InvalidParameter {
@@ -619,16 +645,22 @@ pub fn fit(
         let (problem, report) = LevenbergMarquardt::new()
             .with_patience(200)
             .minimize(problem);
-        if !report.termination.was_successful()
-            && !matches!(
-                report.termination,
-                levenberg_marquardt::TerminationReason::LostPatience
-                    | levenberg_marquardt::TerminationReason::NoImprovementPossible(_)
-            )
-        {
+        // Converged: MINPACK's own tests, or "no further improvement possible" at a point whose
+        // gradient Jᵀr vanishes to rounding (the optimum is flat to machine precision). Running
+        // out of evaluations, or stalling elsewhere, is an error: the standard errors are only
+        // computed at a verified optimum.
+        use levenberg_marquardt::TerminationReason as T;
+        let converged = match &report.termination {
+            t if t.was_successful() => true,
+            T::NoImprovementPossible(_) => stationary(&problem),
+            _ => false,
+        };
+        if !converged {
             return Err(Error::Numerical(format!(
-                "the fit did not converge: {:?}",
-                report.termination
+                "the fit did not converge ({:?} after {} evaluations): the data may not \
+                 determine the parameters (too few points, too little adhesion, or the wrong \
+                 units)",
+                report.termination, report.number_of_evaluations
             )));
         }
         Ok((
