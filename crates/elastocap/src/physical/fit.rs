@@ -276,7 +276,8 @@ pub struct FitResult {
     pub model_indentation: Option<Vec<f64>>,
     /// Residual evaluations of the optimiser.
     pub evaluations: usize,
-    /// Warnings (e.g. `W > 2γ`, a poorly determined γ, the small-slope limit).
+    /// Warnings (e.g. a poorly determined parameter, the small-slope limit). A best fit with
+    /// `W > 2γ` is an error, not a result.
     pub warnings: Vec<String>,
 }
 
@@ -759,10 +760,19 @@ pub fn fit(
     });
     let mut warnings = Vec::new();
     if w > 2.0 * gamma {
-        warnings.push(format!(
-            "the fit gives W = {w:e} > 2 gamma = {:e}: unphysical (W = gamma (1 + cos theta))",
-            2.0 * gamma
-        ));
+        // not a material (W = γ(1 + cos θ) ≤ 2γ): no result, a reason
+        let f = crate::format::number;
+        return Err(Error::NoSolution(format!(
+            "the best fit has W = {} J/m^2 > 2 gamma = {} J/m^2, which no material has (W = \
+             gamma (1 + cos theta)): the data are not consistent with the model{}",
+            f(w),
+            f(2.0 * gamma),
+            if options.surface_tension.is_some() {
+                " at this fixed gamma"
+            } else {
+                "; fixing gamma (--surface-tension) may help"
+            }
+        )));
     }
     for e in &parameters {
         if e.standard_error > 0.5 * e.value {
@@ -772,12 +782,7 @@ pub fn fit(
             ));
         }
     }
-    let material = Material {
-        radius,
-        shear_modulus: mu,
-        surface_tension: gamma,
-        work_of_adhesion: w,
-    };
+    let material = Material::new(radius, mu, gamma, w)?;
     if let Some(msg) = material.small_slope_warning() {
         warnings.push(msg);
     }
