@@ -99,28 +99,42 @@ fn error_estimate_bounds_the_true_error() {
 /// Hertz: A = 0, S → 0 gives F → 1; the fields are the Hertz fields: contact stress
 /// Σ = −4(1 − X²)^{1/2}, i.e. σ = −(8/π)(1 − X²)^{1/2} in units μℓ/R, and indentation
 /// δ = ℓ²/R (= 1 in units ℓ²/R, gauge H → 0 far away).
+///
+/// At S = 1e-6 the deviations from Hertz are the physical first correction, of order S ln S
+/// (measured: F − 1 = 4.9e-6, stress 6.2e-6, indentation 3.1e-6 at S = 1e-6, and 8.6, 8.4, 8.5
+/// times that at S = 1e-5, the ratio of S |ln S| being 8.3): the test bounds them by 1e-5 and
+/// checks that they fall like S ln S.
 #[test]
 fn hertz_limit() {
-    let sol = solve_sphere(1e-6, Condition::Adhesion(0.0)).unwrap();
-    assert!((sol.load - 1.0).abs() < 1e-5, "{}", sol.load);
-    for x in [0.0, 0.4, 0.8] {
-        let p = sol.evaluate(x).unwrap();
-        let exact = -8.0 / PI * (1.0 - x * x).sqrt();
+    let deviations = |s: f64| {
+        let sol = solve_sphere(s, Condition::Adhesion(0.0)).unwrap();
+        let mut stress = 0.0f64;
+        for x in [0.0, 0.4, 0.8] {
+            let p = sol.evaluate(x).unwrap();
+            stress = stress.max((p.stress + 8.0 / PI * (1.0 - x * x).sqrt()).abs());
+        }
+        // outside, the far field (3π/4) X² u → F (its 1/X truncation at X = 1e3: 3e-7)
+        let ff = sol.load_from_far_field(1e3).unwrap();
+        assert!((ff - sol.load).abs() < 1e-6, "{ff} vs {}", sol.load);
+        [
+            (sol.load - 1.0).abs(),
+            stress,
+            (sol.indentation() - 1.0).abs(),
+        ]
+    };
+    let (d6, d5) = (deviations(1e-6), deviations(1e-5));
+    let rate = (1e-5 * 1e-5f64.ln()) / (1e-6 * 1e-6f64.ln());
+    for (name, (a, b)) in ["F", "stress", "indentation"]
+        .iter()
+        .zip(d6.iter().zip(&d5))
+    {
+        assert!(*a < 1e-5, "{name}: {a:e}");
+        let r = b / a;
         assert!(
-            (p.stress - exact).abs() < 1e-4,
-            "X = {x}: {} vs {exact}",
-            p.stress
+            (0.8 * rate..1.2 * rate).contains(&r),
+            "{name}: ratio {r} vs {rate}"
         );
     }
-    assert!(
-        (sol.indentation() - 1.0).abs() < 1e-4,
-        "{}",
-        sol.indentation()
-    );
-    // outside, the Hertz slope u = (2/π)[X arcsin(1/X) − ... ]: check the far field instead,
-    // (3π/4) X² u → F
-    let ff = sol.load_from_far_field(1e3).unwrap();
-    assert!((ff - sol.load).abs() < 1e-5, "{ff} vs {}", sol.load);
 }
 
 /// JKR for the sphere at zero load, A S^{1/2} → (8/9)^{1/2}, and eq. 16 under load,
@@ -145,13 +159,20 @@ fn jkr_law() {
     }
 }
 
-/// Liquid limit at zero load: A → 1 as S → ∞, like 1 + c/S.
+/// Liquid limit at zero load: A → 1 as S → ∞, like 1 + c/S with c = 2/3, from the exact
+/// liquid asymptote of the load (`physical::liquid_load`: F_p = (3/4)S + 2, F_h = −(3/4)S −
+/// 3/2, so A = F_p/(−F_h) = 1 + (2/3)/S + O(1/S²)). Measured: (A − 1)S − 2/3 = −5.7e-5, −5.7e-6,
+/// −5.7e-7 at S = 1e4, 1e5, 1e6.
 #[test]
 fn liquid_limit() {
     let a = |s: f64| solve_sphere(s, Condition::Load(0.0)).unwrap().adhesion;
-    let (c4, c6) = ((a(1e4) - 1.0) * 1e4, (a(1e6) - 1.0) * 1e6);
-    assert!((a(1e6) - 1.0).abs() < 1e-5);
-    assert!((c4 - c6).abs() < 1e-3 * c6.abs(), "{c4} vs {c6}");
+    for s in [1e4, 1e5, 1e6] {
+        let c = (a(s) - 1.0) * s;
+        assert!(
+            (c - 2.0 / 3.0).abs() < 1.0 / s,
+            "S = {s:e}: (A - 1) S = {c}"
+        );
+    }
 }
 
 /// The far-field load (3π/4) lim X² u equals the integral load (Richardson in 1/X).
@@ -163,8 +184,9 @@ fn far_field_load() {
         let f2 = sol.load_from_far_field(x).unwrap();
         let f3 = sol.load_from_far_field(10.0 * x).unwrap();
         let extrapolated = (100.0 * f3 - f2) / 99.0;
+        // the Richardson extrapolation in 1/X leaves O(1/X²): measured ≤ 4.1e-9
         assert!(
-            (extrapolated - sol.load).abs() < 1e-6 * sol.load.abs().max(1.0),
+            (extrapolated - sol.load).abs() < 1e-8 * sol.load.abs().max(1.0),
             "S = {s}: {f2} {f3} {extrapolated} vs {}",
             sol.load
         );
@@ -186,9 +208,15 @@ fn edge_collapses_on_the_similarity_function() {
         }
         worst
     };
-    let (d5, d3) = (dev(1e-5), dev(1e-3));
-    assert!(d5 < 1e-2, "{d5}");
-    assert!(d5 < 0.3 * d3, "{d5} vs {d3}");
+    // measured 1.50e-4, 1.51e-3, 1.53e-2 at S = 1e-5, 1e-4, 1e-3: linear in S
+    let (d5, d4, d3) = (dev(1e-5), dev(1e-4), dev(1e-3));
+    assert!(d5 < 2e-4, "{d5}");
+    for (a, b) in [(d5, d4), (d4, d3)] {
+        assert!(
+            (8.0..12.0).contains(&(b / a)),
+            "{a} -> {b}: not linear in S"
+        );
+    }
 }
 
 /// The logarithmic stress singularity at the edge carries the coefficient A:
@@ -201,7 +229,12 @@ fn logarithmic_edge_singularity() {
     let c = |xi: f64| {
         sol.stress_sigma(&elastocap::kernel::Abscissa::outside(grid, xi)) + sol.adhesion * xi.ln()
     };
-    assert!((c(1e-10 * s) - c(1e-12 * s)).abs() < 1e-4 * sol.adhesion);
+    // measured 7.9e-7 (2.6e-8 of A), the discretisation deep in the grid's tail
+    assert!(
+        (c(1e-10 * s) - c(1e-12 * s)).abs() < 3e-6,
+        "{}",
+        sol.adhesion
+    );
 }
 
 /// A → F → A round trip and determinism.
