@@ -73,6 +73,12 @@ class Solution:
     def edge_height(self) -> float:
         """H(1)."""
     @property
+    def indentation_error(self) -> float:
+        """Estimated absolute error of ``indentation``."""
+    @property
+    def edge_height_error(self) -> float:
+        """Estimated absolute error of ``edge_height``."""
+    @property
     def error_estimate(self) -> float:
         """Estimated absolute error of the computed number."""
     @property

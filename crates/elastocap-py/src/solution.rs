@@ -211,6 +211,18 @@ impl PySolution {
         self.report.edge_height
     }
 
+    /// Estimated absolute error of ``indentation``.
+    #[getter]
+    fn indentation_error(&self) -> f64 {
+        self.report.indentation_error
+    }
+
+    /// Estimated absolute error of ``edge_height``.
+    #[getter]
+    fn edge_height_error(&self) -> f64 {
+        self.report.edge_height_error
+    }
+
     /// Estimated absolute error of the computed number (F when A is given, A when F is).
     #[getter]
     fn error_estimate(&self) -> f64 {

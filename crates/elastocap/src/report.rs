@@ -112,8 +112,12 @@ pub struct SolutionReport {
     pub u_edge: f64,
     /// Indentation `δ = −H(0)` in units of `ℓ²/R` (gauge: `height_gauge`).
     pub indentation: f64,
+    /// Estimated absolute error of `indentation`.
+    pub indentation_error: f64,
     /// `H(1)`.
     pub edge_height: f64,
+    /// Estimated absolute error of `edge_height`.
+    pub edge_height_error: f64,
     /// Estimated absolute error of the computed number (`F` given `A`, `A` given `F`).
     pub error_estimate: f64,
     /// `error_estimate` relative to the computed number.
@@ -151,6 +155,8 @@ impl SolutionReport {
             u_edge: sol.edge_slope(),
             indentation: sol.indentation(),
             edge_height: sol.edge_height(),
+            indentation_error: sol.edge_height_error(),
+            edge_height_error: sol.edge_height_error(),
             error_estimate: sol.error_estimate,
             relative_error_estimate: sol.error_estimate / computed.abs().max(f64::MIN_POSITIVE),
             decay_residual: sol.decay_residual,

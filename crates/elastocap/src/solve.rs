@@ -556,6 +556,13 @@ impl<G: Geometry> Solution<G> {
         0.5 - self.edge_height()
     }
 
+    /// Estimated absolute error of [`Self::edge_height`] and of [`Self::indentation`]
+    /// (`δ = 1/2 − H(1)`): the pointwise estimate of `H` at the centre, `H(0) = H(1) − 1/2`.
+    pub fn edge_height_error(&self) -> f64 {
+        let centre = self.evaluate_at(&Abscissa::inside(0.0));
+        self.evaluate_error(&centre).height
+    }
+
     /// `Σ(X)`, the stress in units of `2μℓ/(πR)`, at any abscissa.
     pub fn stress_sigma(&self, at: &Abscissa) -> f64 {
         let g = &self.geometry;
