@@ -62,9 +62,12 @@ impl SolverOptions {
         o
     }
 
+    /// The grid of the error estimate: coarser by [`Self::coarse_ratio`] and, so that the
+    /// truncation of the grid shows in the estimate too, shorter (tails reaching 4/5 as far).
     fn coarse(&self) -> GridOptions {
         GridOptions {
             step: self.grid.step * self.coarse_ratio,
+            reach: 0.8 * self.grid.reach,
             ..self.grid
         }
     }
@@ -274,6 +277,11 @@ pub struct Solution<G: Geometry> {
     /// Outside density `Σ dX/dt = S(ρ + κ u dX/dt)` for the displacement integral.
     outside_stress: Vec<f64>,
     edge_height: f64,
+    /// The magnitude of the terms of `H(1)` (its round-off scale).
+    edge_height_magnitude: f64,
+    /// The rule of the contact-region integral of the displacement (a coarser one for the
+    /// coarse reference, so that its error shows in the estimate).
+    quadrature: TanhSinh,
     /// The same solution on the coarse grid, for pointwise error estimates.
     reference: Option<Box<Solution<G>>>,
 }
@@ -314,8 +322,28 @@ pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Resu
     if !(load.is_finite() && adhesion.is_finite() && error_estimate.is_finite()) {
         return Err(Error::Numerical(format!("non-finite result at S = {s}")));
     }
-    let reference = Solution::assemble(coarse, problem.condition, adhesion, load, error_estimate);
-    let mut solution = Solution::assemble(fine, problem.condition, adhesion, load, error_estimate);
+    // the coarse reference of the pointwise estimates: its own A (or F) and a coarser rule for
+    // the contact region, so that every error source differs between the two
+    let (coarse_adhesion, coarse_load) = match problem.condition {
+        Condition::Adhesion(a) => (a, coarse.load(a)),
+        Condition::Load(f) => (coarse.adhesion(f), f),
+    };
+    let reference = Solution::assemble(
+        coarse,
+        problem.condition,
+        coarse_adhesion,
+        coarse_load,
+        error_estimate,
+        TanhSinh::coarse(),
+    );
+    let mut solution = Solution::assemble(
+        fine,
+        problem.condition,
+        adhesion,
+        load,
+        error_estimate,
+        TanhSinh::default(),
+    );
     solution.reference = Some(Box::new(reference));
     Ok(solution)
 }
@@ -364,6 +392,7 @@ impl<G: Geometry> Solution<G> {
         adhesion: f64,
         load: f64,
         error_estimate: f64,
+        quadrature: TanhSinh,
     ) -> Self {
         let grid = &response.grid;
         let density: Vec<f64> = response
@@ -388,6 +417,8 @@ impl<G: Geometry> Solution<G> {
             contact_stress: Vec::new(),
             outside_stress: Vec::new(),
             edge_height: 0.0,
+            edge_height_magnitude: 0.0,
+            quadrature,
             reference: None,
             response,
         };
@@ -411,7 +442,8 @@ impl<G: Geometry> Solution<G> {
             })
             .collect();
         let grid = &self.response.grid;
-        self.contact_stress = TanhSinh::default()
+        self.contact_stress = self
+            .quadrature
             .nodes
             .iter()
             .map(|&(t, omt, w)| {
@@ -429,28 +461,34 @@ impl<G: Geometry> Solution<G> {
                 self.tension * d
             })
             .collect();
-        self.edge_height = self.displacement(&Abscissa::inside(1.0));
+        (self.edge_height, self.edge_height_magnitude) =
+            self.displacement_parts(&Abscissa::inside(1.0));
     }
 
-    /// `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`, for `X = 1` (`Inside { x: 1 }`) or outside; NaN for a
-    /// geometry without a surface displacement ([`Geometry::surface`]).
-    fn displacement(&self, at: &Abscissa) -> f64 {
+    /// `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`, for `X = 1` (`Inside { x: 1 }`) or outside (NaN for a
+    /// geometry without a surface displacement, [`Geometry::surface`]), and the sum of the
+    /// magnitudes of its terms.
+    fn displacement_parts(&self, at: &Abscissa) -> (f64, f64) {
         let Some(surface) = self.geometry.surface() else {
-            return f64::NAN;
+            return (f64::NAN, f64::NAN);
         };
         let grid = &self.response.grid;
+        let mut magnitude = 0.0;
         let contact: f64 = self
             .contact_stress
             .iter()
             .map(|&(t, omt, ws)| ws * surface.kernel_contact(at, t, omt))
+            .inspect(|term: &f64| magnitude += term.abs())
             .sum();
         let outside: f64 = self
             .outside_stress
             .iter()
             .enumerate()
             .map(|(k, d)| d * surface.weight(grid, &self.response.tables, at, k))
+            .inspect(|term: &f64| magnitude += term.abs())
             .sum();
-        surface.prefactor() * (contact + outside)
+        let c = surface.prefactor();
+        (c * (contact + outside), c.abs() * magnitude)
     }
 
     /// Edge slope `u(1⁺) = 1 − A`.
@@ -489,93 +527,140 @@ impl<G: Geometry> Solution<G> {
 
     /// `Σ(X)`, the stress in units of `2μℓ/(πR)`, at any abscissa.
     pub fn stress_sigma(&self, at: &Abscissa) -> f64 {
+        self.stress_parts(at).0
+    }
+
+    /// `Σ(X)` and the sum of the magnitudes of its terms (for its round-off floor).
+    fn stress_parts(&self, at: &Abscissa) -> (f64, f64) {
         let g = &self.geometry;
         let grid = &self.response.grid;
-        let mut sum = g.contact_stress(at) + self.edge * g.edge_stress(at);
+        let (c, e) = (g.contact_stress(at), self.edge * g.edge_stress(at));
+        let mut sum = c + e;
+        let mut magnitude = c.abs() + e.abs();
         for (k, (rho, u)) in self.density.iter().zip(&self.node_slopes).enumerate() {
             let (w, v) = g.kernel_weights(grid, &self.response.tables, at, k);
-            sum += rho * w + if v != 0.0 { u * v } else { 0.0 };
+            let term = rho * w + if v != 0.0 { u * v } else { 0.0 };
+            sum += term;
+            magnitude += (rho * w).abs() + (u * v).abs();
         }
-        sum
+        (sum, magnitude)
     }
 
     /// `∫_{−∞}^{t} f` (from the left) or `−∫_t^∞ f` (from the right) for a density `f` on the grid.
-    fn integrate(&self, f: &[f64], t: f64, node: Option<usize>, from_left: bool) -> f64 {
+    fn integrate(&self, f: &[f64], t: f64, node: Option<usize>, from_left: bool) -> (f64, f64) {
         let grid = &self.response.grid;
         let tables = &self.response.tables;
-        let mut sum = 0.0;
+        let (mut sum, mut magnitude) = (0.0, 0.0);
         for (k, fk) in f.iter().enumerate() {
             let w = tables.integral_weight(grid, t, node, k);
-            sum += fk * if from_left { w } else { w - grid.step };
+            let term = fk * if from_left { w } else { w - grid.step };
+            sum += term;
+            magnitude += term.abs();
         }
-        sum
+        (sum, magnitude)
     }
 
     /// Sinc interpolant `Σ_k f_k sinc((t − t_k)/h)` of a density on the grid.
-    fn interpolate(&self, f: &[f64], t: f64, node: Option<usize>) -> f64 {
+    fn interpolate(&self, f: &[f64], t: f64, node: Option<usize>) -> (f64, f64) {
         if let Some(j) = node {
-            return f[j];
+            return (f[j], f[j].abs());
         }
         let grid = &self.response.grid;
         let x = t / grid.step;
         let s = (PI * x).sin();
-        f.iter()
-            .enumerate()
-            .map(|(k, fk)| {
-                let m = (grid.first + k as i64) as f64;
-                let sign = if (grid.first + k as i64) % 2 == 0 {
-                    1.0
-                } else {
-                    -1.0
-                };
-                // sin(π(x − m)) = (−1)^m sin(πx)
-                fk * sign * s / (PI * (x - m))
-            })
-            .sum()
+        let terms = f.iter().enumerate().map(|(k, fk)| {
+            let m = (grid.first + k as i64) as f64;
+            let sign = if (grid.first + k as i64) % 2 == 0 {
+                1.0
+            } else {
+                -1.0
+            };
+            // sin(π(x − m)) = (−1)^m sin(πx)
+            fk * sign * s / (PI * (x - m))
+        });
+        let mut magnitude = 0.0;
+        let sum = terms
+            .inspect(|term: &f64| magnitude += term.abs())
+            .sum::<f64>();
+        (sum, magnitude)
     }
 
     /// The profile at an abscissa.
     pub fn evaluate_at(&self, at: &Abscissa) -> ProfilePoint {
-        let sigma = self.stress_sigma(at);
+        self.evaluate_parts(at).0
+    }
+
+    /// The profile at an abscissa and, for each value, the sum of the magnitudes of the terms
+    /// it is summed from (its round-off scale).
+    fn evaluate_parts(&self, at: &Abscissa) -> (ProfilePoint, ProfileError) {
+        let (sigma, sigma_mag) = self.stress_parts(at);
         let stress = 2.0 / PI * sigma;
         match *at {
-            Abscissa::Inside { x, depth } => ProfilePoint {
-                x,
-                gap: -depth,
-                height: 0.5 * x * x + self.edge_height() - 0.5,
-                slope: x,
-                curvature: 1.0,
-                stress,
-            },
+            Abscissa::Inside { x, depth } => (
+                ProfilePoint {
+                    x,
+                    gap: -depth,
+                    height: 0.5 * x * x + self.edge_height() - 0.5,
+                    slope: x,
+                    curvature: 1.0,
+                    stress,
+                },
+                ProfileError {
+                    height: 0.5 * x * x + 0.5 + self.edge_height_magnitude,
+                    slope: x,
+                    curvature: 1.0,
+                    stress: 2.0 / PI * sigma_mag,
+                },
+            ),
             Abscissa::Outside { gap, tau, t, node } => {
                 let x = 1.0 + gap;
                 let from_left = tau <= 0.0;
-                let integral = self.integrate(&self.density, t, node, from_left);
-                let slope = if from_left {
-                    self.edge + integral
+                let (integral, integral_mag) = self.integrate(&self.density, t, node, from_left);
+                let (slope, slope_mag) = if from_left {
+                    (self.edge + integral, self.edge.abs() + integral_mag)
                 } else {
-                    integral
+                    (integral, integral_mag)
                 };
                 let kappa = self.geometry.curvature_weight(x);
                 // Near the edge (τ ≤ 0) the Nyström value Σ/S is the accurate one; far out,
                 // where Σ is a small difference of O(ln X) terms, the sinc interpolant of the
                 // density is (its absolute error is divided by the Jacobian).
-                let (curvature, stress) = if tau <= 0.0 {
-                    (sigma / self.tension - kappa * slope, stress)
+                let (curvature, stress, curvature_mag, stress_mag) = if tau <= 0.0 {
+                    let c_mag = sigma_mag / self.tension + kappa.abs() * slope_mag;
+                    (
+                        sigma / self.tension - kappa * slope,
+                        stress,
+                        c_mag,
+                        2.0 / PI * sigma_mag,
+                    )
                 } else {
-                    let v = self.interpolate(&self.density, t, node)
-                        / self.response.grid.map_jacobian(t);
-                    (v, 2.0 / PI * self.tension * (v + kappa * slope))
+                    let jac = self.response.grid.map_jacobian(t);
+                    let (v, v_mag) = self.interpolate(&self.density, t, node);
+                    let (v, v_mag) = (v / jac, v_mag / jac);
+                    (
+                        v,
+                        2.0 / PI * self.tension * (v + kappa * slope),
+                        v_mag,
+                        2.0 / PI * self.tension * (v_mag + kappa.abs() * slope_mag),
+                    )
                 };
-                let height = self.displacement(at);
-                ProfilePoint {
-                    x,
-                    gap,
-                    height,
-                    slope,
-                    curvature,
-                    stress,
-                }
+                let (height, height_mag) = self.displacement_parts(at);
+                (
+                    ProfilePoint {
+                        x,
+                        gap,
+                        height,
+                        slope,
+                        curvature,
+                        stress,
+                    },
+                    ProfileError {
+                        height: height_mag,
+                        slope: slope_mag,
+                        curvature: curvature_mag,
+                        stress: stress_mag,
+                    },
+                )
             }
         }
     }
@@ -601,12 +686,24 @@ impl<G: Geometry> Solution<G> {
             Abscissa::outside(&reference.response.grid, point.gap)
         };
         let r = reference.evaluate_at(&at);
-        let floor = |v: f64| 64.0 * f64::EPSILON * v.abs();
+        // the round-off floor: 256 ε times the magnitudes of the terms each value is summed
+        // from, on both grids (as for the scalar estimate)
+        let own = if point.x < 1.0 {
+            Abscissa::Inside {
+                x: point.x,
+                depth: -point.gap,
+            }
+        } else {
+            Abscissa::outside(&self.response.grid, point.gap)
+        };
+        let (_, m) = self.evaluate_parts(&own);
+        let (_, mr) = reference.evaluate_parts(&at);
+        let floor = |a: f64, b: f64| 256.0 * f64::EPSILON * (a + b);
         ProfileError {
-            height: (point.height - r.height).abs() + floor(point.height),
-            slope: (point.slope - r.slope).abs() + floor(point.slope),
-            curvature: (point.curvature - r.curvature).abs() + floor(point.curvature),
-            stress: (point.stress - r.stress).abs() + floor(point.stress),
+            height: (point.height - r.height).abs() + floor(m.height, mr.height),
+            slope: (point.slope - r.slope).abs() + floor(m.slope, mr.slope),
+            curvature: (point.curvature - r.curvature).abs() + floor(m.curvature, mr.curvature),
+            stress: (point.stress - r.stress).abs() + floor(m.stress, mr.stress),
         }
     }
 

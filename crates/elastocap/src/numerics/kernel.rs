@@ -156,6 +156,13 @@ impl TanhSinh {
     }
 }
 
+impl TanhSinh {
+    /// The coarser rule of the error estimate: `δ = 2/15` (4/3 of the default), `s_max = 3.5`.
+    pub fn coarse() -> TanhSinh {
+        TanhSinh::new(0.4 / 3.0, 3.5)
+    }
+}
+
 impl Default for TanhSinh {
     /// `δ = 1/10`, `s_max = 3.5` (71 nodes; `1 − T` down to 1e-22).
     fn default() -> Self {
