@@ -51,8 +51,12 @@ impl Stats {
 }
 
 fn main() {
-    let tensions: Vec<f64> = (0..10).map(|i| 10f64.powf(-6.0 + 12.0 * i as f64 / 9.0)).collect();
-    let gaps: Vec<f64> = (0..43).map(|i| 10f64.powf(-10.0 + 18.0 * i as f64 / 42.0)).collect();
+    let tensions: Vec<f64> = (0..10)
+        .map(|i| 10f64.powf(-6.0 + 12.0 * i as f64 / 9.0))
+        .collect();
+    let gaps: Vec<f64> = (0..43)
+        .map(|i| 10f64.powf(-10.0 + 18.0 * i as f64 / 42.0))
+        .collect();
     let inside = [0.0, 0.3, 0.9, 0.999];
     for indenter in Indenter::ALL {
         let model = Model::half_space(indenter);
@@ -82,7 +86,8 @@ fn main() {
                     fine.error_estimate,
                     tag.clone(),
                 );
-                let mut points: Vec<_> = inside.iter().map(|&x| fine.evaluate(x).unwrap()).collect();
+                let mut points: Vec<_> =
+                    inside.iter().map(|&x| fine.evaluate(x).unwrap()).collect();
                 points.extend(gaps.iter().map(|&g| fine.evaluate_gap(g).unwrap()));
                 for q in points {
                     let e = fine.evaluate_error(&q);
@@ -101,7 +106,11 @@ fn main() {
         }
         for (name, st) in [("profile", &mut stats), ("scalar", &mut scalar)] {
             st.ratios.sort_by(f64::total_cmp);
-            let median = st.ratios.get(st.ratios.len() / 2).copied().unwrap_or(f64::NAN);
+            let median = st
+                .ratios
+                .get(st.ratios.len() / 2)
+                .copied()
+                .unwrap_or(f64::NAN);
             println!(
                 "{} {name}: {} checked, {} outside the estimate, worst true/estimate {:.3} ({}), \
                  median estimate/true {:.3e}",

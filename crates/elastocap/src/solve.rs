@@ -31,6 +31,12 @@ use std::f64::consts::PI;
 /// `--step` and the Python bindings' `step`.
 pub const STEP_RANGE: (f64, f64) = (0.05, 0.6);
 
+/// The weight of the solve's rounding in the round-off floors: a node's density is taken to be
+/// uncertain by `SOLVE_NOISE · Σ_k |M_jk ρ_k|` (times the floors' 256 ε, i.e. 64 ε times the
+/// magnitude of its row's terms). Measured by the error battery: the rounding of the density far
+/// out and at large S (where `ρ_p + A ρ_h` cancels) reaches ~20 ε times that magnitude.
+const SOLVE_NOISE: f64 = 0.25;
+
 /// Options of the solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverOptions {
@@ -88,6 +94,12 @@ pub struct Response<G: Geometry> {
     load_homogeneous: f64,
     /// Σ |terms| of F_p and F_h, for the round-off floor.
     load_magnitude: (f64, f64),
+    /// The round-off scale of each node's density in the two responses: row j's
+    /// `Σ_k |M_jk| |ρ_k| + |b_j|` (rows scaled to a diagonal of at most 1). The rounding of the solve perturbs every row by
+    /// ε times the magnitude of its terms, and where the density is small (far out) or a
+    /// difference of the two responses (`ρ_p + A ρ_h` near the liquid limit) this exceeds
+    /// ε |ρ_j| by orders of magnitude.
+    noise: (Vec<f64>, Vec<f64>),
     /// The sinc indefinite-integration matrix `U` (row-major): `u_k = e_k u(1⁺) + (U ρ)_k`.
     integration: Vec<f64>,
     /// `e_k`: 1 where the slope is integrated from the edge, 0 where from infinity.
@@ -162,6 +174,7 @@ impl<G: Geometry> Response<G> {
             )));
         }
         let lu = Lu::factor(n, &matrix);
+        let given = rhs.clone();
         lu.solve_in_place(&mut rhs);
         let homogeneous = rhs.pop().unwrap_or_default();
         let particular = rhs.pop().unwrap_or_default();
@@ -174,6 +187,19 @@ impl<G: Geometry> Response<G> {
                 "singular or ill-conditioned system at S = {tension}"
             )));
         }
+        let row_noise = |rho: &[f64], b: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|j| {
+                    let row = &matrix[j * n..(j + 1) * n];
+                    let sum: f64 = row.iter().zip(rho).map(|(m, r)| (m * r).abs()).sum();
+                    sum + b[j].abs()
+                })
+                .collect()
+        };
+        let noise = (
+            row_noise(&particular, &given[0]),
+            row_noise(&homogeneous, &given[1]),
+        );
         let functional = geometry.load_functional(tension, &grid);
         // fold the slope weights into density weights: v·u = u(1⁺) Σv + (vᵀ I) ρ
         let mut weights = functional.weights.clone();
@@ -205,6 +231,7 @@ impl<G: Geometry> Response<G> {
                 functional.contact.abs() + edge_coefficient.abs() + mp,
                 edge_coefficient.abs() + mh,
             ),
+            noise,
             integration,
             edge_indicator,
         })
@@ -269,6 +296,10 @@ pub struct Solution<G: Geometry> {
     pub decay_residual: f64,
     response: Response<G>,
     density: Vec<f64>,
+    /// The round-off scale of each node's density (see [`Response`]'s `noise`), and of the
+    /// node slopes: the magnitudes the round-off floors are computed from.
+    density_noise: Vec<f64>,
+    slope_noise: Vec<f64>,
     edge: f64,
     /// `u_k = e_k u(1⁺) + (U ρ)_k` at the nodes (as in the discrete equations).
     node_slopes: Vec<f64>,
@@ -276,6 +307,8 @@ pub struct Solution<G: Geometry> {
     contact_stress: Vec<(f64, f64, f64)>,
     /// Outside density `Σ dX/dt = S(ρ + κ u dX/dt)` for the displacement integral.
     outside_stress: Vec<f64>,
+    /// The round-off scales of `contact_stress` (its third entries) and `outside_stress`.
+    stress_noise: (Vec<f64>, Vec<f64>),
     edge_height: f64,
     /// The magnitude of the terms of `H(1)` (its round-off scale).
     edge_height_magnitude: f64,
@@ -401,6 +434,15 @@ impl<G: Geometry> Solution<G> {
             .zip(&response.homogeneous)
             .map(|(p, h)| p + adhesion * h)
             .collect();
+        let density_noise: Vec<f64> = response
+            .particular
+            .iter()
+            .zip(&response.homogeneous)
+            .zip(response.noise.0.iter().zip(&response.noise.1))
+            .map(|((p, h), (np, nh))| {
+                p.abs() + h.abs() * adhesion.abs() + SOLVE_NOISE * (np + adhesion.abs() * nh)
+            })
+            .collect();
         let edge = 1.0 - adhesion;
         let decay_residual = (edge + grid.step * density.iter().sum::<f64>()).abs();
         let mut solution = Solution {
@@ -413,9 +455,12 @@ impl<G: Geometry> Solution<G> {
             decay_residual,
             node_slopes: Vec::new(),
             density,
+            density_noise,
+            slope_noise: Vec::new(),
             edge,
             contact_stress: Vec::new(),
             outside_stress: Vec::new(),
+            stress_noise: (Vec::new(), Vec::new()),
             edge_height: 0.0,
             edge_height_magnitude: 0.0,
             quadrature,
@@ -441,14 +486,36 @@ impl<G: Geometry> Solution<G> {
                         .sum::<f64>()
             })
             .collect();
+        let edge_noise = 1.0 + self.adhesion.abs();
+        self.slope_noise = (0..n)
+            .map(|j| {
+                let irow = &self.response.integration[j * n..(j + 1) * n];
+                edge_noise * self.response.edge_indicator[j]
+                    + irow
+                        .iter()
+                        .zip(&self.density_noise)
+                        .map(|(i, r)| (i * r).abs())
+                        .sum::<f64>()
+            })
+            .collect();
         let grid = &self.response.grid;
-        self.contact_stress = self
+        let (contact_stress, contact_noise): (Vec<_>, Vec<_>) = self
             .quadrature
             .nodes
             .iter()
             .map(|&(t, omt, w)| {
                 let at = Abscissa::Inside { x: t, depth: omt };
-                (t, omt, w * self.stress_sigma(&at))
+                let (sigma, magnitude) = self.stress_parts(&at);
+                ((t, omt, w * sigma), w * magnitude)
+            })
+            .unzip();
+        self.contact_stress = contact_stress;
+        self.stress_noise.0 = contact_noise;
+        self.stress_noise.1 = (0..grid.len())
+            .map(|k| {
+                let kappa = g.curvature_weight(1.0 + grid.gap[k]);
+                self.tension
+                    * (self.density_noise[k] + kappa.abs() * self.slope_noise[k] * grid.jacobian(k))
             })
             .collect();
         self.outside_stress = (0..grid.len())
@@ -477,15 +544,23 @@ impl<G: Geometry> Solution<G> {
         let contact: f64 = self
             .contact_stress
             .iter()
-            .map(|&(t, omt, ws)| ws * surface.kernel_contact(at, t, omt))
-            .inspect(|term: &f64| magnitude += term.abs())
+            .zip(&self.stress_noise.0)
+            .map(|(&(t, omt, ws), m)| {
+                let g = surface.kernel_contact(at, t, omt);
+                magnitude += (m * g).abs();
+                ws * g
+            })
             .sum();
         let outside: f64 = self
             .outside_stress
             .iter()
+            .zip(&self.stress_noise.1)
             .enumerate()
-            .map(|(k, d)| d * surface.weight(grid, &self.response.tables, at, k))
-            .inspect(|term: &f64| magnitude += term.abs())
+            .map(|(k, (d, m))| {
+                let w = surface.weight(grid, &self.response.tables, at, k);
+                magnitude += (m * w).abs();
+                d * w
+            })
             .sum();
         let c = surface.prefactor();
         (c * (contact + outside), c.abs() * magnitude)
@@ -534,41 +609,53 @@ impl<G: Geometry> Solution<G> {
     fn stress_parts(&self, at: &Abscissa) -> (f64, f64) {
         let g = &self.geometry;
         let grid = &self.response.grid;
-        let (c, e) = (g.contact_stress(at), self.edge * g.edge_stress(at));
+        let (c, es) = (g.contact_stress(at), g.edge_stress(at));
+        let e = self.edge * es;
         let mut sum = c + e;
-        let mut magnitude = c.abs() + e.abs();
+        let mut magnitude = c.abs() + (1.0 + self.adhesion.abs()) * es.abs();
         for (k, (rho, u)) in self.density.iter().zip(&self.node_slopes).enumerate() {
             let (w, v) = g.kernel_weights(grid, &self.response.tables, at, k);
             let term = rho * w + if v != 0.0 { u * v } else { 0.0 };
             sum += term;
-            magnitude += (rho * w).abs() + (u * v).abs();
+            magnitude += (self.density_noise[k] * w).abs();
+            if v != 0.0 {
+                magnitude += (self.slope_noise[k] * v).abs();
+            }
         }
         (sum, magnitude)
     }
 
     /// `∫_{−∞}^{t} f` (from the left) or `−∫_t^∞ f` (from the right) for a density `f` on the grid.
-    fn integrate(&self, f: &[f64], t: f64, node: Option<usize>, from_left: bool) -> (f64, f64) {
+    /// With the sum of the magnitudes of the terms, `f_mag` the magnitudes of `f`.
+    fn integrate(
+        &self,
+        (f, f_mag): (&[f64], &[f64]),
+        t: f64,
+        node: Option<usize>,
+        from_left: bool,
+    ) -> (f64, f64) {
         let grid = &self.response.grid;
         let tables = &self.response.tables;
         let (mut sum, mut magnitude) = (0.0, 0.0);
-        for (k, fk) in f.iter().enumerate() {
+        for (k, (fk, mk)) in f.iter().zip(f_mag).enumerate() {
             let w = tables.integral_weight(grid, t, node, k);
-            let term = fk * if from_left { w } else { w - grid.step };
-            sum += term;
-            magnitude += term.abs();
+            let w = if from_left { w } else { w - grid.step };
+            sum += fk * w;
+            magnitude += (mk * w).abs();
         }
         (sum, magnitude)
     }
 
     /// Sinc interpolant `Σ_k f_k sinc((t − t_k)/h)` of a density on the grid.
-    fn interpolate(&self, f: &[f64], t: f64, node: Option<usize>) -> (f64, f64) {
+    fn interpolate(&self, (f, f_mag): (&[f64], &[f64]), t: f64, node: Option<usize>) -> (f64, f64) {
         if let Some(j) = node {
-            return (f[j], f[j].abs());
+            return (f[j], f_mag[j]);
         }
         let grid = &self.response.grid;
         let x = t / grid.step;
         let s = (PI * x).sin();
-        let terms = f.iter().enumerate().map(|(k, fk)| {
+        let mut magnitude = 0.0;
+        let terms = f.iter().zip(f_mag).enumerate().map(|(k, (fk, mk))| {
             let m = (grid.first + k as i64) as f64;
             let sign = if (grid.first + k as i64) % 2 == 0 {
                 1.0
@@ -576,12 +663,11 @@ impl<G: Geometry> Solution<G> {
                 -1.0
             };
             // sin(π(x − m)) = (−1)^m sin(πx)
-            fk * sign * s / (PI * (x - m))
+            let c = sign * s / (PI * (x - m));
+            magnitude += (mk * c).abs();
+            fk * c
         });
-        let mut magnitude = 0.0;
-        let sum = terms
-            .inspect(|term: &f64| magnitude += term.abs())
-            .sum::<f64>();
+        let sum = terms.sum::<f64>();
         (sum, magnitude)
     }
 
@@ -615,9 +701,13 @@ impl<G: Geometry> Solution<G> {
             Abscissa::Outside { gap, tau, t, node } => {
                 let x = 1.0 + gap;
                 let from_left = tau <= 0.0;
-                let (integral, integral_mag) = self.integrate(&self.density, t, node, from_left);
+                let density = (&self.density[..], &self.density_noise[..]);
+                let (integral, integral_mag) = self.integrate(density, t, node, from_left);
                 let (slope, slope_mag) = if from_left {
-                    (self.edge + integral, self.edge.abs() + integral_mag)
+                    (
+                        self.edge + integral,
+                        1.0 + self.adhesion.abs() + integral_mag,
+                    )
                 } else {
                     (integral, integral_mag)
                 };
@@ -635,7 +725,7 @@ impl<G: Geometry> Solution<G> {
                     )
                 } else {
                     let jac = self.response.grid.map_jacobian(t);
-                    let (v, v_mag) = self.interpolate(&self.density, t, node);
+                    let (v, v_mag) = self.interpolate(density, t, node);
                     let (v, v_mag) = (v / jac, v_mag / jac);
                     (
                         v,
