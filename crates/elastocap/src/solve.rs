@@ -37,6 +37,10 @@ pub const STEP_RANGE: (f64, f64) = (0.05, 0.6);
 /// out and at large S (where `ρ_p + A ρ_h` cancels) reaches ~20 ε times that magnitude.
 const SOLVE_NOISE: f64 = 0.25;
 
+/// The largest gap `X − 1` (and `X`) at which a profile is evaluated: the kernels form `X²`,
+/// which overflows past ~1e154 (the values would be NaN).
+pub const MAX_GAP: f64 = 1e150;
+
 /// Options of the solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverOptions {
@@ -800,11 +804,11 @@ impl<G: Geometry> Solution<G> {
     /// The profile at `X ≥ 0` (`X ≠ 1`; the stress is log-singular at the edge). For points
     /// just outside the edge prefer [`Self::evaluate_gap`], which keeps `X − 1` exact.
     pub fn evaluate(&self, x: f64) -> Result<ProfilePoint> {
-        if !(x.is_finite() && x >= 0.0 && x != 1.0) {
+        if !(x.is_finite() && x >= 0.0 && x != 1.0 && x <= MAX_GAP) {
             return Err(Error::InvalidParameter {
                 name: "X (position)",
                 value: x,
-                range: "finite, X >= 0 and X != 1".into(),
+                range: "0 <= X <= 1e150 and X != 1 (the kernels square X)".into(),
             });
         }
         if x < 1.0 {
@@ -816,11 +820,11 @@ impl<G: Geometry> Solution<G> {
 
     /// The profile outside the contact at gap `ξ = X − 1 > 0`.
     pub fn evaluate_gap(&self, gap: f64) -> Result<ProfilePoint> {
-        if !(gap.is_finite() && gap > 0.0) {
+        if !(gap.is_finite() && gap > 0.0 && gap <= MAX_GAP) {
             return Err(Error::InvalidParameter {
                 name: "X - 1 (gap)",
                 value: gap,
-                range: "finite and > 0".into(),
+                range: "> 0 and <= 1e150 (the kernels square X)".into(),
             });
         }
         Ok(self.evaluate_at(&Abscissa::outside(&self.response.grid, gap)))

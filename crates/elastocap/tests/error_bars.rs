@@ -194,3 +194,23 @@ fn full_battery() {
         check(indenter, &mut profile, &mut scalar, median_limit);
     }
 }
+
+/// Past the representable range (`X²` overflows) `evaluate` and `evaluate_gap` refuse with a
+/// message naming the range, instead of returning NaN; up to it the values are finite.
+#[test]
+fn evaluation_refuses_gaps_past_the_representable_range() {
+    let sol = elastocap::solve_sphere(1.0, Condition::Load(0.0)).unwrap();
+    let p = sol.evaluate_gap(1e150).unwrap();
+    assert!(
+        p.height.is_finite() && p.slope.is_finite() && p.stress.is_finite(),
+        "{p:?}"
+    );
+    for gap in [1e151, 1e160, 1e300] {
+        let e = sol.evaluate_gap(gap).unwrap_err().to_string();
+        assert!(e.contains("1e150"), "{e}");
+        assert!(sol.evaluate(gap).is_err());
+    }
+    let cyl = elastocap::solve_cylinder(1.0, Condition::Load(0.0)).unwrap();
+    assert!(cyl.evaluate_gap(1e200).is_err());
+    assert!(cyl.evaluate_gap(1e150).unwrap().height.is_finite());
+}
