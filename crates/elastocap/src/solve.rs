@@ -31,6 +31,16 @@ use std::f64::consts::PI;
 /// `--step` and the Python bindings' `step`.
 pub const STEP_RANGE: (f64, f64) = (0.05, 0.6);
 
+/// The weight of the solve's rounding in the round-off floors: a node's density is taken to be
+/// uncertain by `SOLVE_NOISE · Σ_k |M_jk ρ_k|` (times the floors' 256 ε, i.e. 64 ε times the
+/// magnitude of its row's terms). Measured by the error battery: the rounding of the density far
+/// out and at large S (where `ρ_p + A ρ_h` cancels) reaches ~20 ε times that magnitude.
+const SOLVE_NOISE: f64 = 0.25;
+
+/// The largest gap `X − 1` (and `X`) at which a profile is evaluated: the kernels form `X²`,
+/// which overflows past ~1e154 (the values would be NaN).
+pub const MAX_GAP: f64 = 1e150;
+
 /// Options of the solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverOptions {
@@ -62,9 +72,12 @@ impl SolverOptions {
         o
     }
 
+    /// The grid of the error estimate: coarser by [`Self::coarse_ratio`] and, so that the
+    /// truncation of the grid shows in the estimate too, shorter (tails reaching 4/5 as far).
     fn coarse(&self) -> GridOptions {
         GridOptions {
             step: self.grid.step * self.coarse_ratio,
+            reach: 0.8 * self.grid.reach,
             ..self.grid
         }
     }
@@ -85,6 +98,12 @@ pub struct Response<G: Geometry> {
     load_homogeneous: f64,
     /// Σ |terms| of F_p and F_h, for the round-off floor.
     load_magnitude: (f64, f64),
+    /// The round-off scale of each node's density in the two responses: row j's
+    /// `Σ_k |M_jk| |ρ_k| + |b_j|` (rows scaled to a diagonal of at most 1). The rounding of the solve perturbs every row by
+    /// ε times the magnitude of its terms, and where the density is small (far out) or a
+    /// difference of the two responses (`ρ_p + A ρ_h` near the liquid limit) this exceeds
+    /// ε |ρ_j| by orders of magnitude.
+    noise: (Vec<f64>, Vec<f64>),
     /// The sinc indefinite-integration matrix `U` (row-major): `u_k = e_k u(1⁺) + (U ρ)_k`.
     integration: Vec<f64>,
     /// `e_k`: 1 where the slope is integrated from the edge, 0 where from infinity.
@@ -176,6 +195,7 @@ impl<G: Geometry> Response<G> {
             )));
         }
         let lu = Lu::factor(n, &matrix);
+        let given = rhs.clone();
         lu.solve_in_place(&mut rhs);
         let homogeneous = rhs.pop().unwrap_or_default();
         let particular = rhs.pop().unwrap_or_default();
@@ -188,6 +208,19 @@ impl<G: Geometry> Response<G> {
                 "singular or ill-conditioned system at S = {tension}"
             )));
         }
+        let row_noise = |rho: &[f64], b: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|j| {
+                    let row = &matrix[j * n..(j + 1) * n];
+                    let sum: f64 = row.iter().zip(rho).map(|(m, r)| (m * r).abs()).sum();
+                    sum + b[j].abs()
+                })
+                .collect()
+        };
+        let noise = (
+            row_noise(&particular, &given[0]),
+            row_noise(&homogeneous, &given[1]),
+        );
         // fold the slope weights into density weights: v·u = u(1⁺) Σv + (vᵀ I) ρ
         let mut weights = functional.weights.clone();
         let mut edge_coefficient = functional.edge;
@@ -218,6 +251,7 @@ impl<G: Geometry> Response<G> {
                 functional.contact.abs() + edge_coefficient.abs() + mp,
                 edge_coefficient.abs() + mh,
             ),
+            noise,
             integration,
             edge_indicator,
         })
@@ -282,9 +316,16 @@ pub struct Solution<G: Geometry> {
     pub decay_residual: f64,
     response: Response<G>,
     density: Vec<f64>,
+    /// The round-off scale of each node's density (see [`Response`]'s `noise`), and of the
+    /// node slopes: the magnitudes the round-off floors are computed from.
+    density_noise: Vec<f64>,
+    slope_noise: Vec<f64>,
     edge: f64,
     /// `u_k = e_k u(1⁺) + (U ρ)_k` at the nodes (as in the discrete equations).
     node_slopes: Vec<f64>,
+    /// Whether the displacement's contact integral uses the coarser rule
+    /// ([`TanhSinh::coarse`], for the coarse reference: its error then shows in the estimate).
+    coarse_rule: bool,
     /// The stresses of the displacement integral and `H(1)`, formed on first use (a solve
     /// that needs only `A`, `F` and their error does not pay for them).
     height: std::sync::OnceLock<HeightData>,
@@ -299,8 +340,12 @@ struct HeightData {
     contact_stress: Vec<(f64, f64, f64)>,
     /// Outside density `Σ dX/dt = S(ρ + κ u dX/dt)` for the displacement integral.
     outside_stress: Vec<f64>,
+    /// The round-off scales of `contact_stress` (its third entries) and `outside_stress`.
+    stress_noise: (Vec<f64>, Vec<f64>),
     /// `H(1)`.
     edge_height: f64,
+    /// The magnitude of the terms of `H(1)` (its round-off scale).
+    edge_height_magnitude: f64,
 }
 
 /// Estimated absolute errors of a [`ProfilePoint`]: the difference between the fine and the
@@ -339,8 +384,28 @@ pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Resu
     if !(load.is_finite() && adhesion.is_finite() && error_estimate.is_finite()) {
         return Err(Error::Numerical(format!("non-finite result at S = {s}")));
     }
-    let reference = Solution::assemble(coarse, problem.condition, adhesion, load, error_estimate);
-    let mut solution = Solution::assemble(fine, problem.condition, adhesion, load, error_estimate);
+    // the coarse reference of the pointwise estimates: its own A (or F) and a coarser rule for
+    // the contact region, so that every error source differs between the two
+    let (coarse_adhesion, coarse_load) = match problem.condition {
+        Condition::Adhesion(a) => (a, coarse.load(a)),
+        Condition::Load(f) => (coarse.adhesion(f), f),
+    };
+    let reference = Solution::assemble(
+        coarse,
+        problem.condition,
+        coarse_adhesion,
+        coarse_load,
+        error_estimate,
+        true,
+    );
+    let mut solution = Solution::assemble(
+        fine,
+        problem.condition,
+        adhesion,
+        load,
+        error_estimate,
+        false,
+    );
     solution.reference = Some(Box::new(reference));
     Ok(solution)
 }
@@ -368,6 +433,7 @@ pub(crate) fn solve_fine_at_adhesion<G: Geometry>(
         adhesion,
         load,
         floor,
+        false,
     ))
 }
 
@@ -415,6 +481,7 @@ impl<G: Geometry> Solution<G> {
         adhesion: f64,
         load: f64,
         error_estimate: f64,
+        coarse_rule: bool,
     ) -> Self {
         let grid = &response.grid;
         let density: Vec<f64> = response
@@ -422,6 +489,15 @@ impl<G: Geometry> Solution<G> {
             .iter()
             .zip(&response.homogeneous)
             .map(|(p, h)| p + adhesion * h)
+            .collect();
+        let density_noise: Vec<f64> = response
+            .particular
+            .iter()
+            .zip(&response.homogeneous)
+            .zip(response.noise.0.iter().zip(&response.noise.1))
+            .map(|((p, h), (np, nh))| {
+                p.abs() + h.abs() * adhesion.abs() + SOLVE_NOISE * (np + adhesion.abs() * nh)
+            })
             .collect();
         let edge = 1.0 - adhesion;
         let decay_residual = (edge + grid.step * density.iter().sum::<f64>()).abs();
@@ -435,7 +511,10 @@ impl<G: Geometry> Solution<G> {
             decay_residual,
             node_slopes: Vec::new(),
             density,
+            density_noise,
+            slope_noise: Vec::new(),
             edge,
+            coarse_rule,
             height: std::sync::OnceLock::new(),
             reference: None,
             response,
@@ -458,6 +537,18 @@ impl<G: Geometry> Solution<G> {
                         .sum::<f64>()
             })
             .collect();
+        let edge_noise = 1.0 + self.adhesion.abs();
+        self.slope_noise = (0..n)
+            .map(|j| {
+                let irow = &self.response.integration[j * n..(j + 1) * n];
+                edge_noise * self.response.edge_indicator[j]
+                    + irow
+                        .iter()
+                        .zip(&self.density_noise)
+                        .map(|(i, r)| (i * r).abs())
+                        .sum::<f64>()
+            })
+            .collect();
     }
 
     /// The stress on the contact quadrature and outside, and `H(1)` (formed once, on demand).
@@ -468,14 +559,33 @@ impl<G: Geometry> Solution<G> {
     fn compute_height(&self) -> HeightData {
         let g = self.geometry;
         let grid = &self.response.grid;
-        let stresses = g.contact_rule_stresses();
-        let contact_stress = TanhSinh::default_rule()
+        // the default rule with the geometry's cached Σ_c, E at its nodes; the coarse rule
+        // (coarse reference only) evaluates them
+        let coarse = TanhSinh::coarse();
+        let (rule, cached) = if self.coarse_rule {
+            (&coarse, None)
+        } else {
+            (TanhSinh::default_rule(), Some(g.contact_rule_stresses()))
+        };
+        let (contact_stress, contact_noise): (Vec<_>, Vec<_>) = rule
             .nodes
             .iter()
-            .zip(stresses.iter())
-            .map(|(&(t, omt, w), &(contact, edge))| {
+            .enumerate()
+            .map(|(i, &(t, omt, w))| {
                 let at = Abscissa::Inside { x: t, depth: omt };
-                (t, omt, w * self.stress_sigma_with(&at, contact, edge))
+                let (contact, edge) = match &cached {
+                    Some(c) => c[i],
+                    None => (g.contact_stress(&at), g.edge_stress(&at)),
+                };
+                let (sigma, magnitude) = self.stress_parts_with(&at, contact, edge);
+                ((t, omt, w * sigma), w * magnitude)
+            })
+            .unzip();
+        let outside_noise = (0..grid.len())
+            .map(|k| {
+                let kappa = g.curvature_weight(1.0 + grid.gap[k]);
+                self.tension
+                    * (self.density_noise[k] + kappa.abs() * self.slope_noise[k] * grid.jacobian(k))
             })
             .collect();
         let outside_stress = (0..grid.len())
@@ -491,35 +601,52 @@ impl<G: Geometry> Solution<G> {
         let mut data = HeightData {
             contact_stress,
             outside_stress,
+            stress_noise: (contact_noise, outside_noise),
             edge_height: 0.0,
+            edge_height_magnitude: 0.0,
         };
-        data.edge_height = self.displacement_with(&data, &Abscissa::inside(1.0));
+        (data.edge_height, data.edge_height_magnitude) =
+            self.displacement_parts_with(&data, &Abscissa::inside(1.0));
         data
     }
 
-    /// `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`, for `X = 1` (`Inside { x: 1 }`) or outside; NaN for a
-    /// geometry without a surface displacement ([`Geometry::surface`]).
-    fn displacement(&self, at: &Abscissa) -> f64 {
-        self.displacement_with(self.height_data(), at)
+    /// [`Self::displacement_parts_with`] on this solution's (lazily formed) stresses.
+    fn displacement_parts(&self, at: &Abscissa) -> (f64, f64) {
+        self.displacement_parts_with(self.height_data(), at)
     }
 
-    fn displacement_with(&self, data: &HeightData, at: &Abscissa) -> f64 {
+    /// `H(X) = c_H ∫_0^∞ Σ(T) G(X,T) dT`, for `X = 1` (`Inside { x: 1 }`) or outside (NaN for a
+    /// geometry without a surface displacement, [`Geometry::surface`]), and the sum of the
+    /// magnitudes of its terms.
+    fn displacement_parts_with(&self, data: &HeightData, at: &Abscissa) -> (f64, f64) {
         let Some(surface) = self.geometry.surface() else {
-            return f64::NAN;
+            return (f64::NAN, f64::NAN);
         };
         let grid = &self.response.grid;
+        let mut magnitude = 0.0;
         let contact: f64 = data
             .contact_stress
             .iter()
-            .map(|&(t, omt, ws)| ws * surface.kernel_contact(at, t, omt))
+            .zip(&data.stress_noise.0)
+            .map(|(&(t, omt, ws), m)| {
+                let g = surface.kernel_contact(at, t, omt);
+                magnitude += (m * g).abs();
+                ws * g
+            })
             .sum();
         let outside: f64 = data
             .outside_stress
             .iter()
+            .zip(&data.stress_noise.1)
             .enumerate()
-            .map(|(k, d)| d * surface.weight(grid, &self.response.tables, at, k))
+            .map(|(k, (d, m))| {
+                let w = surface.weight(grid, &self.response.tables, at, k);
+                magnitude += (m * w).abs();
+                d * w
+            })
             .sum();
-        surface.prefactor() * (contact + outside)
+        let c = surface.prefactor();
+        (c * (contact + outside), c.abs() * magnitude)
     }
 
     /// Edge slope `u(1⁺) = 1 − A`.
@@ -565,99 +692,158 @@ impl<G: Geometry> Solution<G> {
 
     /// `Σ(X)`, the stress in units of `2μℓ/(πR)`, at any abscissa.
     pub fn stress_sigma(&self, at: &Abscissa) -> f64 {
-        let g = &self.geometry;
-        self.stress_sigma_with(at, g.contact_stress(at), g.edge_stress(at))
+        self.stress_parts(at).0
     }
 
-    /// [`Self::stress_sigma`] with `Σ_c(X)` and `E(X)` given.
-    fn stress_sigma_with(&self, at: &Abscissa, contact: f64, edge_stress: f64) -> f64 {
+    /// `Σ(X)` and the sum of the magnitudes of its terms (for its round-off floor).
+    fn stress_parts(&self, at: &Abscissa) -> (f64, f64) {
+        let g = &self.geometry;
+        self.stress_parts_with(at, g.contact_stress(at), g.edge_stress(at))
+    }
+
+    /// [`Self::stress_parts`] with `Σ_c(X)` and `E(X)` given.
+    fn stress_parts_with(&self, at: &Abscissa, contact: f64, edge_stress: f64) -> (f64, f64) {
         let g = &self.geometry;
         let grid = &self.response.grid;
         let mut sum = contact + self.edge * edge_stress;
+        let mut magnitude = contact.abs() + (1.0 + self.adhesion.abs()) * edge_stress.abs();
         for (k, (rho, u)) in self.density.iter().zip(&self.node_slopes).enumerate() {
             let (w, v) = g.kernel_weights(grid, &self.response.tables, at, k);
             sum += rho * w + if v != 0.0 { u * v } else { 0.0 };
+            magnitude += (self.density_noise[k] * w).abs();
+            if v != 0.0 {
+                magnitude += (self.slope_noise[k] * v).abs();
+            }
         }
-        sum
+        (sum, magnitude)
     }
 
     /// `∫_{−∞}^{t} f` (from the left) or `−∫_t^∞ f` (from the right) for a density `f` on the grid.
-    fn integrate(&self, f: &[f64], t: f64, node: Option<usize>, from_left: bool) -> f64 {
+    /// With the sum of the magnitudes of the terms, `f_mag` the magnitudes of `f`.
+    fn integrate(
+        &self,
+        (f, f_mag): (&[f64], &[f64]),
+        t: f64,
+        node: Option<usize>,
+        from_left: bool,
+    ) -> (f64, f64) {
         let grid = &self.response.grid;
         let tables = &self.response.tables;
-        let mut sum = 0.0;
-        for (k, fk) in f.iter().enumerate() {
+        let (mut sum, mut magnitude) = (0.0, 0.0);
+        for (k, (fk, mk)) in f.iter().zip(f_mag).enumerate() {
             let w = tables.integral_weight(grid, t, node, k);
-            sum += fk * if from_left { w } else { w - grid.step };
+            let w = if from_left { w } else { w - grid.step };
+            sum += fk * w;
+            magnitude += (mk * w).abs();
         }
-        sum
+        (sum, magnitude)
     }
 
     /// Sinc interpolant `Σ_k f_k sinc((t − t_k)/h)` of a density on the grid.
-    fn interpolate(&self, f: &[f64], t: f64, node: Option<usize>) -> f64 {
+    fn interpolate(&self, (f, f_mag): (&[f64], &[f64]), t: f64, node: Option<usize>) -> (f64, f64) {
         if let Some(j) = node {
-            return f[j];
+            return (f[j], f_mag[j]);
         }
         let grid = &self.response.grid;
         let x = t / grid.step;
         let s = (PI * x).sin();
-        f.iter()
-            .enumerate()
-            .map(|(k, fk)| {
-                let m = (grid.first + k as i64) as f64;
-                let sign = if (grid.first + k as i64) % 2 == 0 {
-                    1.0
-                } else {
-                    -1.0
-                };
-                // sin(π(x − m)) = (−1)^m sin(πx)
-                fk * sign * s / (PI * (x - m))
-            })
-            .sum()
+        let mut magnitude = 0.0;
+        let terms = f.iter().zip(f_mag).enumerate().map(|(k, (fk, mk))| {
+            let m = (grid.first + k as i64) as f64;
+            let sign = if (grid.first + k as i64) % 2 == 0 {
+                1.0
+            } else {
+                -1.0
+            };
+            // sin(π(x − m)) = (−1)^m sin(πx)
+            let c = sign * s / (PI * (x - m));
+            magnitude += (mk * c).abs();
+            fk * c
+        });
+        let sum = terms.sum::<f64>();
+        (sum, magnitude)
     }
 
     /// The profile at an abscissa.
     pub fn evaluate_at(&self, at: &Abscissa) -> ProfilePoint {
-        let sigma = self.stress_sigma(at);
+        self.evaluate_parts(at).0
+    }
+
+    /// The profile at an abscissa and, for each value, the sum of the magnitudes of the terms
+    /// it is summed from (its round-off scale).
+    fn evaluate_parts(&self, at: &Abscissa) -> (ProfilePoint, ProfileError) {
+        let (sigma, sigma_mag) = self.stress_parts(at);
         let stress = 2.0 / PI * sigma;
         match *at {
-            Abscissa::Inside { x, depth } => ProfilePoint {
-                x,
-                gap: -depth,
-                height: 0.5 * x * x + self.edge_height() - 0.5,
-                slope: x,
-                curvature: 1.0,
-                stress,
-            },
+            Abscissa::Inside { x, depth } => (
+                ProfilePoint {
+                    x,
+                    gap: -depth,
+                    height: 0.5 * x * x + self.edge_height() - 0.5,
+                    slope: x,
+                    curvature: 1.0,
+                    stress,
+                },
+                ProfileError {
+                    height: 0.5 * x * x + 0.5 + self.height_data().edge_height_magnitude,
+                    slope: x,
+                    curvature: 1.0,
+                    stress: 2.0 / PI * sigma_mag,
+                },
+            ),
             Abscissa::Outside { gap, tau, t, node } => {
                 let x = 1.0 + gap;
                 let from_left = tau <= 0.0;
-                let integral = self.integrate(&self.density, t, node, from_left);
-                let slope = if from_left {
-                    self.edge + integral
+                let density = (&self.density[..], &self.density_noise[..]);
+                let (integral, integral_mag) = self.integrate(density, t, node, from_left);
+                let (slope, slope_mag) = if from_left {
+                    (
+                        self.edge + integral,
+                        1.0 + self.adhesion.abs() + integral_mag,
+                    )
                 } else {
-                    integral
+                    (integral, integral_mag)
                 };
                 let kappa = self.geometry.curvature_weight(x);
                 // Near the edge (τ ≤ 0) the Nyström value Σ/S is the accurate one; far out,
                 // where Σ is a small difference of O(ln X) terms, the sinc interpolant of the
                 // density is (its absolute error is divided by the Jacobian).
-                let (curvature, stress) = if tau <= 0.0 {
-                    (sigma / self.tension - kappa * slope, stress)
+                let (curvature, stress, curvature_mag, stress_mag) = if tau <= 0.0 {
+                    let c_mag = sigma_mag / self.tension + kappa.abs() * slope_mag;
+                    (
+                        sigma / self.tension - kappa * slope,
+                        stress,
+                        c_mag,
+                        2.0 / PI * sigma_mag,
+                    )
                 } else {
-                    let v = self.interpolate(&self.density, t, node)
-                        / self.response.grid.map_jacobian(t);
-                    (v, 2.0 / PI * self.tension * (v + kappa * slope))
+                    let jac = self.response.grid.map_jacobian(t);
+                    let (v, v_mag) = self.interpolate(density, t, node);
+                    let (v, v_mag) = (v / jac, v_mag / jac);
+                    (
+                        v,
+                        2.0 / PI * self.tension * (v + kappa * slope),
+                        v_mag,
+                        2.0 / PI * self.tension * (v_mag + kappa.abs() * slope_mag),
+                    )
                 };
-                let height = self.displacement(at);
-                ProfilePoint {
-                    x,
-                    gap,
-                    height,
-                    slope,
-                    curvature,
-                    stress,
-                }
+                let (height, height_mag) = self.displacement_parts(at);
+                (
+                    ProfilePoint {
+                        x,
+                        gap,
+                        height,
+                        slope,
+                        curvature,
+                        stress,
+                    },
+                    ProfileError {
+                        height: height_mag,
+                        slope: slope_mag,
+                        curvature: curvature_mag,
+                        stress: stress_mag,
+                    },
+                )
             }
         }
     }
@@ -683,23 +869,35 @@ impl<G: Geometry> Solution<G> {
             Abscissa::outside(&reference.response.grid, point.gap)
         };
         let r = reference.evaluate_at(&at);
-        let floor = |v: f64| 64.0 * f64::EPSILON * v.abs();
+        // the round-off floor: 256 ε times the magnitudes of the terms each value is summed
+        // from, on both grids (as for the scalar estimate)
+        let own = if point.x < 1.0 {
+            Abscissa::Inside {
+                x: point.x,
+                depth: -point.gap,
+            }
+        } else {
+            Abscissa::outside(&self.response.grid, point.gap)
+        };
+        let (_, m) = self.evaluate_parts(&own);
+        let (_, mr) = reference.evaluate_parts(&at);
+        let floor = |a: f64, b: f64| 256.0 * f64::EPSILON * (a + b);
         ProfileError {
-            height: (point.height - r.height).abs() + floor(point.height),
-            slope: (point.slope - r.slope).abs() + floor(point.slope),
-            curvature: (point.curvature - r.curvature).abs() + floor(point.curvature),
-            stress: (point.stress - r.stress).abs() + floor(point.stress),
+            height: (point.height - r.height).abs() + floor(m.height, mr.height),
+            slope: (point.slope - r.slope).abs() + floor(m.slope, mr.slope),
+            curvature: (point.curvature - r.curvature).abs() + floor(m.curvature, mr.curvature),
+            stress: (point.stress - r.stress).abs() + floor(m.stress, mr.stress),
         }
     }
 
     /// The profile at `X ≥ 0` (`X ≠ 1`; the stress is log-singular at the edge). For points
     /// just outside the edge prefer [`Self::evaluate_gap`], which keeps `X − 1` exact.
     pub fn evaluate(&self, x: f64) -> Result<ProfilePoint> {
-        if !(x.is_finite() && x >= 0.0 && x != 1.0) {
+        if !(x.is_finite() && x >= 0.0 && x != 1.0 && x <= MAX_GAP) {
             return Err(Error::InvalidParameter {
                 name: "X (position)",
                 value: x,
-                range: "finite, X >= 0 and X != 1".into(),
+                range: "0 <= X <= 1e150 and X != 1 (the kernels square X)".into(),
             });
         }
         if x < 1.0 {
@@ -711,11 +909,11 @@ impl<G: Geometry> Solution<G> {
 
     /// The profile outside the contact at gap `ξ = X − 1 > 0`.
     pub fn evaluate_gap(&self, gap: f64) -> Result<ProfilePoint> {
-        if !(gap.is_finite() && gap > 0.0) {
+        if !(gap.is_finite() && gap > 0.0 && gap <= MAX_GAP) {
             return Err(Error::InvalidParameter {
                 name: "X - 1 (gap)",
                 value: gap,
-                range: "finite and > 0".into(),
+                range: "> 0 and <= 1e150 (the kernels square X)".into(),
             });
         }
         Ok(self.evaluate_at(&Abscissa::outside(&self.response.grid, gap)))

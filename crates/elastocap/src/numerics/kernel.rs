@@ -163,6 +163,11 @@ impl TanhSinh {
         static RULE: OnceLock<TanhSinh> = OnceLock::new();
         RULE.get_or_init(TanhSinh::default)
     }
+
+    /// The coarser rule of the error estimate: `δ = 2/15` (4/3 of the default), `s_max = 3.5`.
+    pub fn coarse() -> TanhSinh {
+        TanhSinh::new(0.4 / 3.0, 3.5)
+    }
 }
 
 impl Default for TanhSinh {
