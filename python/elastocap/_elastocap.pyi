@@ -82,7 +82,8 @@ class Solution:
     def error_estimate(self) -> float:
         """Estimated absolute error of the computed number."""
     @property
-    def relative_error_estimate(self) -> float: ...
+    def relative_error_estimate(self) -> Optional[float]:
+        """``error_estimate`` relative to the computed number (None where it is zero)."""
     @property
     def decay_residual(self) -> float: ...
     @property

@@ -231,7 +231,7 @@ impl PySolution {
 
     /// ``error_estimate`` relative to the computed number.
     #[getter]
-    fn relative_error_estimate(&self) -> f64 {
+    fn relative_error_estimate(&self) -> Option<f64> {
         self.report.relative_error_estimate
     }
 

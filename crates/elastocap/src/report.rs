@@ -120,8 +120,8 @@ pub struct SolutionReport {
     pub edge_height_error: f64,
     /// Estimated absolute error of the computed number (`F` given `A`, `A` given `F`).
     pub error_estimate: f64,
-    /// `error_estimate` relative to the computed number.
-    pub relative_error_estimate: f64,
+    /// `error_estimate` relative to the computed number (`null` where that number is zero).
+    pub relative_error_estimate: Option<f64>,
     /// The discrete solution's `|u(∞)|` (zero for the exact one).
     pub decay_residual: f64,
     /// Unknowns of the fine discretisation.
@@ -158,7 +158,7 @@ impl SolutionReport {
             indentation_error: sol.edge_height_error(),
             edge_height_error: sol.edge_height_error(),
             error_estimate: sol.error_estimate,
-            relative_error_estimate: sol.error_estimate / computed.abs().max(f64::MIN_POSITIVE),
+            relative_error_estimate: (computed != 0.0).then(|| sol.error_estimate / computed.abs()),
             decay_residual: sol.decay_residual,
             unknowns: sol.unknowns(),
             step: sol.response().grid().step,
