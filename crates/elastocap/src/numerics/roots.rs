@@ -147,3 +147,66 @@ pub(crate) fn brent_root(
     }
     Ok(b)
 }
+
+/// A Chebyshev interpolant of a smooth `g` on `[a, b]` from `n` values at the Chebyshev points
+/// of the first kind: a cheap stand-in for `g` that only locates (minima, roots) before the
+/// caller polishes with `g` itself.
+#[derive(Clone, Debug)]
+pub(crate) struct Chebyshev {
+    a: f64,
+    b: f64,
+    coefficients: Vec<f64>,
+}
+
+impl Chebyshev {
+    /// The interpolant of `g` on `[a, b]` with `n` nodes (deterministic: the nodes depend only
+    /// on `a`, `b`, `n`).
+    pub(crate) fn new(
+        g: &mut dyn FnMut(f64) -> Result<f64>,
+        a: f64,
+        b: f64,
+        n: usize,
+    ) -> Result<Chebyshev> {
+        use std::f64::consts::PI;
+        let values = (0..n)
+            .map(|i| {
+                let x = (PI * (i as f64 + 0.5) / n as f64).cos();
+                g(0.5 * (a + b) + 0.5 * (b - a) * x)
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let coefficients = (0..n)
+            .map(|m| {
+                let sum: f64 = (0..n)
+                    .map(|i| values[i] * (PI * m as f64 * (i as f64 + 0.5) / n as f64).cos())
+                    .sum();
+                sum * if m == 0 { 1.0 } else { 2.0 } / n as f64
+            })
+            .collect();
+        Ok(Chebyshev { a, b, coefficients })
+    }
+
+    /// The size of the last two coefficients relative to the largest non-constant one (a
+    /// measure of the interpolation error of the variation of `g`).
+    pub(crate) fn tail(&self) -> f64 {
+        let c = &self.coefficients;
+        let n = c.len();
+        let scale = c[1..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if scale == 0.0 {
+            return 0.0;
+        }
+        (c[n - 1].abs() + c[n - 2].abs()) / scale
+    }
+
+    /// The interpolant at `t` (Clenshaw).
+    pub(crate) fn eval(&self, t: f64) -> f64 {
+        let c = &self.coefficients;
+        let x = (2.0 * t - self.a - self.b) / (self.b - self.a);
+        let (mut b1, mut b2) = (0.0, 0.0);
+        for &ck in c.iter().skip(1).rev() {
+            let b0 = 2.0 * x * b1 - b2 + ck;
+            b2 = b1;
+            b1 = b0;
+        }
+        x * b1 - b2 + c[0]
+    }
+}

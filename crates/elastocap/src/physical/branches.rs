@@ -1,6 +1,10 @@
 //! Every contact that carries a load (the branches and their stability) and the load curve.
 
 use super::*;
+use crate::numerics::roots::Chebyshev;
+
+/// Chebyshev nodes of the interpolant that locates an extremum of the load scan.
+const EXTREMUM_NODES: usize = 10;
 
 /// The contact of size `ℓ` (m): `S = πγ/(2μℓ)`, `A = (2WR²/(γℓ²))^{1/2}`, then `F` from the
 /// solver, `f = F·16μℓ³/(3R)` (sphere) or `F·πμℓ²/R` (cylinder), `δ = δ̂ℓ²/R` (module docs), and
@@ -129,8 +133,16 @@ pub fn contact_at_load(
         let is_max = b.1 >= a.1 && b.1 >= c.1;
         if is_min || is_max {
             let sign = if is_min { 1.0 } else { -1.0 };
-            let (t, v) = brent_min(&mut |t| Ok(sign * g(t)?), a.0, c.0, 1e-10)?;
-            extra.push((t, sign * v));
+            // located on a Chebyshev interpolant of the window where it resolves `g`, the value
+            // there from the solver
+            let cheb = Chebyshev::new(&mut g, a.0, c.0, EXTREMUM_NODES)?;
+            if cheb.tail() <= 1e-6 {
+                let (t, _) = brent_min(&mut |t| Ok(sign * cheb.eval(t)), a.0, c.0, 1e-10)?;
+                extra.push((t, g(t)?));
+            } else {
+                let (t, v) = brent_min(&mut |t| Ok(sign * g(t)?), a.0, c.0, 1e-10)?;
+                extra.push((t, sign * v));
+            }
         }
     }
     samples.extend(extra);

@@ -216,6 +216,12 @@ impl Family {
     /// `δ(ℓ)` in the fixed gauge.
     pub(super) fn indentation_at(&self, l: f64) -> Result<f64> {
         self.check_reference(l)?;
+        Ok(self.load_and_indentation(l)?.1)
+    }
+
+    /// `f(ℓ)` (as [`Self::load`] without the liquid asymptote: the same numbers) and `δ(ℓ)`
+    /// (as [`Self::indentation_at`], without its reference check) from one factorisation.
+    pub(super) fn load_and_indentation(&self, l: f64) -> Result<(f64, f64)> {
         // the value only: the fine solution of `point` (the same numbers) without its coarse
         // error estimate
         self.check_size(l)?;
@@ -232,7 +238,8 @@ impl Family {
             indentation_number_error: 0.0,
             unknowns: sol.unknowns(),
         };
-        Ok(self.indentation(l, &p).0)
+        let load = sol.load * self.material.load_scale(self.indenter, l);
+        Ok((load, self.indentation(l, &p).0))
     }
 
     /// The contact at `ℓ`, with slopes from central differences in `ln ℓ`.
@@ -253,20 +260,24 @@ impl Family {
             (l * eta.exp()).min(hi * (1.0 - 1e-15)),
         );
         let dl = l_plus - l_minus;
-        let load_slope = if slopes {
-            (self.load(l_plus, false)? - self.load(l_minus, false)?) / dl
+        // the load and the indentation of each neighbour from one factorisation
+        let fixed = self.fixed_reference();
+        let (load_slope, indentation_slope) = if slopes {
+            let (f_plus, d_plus) = self.load_and_indentation(l_plus)?;
+            let (f_minus, d_minus) = self.load_and_indentation(l_minus)?;
+            if fixed {
+                self.check_reference(l_plus)?;
+                self.check_reference(l_minus)?;
+            }
+            (
+                (f_plus - f_minus) / dl,
+                fixed.then(|| (d_plus - d_minus) / dl),
+            )
         } else {
-            0.0
+            (0.0, fixed.then_some(0.0))
         };
         let scale = self.material.load_scale(self.indenter, l);
         let (indentation, indentation_error) = self.indentation(l, &p);
-        let indentation_slope = match (self.fixed_reference(), slopes) {
-            (true, true) => {
-                Some((self.indentation_at(l_plus)? - self.indentation_at(l_minus)?) / dl)
-            }
-            (true, false) => Some(0.0),
-            (false, _) => None,
-        };
         Ok(Contact {
             contact_size: l,
             indentation,

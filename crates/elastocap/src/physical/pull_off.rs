@@ -2,6 +2,7 @@
 //! library), and against the elastocapillary number ω.
 
 use super::*;
+use crate::numerics::roots::Chebyshev;
 
 /// The pull-off point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -44,7 +45,12 @@ pub struct PullOff {
 /// steps) on the bracketing triple; then the root of the five-point derivative
 /// `[g(t−2η) − 8g(t−η) + 8g(t+η) − g(t+2η)]/(12η)`, `η = 2·10⁻³`, by Brent's root finder, which
 /// locates the minimum to ~1e-11 in `ln ℓ` (the minimiser alone stops at ~1e-8, where `g` is
-/// flat to rounding). The whole search is repeated on the coarse grid of the error estimate
+/// flat to rounding). The minimisation and the derivative root run on a local Chebyshev
+/// interpolant of `g` over the scan's bracket (only to locate: the solver's five-point
+/// derivative must then bracket the root within `±10⁻⁶`, and one secant step across that
+/// bracket gives it), falling back to the solver itself where the interpolant does not
+/// resolve `g`. Under displacement control `force_error` also carries `|df/d ln ℓ|` times the
+/// location tolerance. The whole search is repeated on the coarse grid of the error estimate
 /// (step × 4/3); `force_error` is the difference plus the round-off floor. Under load control
 /// the pull-off of a soft cylinder (large ω) lies at `S ≫ 1e6`: `f` is then given by the liquid
 /// asymptote, whose minimum lies at `ln S* ≈ S/(2A) + 1 − c/2` and is `−2(2γW)^{1/2}(1 + 2/S*)`
@@ -85,6 +91,14 @@ pub fn pull_off(
             size_error += (c.contact_size - l).abs();
         }
         None => force_error += fine.force.abs() * 1e-6,
+    }
+    if control == Control::Displacement && !fine.liquid && l > 0.0 {
+        // the force is not stationary at the minimum of δ: the location tolerance (the
+        // rounding of the five-point derivative, ~1e-11 in ln ℓ) enters through df/d ln ℓ
+        let eta: f64 = 1e-4;
+        let slope = (family.load(l * eta.exp(), false)? - family.load(l * (-eta).exp(), false)?)
+            / (2.0 * eta);
+        force_error += slope.abs() * fine.size_tolerance;
     }
     let (indentation, tension, adhesion, load_number) = if fine.liquid {
         let (s, a) = if l > 0.0 {
@@ -181,6 +195,9 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
     .ln();
     if let Some(t) = hint {
         if !family.load_value(t.exp(), liquid)?.liquid {
+            if let Some(s) = interpolated(family, control, &mut g, (t - 0.3, t + 0.3), t_ceil)? {
+                return Ok(s);
+            }
             return refine(family, control, &mut g, t, t_floor, t_ceil);
         }
     }
@@ -246,8 +263,96 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
         .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
         .expect("non-empty scan");
     let (a, c) = (samples[i - 1].0, samples[i + 1].0);
+    if let Some(s) = interpolated(family, control, &mut g, (a, c), t_ceil)? {
+        return Ok(s);
+    }
     let (t_min, _) = brent_min(&mut g, a, c, 1e-9)?;
     refine(family, control, &mut g, t_min, t_floor, t_ceil)
+}
+
+/// Step of the five-point derivative (in `ln ℓ`).
+const ETA: f64 = 2e-3;
+
+/// Chebyshev nodes of the local interpolant of the pull-off search.
+const NODES: usize = 12;
+
+/// The search on a local Chebyshev interpolant of `g` over the bracket `(a, c)` (padded): the
+/// same minimisation and five-point-derivative root as [`refine`], on the interpolant, which
+/// only locates; then the solver's five-point derivative at `t ± 10⁻⁶` must bracket the root,
+/// which one secant step across that bracket gives (the derivative is linear there to far
+/// below rounding). `None` (the caller searches with the solver) where the padded bracket
+/// leaves the solver's range, the interpolant is not resolved or the solver does not confirm.
+fn interpolated(
+    family: &Family,
+    control: Control,
+    g: &mut dyn FnMut(f64) -> Result<f64>,
+    (a, c): (f64, f64),
+    t_ceil: f64,
+) -> Result<Option<Search>> {
+    let (lo, _) = family.material.size_range();
+    let pad = 0.1;
+    let (ta, tb) = (a - pad, c + pad);
+    if ta < lo.ln() || tb > t_ceil {
+        return Ok(None);
+    }
+    let cheb = Chebyshev::new(g, ta, tb, NODES)?;
+    if cheb.tail() > 1e-7 {
+        return Ok(None);
+    }
+    let mut h = |t: f64| Ok(cheb.eval(t));
+    let (t0, _) = brent_min(&mut h, a, c, 1e-9)?;
+    let Some((t1, _)) = locate(&mut h, t0, ta, tb)? else {
+        return Ok(None);
+    };
+    let w = 1e-6;
+    let (da, db) = (derivative(g, t1 - w, ETA)?, derivative(g, t1 + w, ETA)?);
+    if !(da < 0.0 && db > 0.0) {
+        return Ok(None);
+    }
+    let t_star = (t1 - w) - da * (2.0 * w) / (db - da);
+    Ok(Some(finish(family, control, t_star, 1e-11)?))
+}
+
+/// The root of the five-point derivative of `g` near `t_min` in a bracket of growing width
+/// inside `[t_floor, t_ceil]`, with its tolerance; `None` where no bracket was found.
+fn locate(
+    g: &mut dyn FnMut(f64) -> Result<f64>,
+    t_min: f64,
+    t_floor: f64,
+    t_ceil: f64,
+) -> Result<Option<(f64, f64)>> {
+    let eta = ETA;
+    let mut d = |t: f64| derivative(g, t, eta);
+    let mut width = 1e-5;
+    for _ in 0..6 {
+        let (ta, tb) = (t_min - width, t_min + width);
+        if ta - 2.0 * eta < t_floor || tb + 2.0 * eta > t_ceil {
+            break;
+        }
+        let (da, db) = (d(ta)?, d(tb)?);
+        if da < 0.0 && db > 0.0 {
+            return Ok(Some((brent_root(&mut d, ta, tb, da, db, 1e-13)?, 1e-11)));
+        }
+        width *= 10.0;
+    }
+    Ok(None)
+}
+
+/// The search result at the located `t_star` (the solver's load there).
+fn finish(family: &Family, control: Control, t_star: f64, tolerance: f64) -> Result<Search> {
+    let m = family.material;
+    let liquid = control == Control::Load;
+    let scale = |l: f64| m.load_scale(family.indenter, l);
+    let l = t_star.exp();
+    let v = family.load_value(l, liquid)?;
+    let force = v.load * scale(l);
+    Ok(Search {
+        force,
+        contact_size: l,
+        size_tolerance: tolerance,
+        bound: v.bound * scale(l),
+        liquid: v.liquid,
+    })
 }
 
 /// The root of the five-point derivative of `g` near `t_min` (a bracket of growing width).
@@ -262,7 +367,7 @@ fn refine(
     let m = family.material;
     let liquid = control == Control::Load;
     let scale = |l: f64| m.load_scale(family.indenter, l);
-    let eta = 2e-3;
+    let eta = ETA;
     let mut d = |t: f64| derivative(g, t, eta);
     let mut width = 1e-5;
     let mut t_star = t_min;
