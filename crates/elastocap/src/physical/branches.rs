@@ -1,5 +1,6 @@
 //! Every contact that carries a load (the branches and their stability) and the load curve.
 
+use super::family::SCAN_MARGIN;
 use super::*;
 use crate::numerics::roots::Chebyshev;
 
@@ -124,7 +125,20 @@ pub fn contact_at_load(
     let (lo, hi) = material.size_range();
     let (t_lo, t_hi) = (lo.ln(), hi.ln());
     let mut g = |t: f64| family.load(t.exp().clamp(lo, hi), false).map(|f| f - load);
-    let mut samples = scan(t_lo, t_hi, 2.0, &mut g)?;
+    // the scan on the cheaper scan grid where its sign is certain (the solver's grid elsewhere):
+    // it only brackets; every bracket end is then valued on the solver's grid
+    let scanner = family.scan_family();
+    let cheap = |t: f64| -> Option<f64> {
+        let f = scanner.as_ref()?.load(t.exp().clamp(lo, hi), false).ok()?;
+        let v = f - load;
+        (v.abs() > SCAN_MARGIN * (f.abs() + load.abs())).then_some(v)
+    };
+    let mut fine = Vec::new();
+    let samples = scan(t_lo, t_hi, 2.0, &mut |t| {
+        let v = cheap(t);
+        fine.push(v.is_none());
+        v.map_or_else(|| g(t), Ok)
+    })?;
     // refine local extrema of the scan (two roots can hide between two samples)
     let mut extra = Vec::new();
     for w in samples.windows(3) {
@@ -133,9 +147,13 @@ pub fn contact_at_load(
         let is_max = b.1 >= a.1 && b.1 >= c.1;
         if is_min || is_max {
             let sign = if is_min { 1.0 } else { -1.0 };
-            // located on a Chebyshev interpolant of the window where it resolves `g`, the value
-            // there from the solver
-            let cheb = Chebyshev::new(&mut g, a.0, c.0, EXTREMUM_NODES)?;
+            // located on a Chebyshev interpolant of the window (scan grid) where it resolves
+            // `g`, the value there from the solver's grid
+            let mut h = |t: f64| match &scanner {
+                Some(c) => c.load(t.exp().clamp(lo, hi), false).map(|f| f - load),
+                None => g(t),
+            };
+            let cheb = Chebyshev::new(&mut h, a.0, c.0, EXTREMUM_NODES)?;
             if cheb.tail() <= 1e-6 {
                 let (t, _) = brent_min(&mut |t| Ok(sign * cheb.eval(t)), a.0, c.0, 1e-10)?;
                 extra.push((t, g(t)?));
@@ -145,9 +163,25 @@ pub fn contact_at_load(
             }
         }
     }
-    samples.extend(extra);
+    let mut samples: Vec<(f64, f64, bool)> = samples
+        .into_iter()
+        .zip(fine)
+        .map(|((t, v), f)| (t, v, f))
+        .chain(extra.into_iter().map(|(t, v)| (t, v, true)))
+        .collect();
     samples.sort_by(|p, q| p.0.total_cmp(&q.0));
     samples.dedup_by(|p, q| (p.0 - q.0).abs() < 1e-13);
+    // the ends of every bracket on the solver's grid (the sign is the scan grid's)
+    for i in 0..samples.len().saturating_sub(1) {
+        if samples[i].1 * samples[i + 1].1 < 0.0 {
+            for j in [i, i + 1] {
+                if !samples[j].2 {
+                    samples[j] = (samples[j].0, g(samples[j].0)?, true);
+                }
+            }
+        }
+    }
+    let samples: Vec<(f64, f64)> = samples.into_iter().map(|(t, v, _)| (t, v)).collect();
     let mut roots = Vec::new();
     for w in samples.windows(2) {
         let ((ta, ga), (tb, gb)) = (w[0], w[1]);
@@ -192,10 +226,13 @@ pub fn contact_at_load(
         .find(|(_, c)| c.stable_load_control)
         .map(|(i, _)| i);
     if branches.is_empty() {
-        let min = samples
+        // the smallest sample, on the solver's grid
+        let t_min = samples
             .iter()
-            .map(|p| p.1 + load)
-            .fold(f64::INFINITY, f64::min);
+            .min_by(|p, q| p.1.total_cmp(&q.1))
+            .map(|p| p.0)
+            .expect("non-empty scan");
+        let min = g(t_min)? + load;
         let why = if last < 0.0 {
             format!(
                 "the load {load:e} {} needs a contact size above {hi:e} m (S < 1e-6, outside \

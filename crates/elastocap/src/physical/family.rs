@@ -3,6 +3,13 @@
 
 use super::*;
 
+/// Step ratio of the scan grid of [`Family::scan_family`].
+pub(super) const SCAN_STEP_RATIO: f64 = 2.0;
+
+/// A scan-grid value `v` of `g = f − P` decides the sign only where `|v| > SCAN_MARGIN (|f| +
+/// |P|)`: 1000 times the largest relative error of the scan grid seen over `S ∈ [1e-6, 1e6]`.
+pub(super) const SCAN_MARGIN: f64 = 1e-4;
+
 /// A contact in SI units, with its dimensionless numbers and stability.
 ///
 /// Serialised (the `contact`/`curve` JSON and the Python `Branch`) with the keys `S`, `A`, `F`
@@ -96,6 +103,19 @@ impl Family {
 
     pub(super) fn with_options(&self, options: Options) -> Family {
         Family { options, ..*self }
+    }
+
+    /// The family on the scan grid (step × [`SCAN_STEP_RATIO`]), whose values (relative error
+    /// ~1e-7 at the default step, about 4× cheaper) only decide signs and brackets of scans;
+    /// `None` with a step coarser than the default.
+    pub(super) fn scan_family(&self) -> Option<Family> {
+        let step = self.options.solver(self.indenter).grid.step;
+        (step <= self.model().default_step()).then(|| {
+            self.with_options(Options {
+                step: Some(SCAN_STEP_RATIO * step),
+                ..self.options
+            })
+        })
     }
 
     pub(super) fn check_size(&self, l: f64) -> Result<f64> {

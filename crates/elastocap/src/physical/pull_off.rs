@@ -40,7 +40,8 @@ pub struct PullOff {
 /// The pull-off force (module docs): under load control the minimum of `f(ℓ)` over the family,
 /// under displacement control the load at the minimum of `δ(ℓ)` (the point where `dδ/dℓ = 0`).
 ///
-/// Method: a log-spaced scan in `ln ℓ` (4 per e-fold) around the JKR and liquid estimates,
+/// Method: a log-spaced scan in `ln ℓ` (4 per e-fold, on the cheaper scan grid of step × 2,
+/// which only brackets) around the JKR and liquid estimates,
 /// extended until the minimum is interior; Brent's minimiser (golden section + parabolic
 /// steps) on the bracketing triple; then the root of the five-point derivative
 /// `[g(t−2η) − 8g(t−η) + 8g(t+η) − g(t+2η)]/(12η)`, `η = 2·10⁻³`, by Brent's root finder, which
@@ -207,7 +208,20 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
         t_lo = (t_lo - 1.0).max(t_floor);
         t_hi = (t_hi + 1.0).min(t_ceil);
     }
-    let mut samples = scan(t_lo, t_hi, 4.0, &mut g)?;
+    // the scan (which only brackets the minimum) on the cheaper scan grid where it evaluates
+    let scanner = family.scan_family();
+    let mut g_scan = |t: f64| -> Result<f64> {
+        let l = t.exp();
+        let v = scanner.as_ref().and_then(|c| {
+            match control {
+                Control::Load => c.load(l, liquid),
+                Control::Displacement => c.indentation_at(l),
+            }
+            .ok()
+        });
+        v.map_or_else(|| g(t), Ok)
+    };
+    let mut samples = scan(t_lo, t_hi, 4.0, &mut g_scan)?;
     // extend until the minimum is interior
     loop {
         let (i, _) = samples
@@ -234,7 +248,7 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
                 )));
             }
             let t = (t0 - 0.25).max(t_floor);
-            samples.insert(0, (t, g(t)?));
+            samples.insert(0, (t, g_scan(t)?));
         } else {
             let t0 = samples[samples.len() - 1].0;
             if t0 >= t_ceil - 1e-12 {
@@ -254,7 +268,7 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
                 )));
             }
             let t = (t0 + 0.25).min(t_ceil);
-            samples.push((t, g(t)?));
+            samples.push((t, g_scan(t)?));
         }
     }
     let (i, _) = samples
