@@ -3,6 +3,13 @@
 
 use super::*;
 
+/// Step ratio of the scan grid of [`Family::scan_family`].
+pub(super) const SCAN_STEP_RATIO: f64 = 2.0;
+
+/// A scan-grid value `v` of `g = f − P` decides the sign only where `|v| > SCAN_MARGIN (|f| +
+/// |P|)`: 1000 times the largest relative error of the scan grid seen over `S ∈ [1e-6, 1e6]`.
+pub(super) const SCAN_MARGIN: f64 = 1e-4;
+
 /// A contact in SI units, with its dimensionless numbers and stability.
 ///
 /// Serialised (the `contact`/`curve` JSON and the Python `Branch`) with the keys `S`, `A`, `F`
@@ -96,6 +103,19 @@ impl Family {
 
     pub(super) fn with_options(&self, options: Options) -> Family {
         Family { options, ..*self }
+    }
+
+    /// The family on the scan grid (step × [`SCAN_STEP_RATIO`]), whose values (relative error
+    /// ~1e-7 at the default step, about 4× cheaper) only decide signs and brackets of scans;
+    /// `None` with a step coarser than the default.
+    pub(super) fn scan_family(&self) -> Option<Family> {
+        let step = self.options.solver(self.indenter).grid.step;
+        (step <= self.model().default_step()).then(|| {
+            self.with_options(Options {
+                step: Some(SCAN_STEP_RATIO * step),
+                ..self.options
+            })
+        })
     }
 
     pub(super) fn check_size(&self, l: f64) -> Result<f64> {
@@ -216,6 +236,12 @@ impl Family {
     /// `δ(ℓ)` in the fixed gauge.
     pub(super) fn indentation_at(&self, l: f64) -> Result<f64> {
         self.check_reference(l)?;
+        Ok(self.load_and_indentation(l)?.1)
+    }
+
+    /// `f(ℓ)` (as [`Self::load`] without the liquid asymptote: the same numbers) and `δ(ℓ)`
+    /// (as [`Self::indentation_at`], without its reference check) from one factorisation.
+    pub(super) fn load_and_indentation(&self, l: f64) -> Result<(f64, f64)> {
         // the value only: the fine solution of `point` (the same numbers) without its coarse
         // error estimate
         self.check_size(l)?;
@@ -232,7 +258,8 @@ impl Family {
             indentation_number_error: 0.0,
             unknowns: sol.unknowns(),
         };
-        Ok(self.indentation(l, &p).0)
+        let load = sol.load * self.material.load_scale(self.indenter, l);
+        Ok((load, self.indentation(l, &p).0))
     }
 
     /// The contact at `ℓ`, with slopes from central differences in `ln ℓ`.
@@ -253,20 +280,24 @@ impl Family {
             (l * eta.exp()).min(hi * (1.0 - 1e-15)),
         );
         let dl = l_plus - l_minus;
-        let load_slope = if slopes {
-            (self.load(l_plus, false)? - self.load(l_minus, false)?) / dl
+        // the load and the indentation of each neighbour from one factorisation
+        let fixed = self.fixed_reference();
+        let (load_slope, indentation_slope) = if slopes {
+            let (f_plus, d_plus) = self.load_and_indentation(l_plus)?;
+            let (f_minus, d_minus) = self.load_and_indentation(l_minus)?;
+            if fixed {
+                self.check_reference(l_plus)?;
+                self.check_reference(l_minus)?;
+            }
+            (
+                (f_plus - f_minus) / dl,
+                fixed.then(|| (d_plus - d_minus) / dl),
+            )
         } else {
-            0.0
+            (0.0, fixed.then_some(0.0))
         };
         let scale = self.material.load_scale(self.indenter, l);
         let (indentation, indentation_error) = self.indentation(l, &p);
-        let indentation_slope = match (self.fixed_reference(), slopes) {
-            (true, true) => {
-                Some((self.indentation_at(l_plus)? - self.indentation_at(l_minus)?) / dl)
-            }
-            (true, false) => Some(0.0),
-            (false, _) => None,
-        };
         Ok(Contact {
             contact_size: l,
             indentation,
