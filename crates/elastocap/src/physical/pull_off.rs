@@ -378,9 +378,6 @@ fn refine(
     t_floor: f64,
     t_ceil: f64,
 ) -> Result<Search> {
-    let m = family.material;
-    let liquid = control == Control::Load;
-    let scale = |l: f64| m.load_scale(family.indenter, l);
     let eta = ETA;
     let mut d = |t: f64| derivative(g, t, eta);
     let mut width = 1e-5;
@@ -399,16 +396,7 @@ fn refine(
         }
         width *= 10.0;
     }
-    let l = t_star.exp();
-    let v = family.load_value(l, liquid)?;
-    let force = v.load * scale(l);
-    Ok(Search {
-        force,
-        contact_size: l,
-        size_tolerance: tolerance,
-        bound: v.bound * scale(l),
-        liquid: v.liquid,
-    })
+    finish(family, control, t_star, tolerance)
 }
 
 /// The load-controlled pull-off of a cylinder whose family is still decreasing at `S = 1e6`:
