@@ -2,12 +2,11 @@
 //! table over log-spaced S), in the paper's variables S, A, F.
 
 use crate::args::{human, parse_tension, GivenArgs, ResolutionArgs, Scaled};
-use crate::output::{csv_document, num, outln, write_stdout, Outputs};
+use crate::output::{csv_document, num, outln, progress_bar, write_stdout, Outputs};
 use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
 use elastocap::report::{self, SolutionReport};
 use elastocap::{Condition, Geometry, Problem, Solution, SolverOptions};
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 #[derive(Subcommand, Debug)]
@@ -175,16 +174,7 @@ pub fn sweep<G: Geometry>(geometry: G, args: SweepArgs) -> Result<()> {
     // fail before the work, not after it
     let outputs = Outputs::plan(&[("--out", args.out.as_deref())], args.force)?;
     let tensions = elastocap::log_space(args.tension_min, args.tension_max, args.points as usize);
-    let bar = if std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(tensions.len() as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} S  eta {eta}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        Some(b)
-    } else {
-        None
-    };
+    let bar = progress_bar(tensions.len(), "S");
     let progress = |n: usize| {
         if let Some(b) = &bar {
             b.set_position(n as u64);

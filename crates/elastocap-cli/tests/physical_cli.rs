@@ -454,3 +454,32 @@ fn derived_quantities_are_reported_by_the_inputs() {
         "omega",
     );
 }
+
+/// `pulloff-sweep --threads N` gives the same CSV, byte for byte, for any N.
+#[test]
+fn pulloff_sweep_is_the_same_for_any_thread_count() {
+    let run_with = |threads: &str| {
+        ok(&[
+            "pulloff-sweep",
+            "--geometry",
+            "cylinder",
+            "--control",
+            "both",
+            "--reference-ratio",
+            "30",
+            "--omega-min",
+            "1e-2",
+            "--omega-max",
+            "1e2",
+            "--points",
+            "5",
+            "--threads",
+            threads,
+        ])
+        .stdout
+    };
+    let one = run_with("1");
+    assert_eq!(String::from_utf8_lossy(&one).lines().count(), 11);
+    assert_eq!(one, run_with("3"));
+    assert_eq!(one, run_with("16"));
+}

@@ -3,7 +3,8 @@
 use super::args::{ControlArg, MaterialArgs, PhysicalOptionsArgs};
 use crate::args::{human, indenter_parser, parse_positive, parse_step};
 use crate::output::{
-    csv_document, num, outln, plot_contents, plot_files, write_stdout, Outputs, PlotTarget,
+    csv_document, num, outln, plot_contents, plot_files, progress_bar, write_stdout, Outputs,
+    PlotTarget,
 };
 use anyhow::{bail, Result};
 use clap::{Args, ValueEnum};
@@ -65,6 +66,10 @@ pub struct SweepArgs {
     /// FILE.png (1920 px) beside it.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
+    /// Worker threads over the values of omega (the output does not depend on it).
+    #[arg(long, value_name = "N", default_value_t = 1, allow_hyphen_values = true,
+          value_parser = clap::value_parser!(u32).range(1..=256))]
+    threads: u32,
 }
 
 /// The control(s) of a pull-off sweep.
@@ -195,48 +200,68 @@ pub fn sweep(args: SweepArgs) -> Result<()> {
     if both {
         header.push("control");
     }
-    let mut rows = Vec::new();
-    let mut curves = Vec::new();
-    for &control in &controls {
-        let mut curve = SweepCurve {
-            control,
-            points: Vec::new(),
-        };
-        for &w in &omegas {
-            let result = pull_off_against_omega(ind, control, w, args.reference_ratio, args.step);
-            let mut row = match &result {
-                Ok(p) => {
-                    // canonical material: l_* = gamma/omega = 0.1 omega^{1/2}
-                    let l_star = 0.1 * w.sqrt();
-                    vec![
-                        num(w),
-                        num(p.force / p.jkr_force.abs()),
-                        num(p.force_error / p.jkr_force.abs()),
-                        num(p.contact_size / l_star),
-                        num(p.tension_number),
-                        num(p.adhesion_number),
-                        p.liquid_asymptote.to_string(),
-                        "ok".into(),
-                    ]
-                }
-                Err(e) => vec![
-                    num(w),
-                    String::new(),
-                    String::new(),
-                    String::new(),
-                    String::new(),
-                    String::new(),
-                    String::new(),
-                    e.to_string().replace(',', ";"),
-                ],
-            };
-            if both {
-                row.push(control.name().to_string());
+    // every (control, omega) pull-off is independent: on --threads, results in order, with a
+    // progress bar on a terminal
+    let tasks: Vec<(Control, f64)> = controls
+        .iter()
+        .flat_map(|&c| omegas.iter().map(move |&w| (c, w)))
+        .collect();
+    let bar = progress_bar(tasks.len(), "omega");
+    let results = elastocap::numerics::parallel::map_in_order(
+        &tasks,
+        args.threads as usize,
+        |&(control, w)| pull_off_against_omega(ind, control, w, args.reference_ratio, args.step),
+        &|n| {
+            if let Some(b) = &bar {
+                b.set_position(n as u64);
             }
-            rows.push(row);
-            curve.points.push((w, result.ok()));
+        },
+    );
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let mut rows = Vec::new();
+    let mut curves: Vec<SweepCurve> = Vec::new();
+    for (&(control, w), result) in tasks.iter().zip(results) {
+        if curves.last().is_none_or(|c| c.control != control) {
+            curves.push(SweepCurve {
+                control,
+                points: Vec::new(),
+            });
         }
-        curves.push(curve);
+        let mut row = match &result {
+            Ok(p) => {
+                // canonical material: l_* = gamma/omega = 0.1 omega^{1/2}
+                let l_star = 0.1 * w.sqrt();
+                vec![
+                    num(w),
+                    num(p.force / p.jkr_force.abs()),
+                    num(p.force_error / p.jkr_force.abs()),
+                    num(p.contact_size / l_star),
+                    num(p.tension_number),
+                    num(p.adhesion_number),
+                    p.liquid_asymptote.to_string(),
+                    "ok".into(),
+                ]
+            }
+            Err(e) => vec![
+                num(w),
+                String::new(),
+                String::new(),
+                String::new(),
+                String::new(),
+                String::new(),
+                String::new(),
+                e.to_string().replace(',', ";"),
+            ],
+        };
+        if both {
+            row.push(control.name().to_string());
+        }
+        rows.push(row);
+        if let Some(c) = curves.last_mut() {
+            c.points.push((w, result.ok()));
+        }
     }
     let doc = csv_document(&header, &rows)?;
     let drawn = plot
