@@ -347,6 +347,23 @@ pub fn plot_contents<'a>(
     }
 }
 
+/// A progress bar on stderr for `len` items of `what` (e.g. `"S"`, `"omega"`), when stderr is
+/// a terminal; `None` otherwise (scripts and pipes see nothing).
+pub fn progress_bar(len: usize, what: &str) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let b = indicatif::ProgressBar::new(len as u64);
+    b.set_style(
+        indicatif::ProgressStyle::with_template(&format!(
+            "{{bar:40}} {{pos}}/{{len}} {what}  eta {{eta}}"
+        ))
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    Some(b)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -402,21 +419,4 @@ mod tests {
         assert!(err.to_string().contains("invalid --curve-out"), "{err}");
         let _ = fs::remove_dir_all(&a);
     }
-}
-
-/// A progress bar on stderr for `len` items of `what` (e.g. `"S"`, `"omega"`), when stderr is
-/// a terminal; `None` otherwise (scripts and pipes see nothing).
-pub fn progress_bar(len: usize, what: &str) -> Option<indicatif::ProgressBar> {
-    use std::io::IsTerminal;
-    if !std::io::stderr().is_terminal() {
-        return None;
-    }
-    let b = indicatif::ProgressBar::new(len as u64);
-    b.set_style(
-        indicatif::ProgressStyle::with_template(&format!(
-            "{{bar:40}} {{pos}}/{{len}} {what}  eta {{eta}}"
-        ))
-        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
-    Some(b)
 }
