@@ -356,14 +356,19 @@ def test_bad_profile_points_and_positions(cli, tmp_path):
     line = cli.error("cylinder", "-S", "0.1", "-F", "0", "--points", "1", "--profile",
                      tmp_path / "p.csv")
     assert "'--points <N>'" in line and "2..=1000000" in line
-    for x in [1.0, -0.5, NAN, INF]:
+    for x in [1.0, -0.5, NAN, INF, 1e151]:
         with pytest.raises(ValueError) as info:
             sol.evaluate(np.array([0.5, x]))
-        assert str(info.value) == f"invalid X (position) = {shown(x)}: must be finite, X >= 0 and X != 1"
-    for g in [0.0, -1e-3, NAN]:
+        assert str(info.value) == (
+            f"invalid X (position) = {shown(x)}: must be 0 <= X <= 1e150 and X != 1 "
+            "(the kernels square X)"
+        )
+    for g in [0.0, -1e-3, NAN, 1e151]:
         with pytest.raises(ValueError) as info:
             sol.evaluate_gap(g)
-        assert str(info.value) == f"invalid X - 1 (gap) = {shown(g)}: must be finite and > 0"
+        assert str(info.value) == (
+            f"invalid X - 1 (gap) = {shown(g)}: must be > 0 and <= 1e150 (the kernels square X)"
+        )
     with pytest.raises(TypeError):
         sol.profile(points=2.5)
 
