@@ -59,6 +59,8 @@ class Branch(_Record):
 
     contact_size: float
     """Contact size ℓ (m): radius (sphere) or half-width (cylinder)."""
+    contact_size_error: float
+    """Estimated error of ℓ (m): 0 where ℓ is given, |δf/(df/dℓ)| where the load is."""
     indentation: float
     """Indentation δ (m), into the solid (gauge: :attr:`Contact.indentation_gauge`)."""
     indentation_error: float

@@ -468,3 +468,40 @@ fn fit_with_wrong_units_names_the_data() {
     assert!(e.contains("check the units of the data"), "{e}");
     assert!(e.contains("contact_size = "), "{e}");
 }
+
+/// Where the load is given, ℓ is computed and carries an error estimate: a finer grid's ℓ lies
+/// within the two estimates, for both geometries and loads on both branches; where ℓ is given
+/// its error is zero.
+#[test]
+fn contact_size_error_bounds_a_finer_grid() {
+    let m = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+    for ind in [Indenter::Sphere, Indenter::Cylinder] {
+        let fine = Options {
+            step: Some(
+                0.5 * Options::default()
+                    .step
+                    .unwrap_or(if ind == Indenter::Sphere { 0.2 } else { 0.3 }),
+            ),
+            reference_length: None,
+        };
+        let p = pull_off(ind, &m, Control::Load, &Options::default()).unwrap();
+        for load in [0.0, 0.5 * p.force] {
+            let a = contact_at_load(ind, &m, load, &Options::default()).unwrap();
+            let b = contact_at_load(ind, &m, load, &fine).unwrap();
+            assert_eq!(a.branches.len(), b.branches.len());
+            for (x, y) in a.branches.iter().zip(&b.branches) {
+                let d = (x.contact_size - y.contact_size).abs();
+                assert!(x.contact_size_error > 0.0);
+                assert!(
+                    d <= x.contact_size_error + y.contact_size_error,
+                    "{ind:?} P = {load:e}: |dl| = {d:e} > {:e} + {:e}",
+                    x.contact_size_error,
+                    y.contact_size_error
+                );
+                assert!(x.contact_size_error < 1e-8 * x.contact_size, "{x:?}");
+            }
+        }
+        let c = contact_at_size(ind, &m, 2e-4, &Options::default()).unwrap();
+        assert_eq!(c.contact_size_error, 0.0);
+    }
+}

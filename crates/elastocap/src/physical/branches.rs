@@ -201,6 +201,15 @@ pub fn contact_at_load(
         .iter()
         .map(|&t| family.contact(t.exp().clamp(lo, hi)))
         .collect::<Result<Vec<_>>>()?;
+    // the load is given, ℓ is computed: its error is the load's over the slope, plus the root
+    // tolerance (1e-13 in ln ℓ); the indentation inherits it through dδ/dℓ
+    for c in &mut branches {
+        let dl = c.load_error / c.load_slope.abs() + 1e-13 * c.contact_size;
+        c.contact_size_error = dl;
+        if let Some(d) = c.indentation_slope {
+            c.indentation_error += d.abs() * dl;
+        }
+    }
     branches.sort_by(|p, q| p.contact_size.total_cmp(&q.contact_size));
     let mut notes = Vec::new();
     // beyond the small-contact end (S > 1e6): the liquid asymptote tells whether f reaches P

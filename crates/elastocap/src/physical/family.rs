@@ -18,6 +18,10 @@ pub(super) const SCAN_MARGIN: f64 = 1e-4;
 pub struct Contact {
     /// Contact size `ℓ` (m): radius (sphere) or half-width (cylinder).
     pub contact_size: f64,
+    /// Estimated absolute error of `ℓ` (m): zero where `ℓ` is given; where the load is given
+    /// (a branch of [`crate::physical::contact_at_load`]), `|δf/(df/dℓ)|` plus the root's
+    /// location tolerance (it grows without bound towards a turning point, where `df/dℓ → 0`).
+    pub contact_size_error: f64,
     /// Indentation depth `δ` (m), positive into the solid; for the cylinder relative to the
     /// reference point of [`Options::reference_length`] or, without it, the library's gauge
     /// (reference at distance `ℓ` in the logarithmic far field).
@@ -300,6 +304,7 @@ impl Family {
         let (indentation, indentation_error) = self.indentation(l, &p);
         Ok(Contact {
             contact_size: l,
+            contact_size_error: 0.0,
             indentation,
             indentation_error,
             load: p.load_number * scale,
