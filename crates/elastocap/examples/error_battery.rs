@@ -4,20 +4,10 @@
 //! checked, the values outside their estimate, the worst ratio true/estimate and the median
 //! estimate/true. `cargo run --release -p elastocap --example error_battery`.
 
-use elastocap::mesh::GridOptions;
 use elastocap::{solve, Condition, Geometry, Indenter, Model, Problem, SolverOptions};
 
 fn reference_options(model: &Model) -> SolverOptions {
-    let fine = SolverOptions::for_geometry(model);
-    SolverOptions {
-        grid: GridOptions {
-            step: 0.5 * fine.grid.step,
-            margin: fine.grid.margin + 3.0,
-            reach: fine.grid.reach + 10.0,
-            ..fine.grid
-        },
-        ..fine
-    }
+    SolverOptions::for_geometry(model).reference()
 }
 
 #[derive(Default)]

@@ -65,6 +65,21 @@ impl SolverOptions {
         SolverOptions::with_step(geometry.default_step())
     }
 
+    /// A reference for checking these options' results and error estimates: solved finer
+    /// (half the step) and wider (margin + 3, tails reaching 10 further), so that every
+    /// truncation differs too (the error-bar battery, `tests/error_bars.rs`).
+    pub fn reference(&self) -> SolverOptions {
+        SolverOptions {
+            grid: GridOptions {
+                step: 0.5 * self.grid.step,
+                margin: self.grid.margin + 3.0,
+                reach: self.grid.reach + 10.0,
+                ..self.grid
+            },
+            ..*self
+        }
+    }
+
     /// Options with sinc step `h` (the resolution), other settings default.
     pub fn with_step(step: f64) -> Self {
         let mut o = SolverOptions::default();

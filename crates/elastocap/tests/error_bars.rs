@@ -15,20 +15,10 @@
 //!   cylinder within 5× its estimate.
 //! - scalars: 0 of 40 per geometry outside, median estimate/true 7.2e2 (cylinder), 1.6e2 (sphere).
 
-use elastocap::mesh::GridOptions;
 use elastocap::{solve, Condition, Indenter, Model, Problem, ProfilePoint, SolverOptions};
 
 fn reference_options(model: &Model) -> SolverOptions {
-    let fine = SolverOptions::for_geometry(model);
-    SolverOptions {
-        grid: GridOptions {
-            step: 0.5 * fine.grid.step,
-            margin: fine.grid.margin + 3.0,
-            reach: fine.grid.reach + 10.0,
-            ..fine.grid
-        },
-        ..fine
-    }
+    SolverOptions::for_geometry(model).reference()
 }
 
 #[derive(Default, Debug)]
