@@ -3,7 +3,8 @@
 //! (F given A, A given F), both geometries.
 //!
 //! Measured by the full battery (`full_battery`, 10 S × 4 conditions × 47 points, 7520 profile
-//! values per geometry; also `cargo run --release -p elastocap --example error_battery`):
+//! values per geometry; `cargo test --release -p elastocap --test error_bars -- --ignored
+//! --nocapture` prints its figures):
 //! - sphere: 0 values outside their estimate, worst true/estimate 0.57, median estimate/true
 //!   1.9e3 (the round-off floor dominates where the error is rounding);
 //! - cylinder: 17 values outside their estimate, all by at most 4.1× (worst: S = 1e6,
@@ -173,13 +174,19 @@ fn full_battery() {
     };
     for (indenter, median_limit) in [(Indenter::Cylinder, 1e3), (Indenter::Sphere, 1e4)] {
         let (mut profile, mut scalar) = battery(indenter, &tensions, &conditions, &gaps);
+        let (profile_median, scalar_median) = (profile.median(), scalar.median());
         eprintln!(
-            "{}: {} checked, {} outside, worst {:.3} ({})",
+            "{}: profile {} checked, {} outside, worst true/estimate {:.3} ({}), median \
+             estimate/true {:.3e}; scalars {} checked, {} outside, median {:.3e}",
             indenter.name(),
             profile.checked,
             profile.outside,
             profile.worst,
-            profile.worst_at
+            profile.worst_at,
+            profile_median,
+            scalar.checked,
+            scalar.outside,
+            scalar_median
         );
         check(indenter, &mut profile, &mut scalar, median_limit);
     }
