@@ -106,6 +106,19 @@ pub fn contact(indenter: Indenter, args: SolveArgs) -> Result<()> {
     Ok(())
 }
 
+/// The profile CSV of a `cylinder` / `sphere` solve (what `--profile FILE` writes), on
+/// standard output: `elastocap serve`'s `/api/v1/{cylinder,sphere}/profile`.
+pub fn profile(indenter: Indenter, args: SolveArgs) -> Result<()> {
+    let geometry = Model {
+        indenter,
+        substrate: args.layer.substrate()?,
+    };
+    let problem = Problem::new(geometry, args.tension, args.given.condition())?;
+    let sol = elastocap::solve(&problem, &options(&geometry, &args.resolution))?;
+    write_stdout(&profile_csv(&sol, args.points as usize)?)?;
+    Ok(())
+}
+
 fn print_table<G: Geometry>(sol: &Solution<G>) -> Result<()> {
     let (a_note, f_note) = match sol.given {
         Condition::Adhesion(_) => ("(given)", "(computed)"),

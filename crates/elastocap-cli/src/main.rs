@@ -6,9 +6,10 @@ mod asymptotics;
 mod dimensionless;
 mod output;
 mod physical;
+mod serve;
 
 use anyhow::Result;
-use args::Scaled;
+pub(crate) use args::Scaled;
 use clap::{Parser, Subcommand};
 use elastocap::Indenter;
 use output::{check_output_dir, is_broken_pipe, outln, BROKEN_PIPE_STATUS};
@@ -23,13 +24,13 @@ use std::path::PathBuf;
                   (paper eq. 9) for the surface tension number S, the adhesion number A and the \
                   load F (in units of the Hertz load)."
 )]
-struct Cli {
+pub(crate) struct Cli {
     #[command(subcommand)]
     command: Command,
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {
+pub(crate) enum Command {
     /// Solve the cylinder contact (paper eq. 9) for one S, given A or F.
     Cylinder(Scaled<dimensionless::SolveArgs, false>),
     /// Solve the sphere contact (axisymmetric, THEORY.md) for one S, given A or F.
@@ -55,6 +56,9 @@ enum Command {
     },
     /// Reproduce the paper's Figures 1–5, and Fig. 6 (the contact on an elastic layer): SVG, PNG,
     /// CSV and a gallery page.
+    /// Serve the explorer page and a JSON API that mirrors the commands (GET or POST
+    /// /api/v1/COMMAND; see the README), on this machine only unless --host says otherwise.
+    Serve(serve::ServeArgs),
     Figures {
         /// Output directory.
         #[arg(long, value_name = "DIR", default_value = "figures")]
@@ -80,14 +84,7 @@ fn main() {
                 std::process::exit(if e.use_stderr() { 2 } else { 0 });
             }
             // one line: clap's message up to the usage, which names the argument and the problem
-            let text = e.render().to_string();
-            let line: Vec<&str> = text
-                .lines()
-                .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more"))
-                .map(str::trim)
-                .filter(|l| !l.is_empty())
-                .collect();
-            eprintln!("{}", line.join(" "));
+            eprintln!("{}", serve::clap_error_line(&e));
             std::process::exit(2);
         }
     };
@@ -101,7 +98,7 @@ fn main() {
     }
 }
 
-fn run(cli: Cli) -> Result<()> {
+pub(crate) fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Cylinder(Scaled(args)) => dimensionless::contact(Indenter::Cylinder, args),
         Command::Sphere(Scaled(args)) => dimensionless::contact(Indenter::Sphere, args),
@@ -114,6 +111,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Similarity(args) => asymptotics::similarity(args),
         Command::Collapse(args) => asymptotics::collapse(args),
         Command::Physical(cmd) => physical::run(cmd),
+        Command::Serve(args) => serve::serve(args),
         Command::Schema { name } => {
             let schemas = elastocap::report::schemas();
             match name {

@@ -16,13 +16,84 @@ use std::fs::{self, File, OpenOptions};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
+/// What a command printed while [`capture`] ran it: standard output's bytes and standard
+/// error's lines (notes and warnings).
+#[derive(Debug, Default)]
+pub struct Captured {
+    /// The bytes the command wrote to standard output.
+    pub stdout: Vec<u8>,
+    /// The lines the command wrote to standard error (without the newline).
+    pub stderr: Vec<String>,
+}
+
+thread_local! {
+    /// The capture of this thread (`elastocap serve` runs a command on a blocking thread and
+    /// sends what it printed); `None`: the process's standard streams.
+    static CAPTURE: std::cell::RefCell<Option<Captured>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Runs `f` with this thread's standard output and standard error redirected into a buffer
+/// (what [`write_stdout`] and [`errln!`] write), and returns its result with what it printed.
+/// The command itself is unchanged: the CLI and `elastocap serve` run the same code.
+pub fn capture<R>(f: impl FnOnce() -> R) -> (R, Captured) {
+    struct Reset;
+    impl Drop for Reset {
+        fn drop(&mut self) {
+            CAPTURE.with(|c| c.borrow_mut().take());
+        }
+    }
+    CAPTURE.with(|c| *c.borrow_mut() = Some(Captured::default()));
+    let reset = Reset;
+    let r = f();
+    let captured = CAPTURE.with(|c| c.borrow_mut().take()).unwrap_or_default();
+    drop(reset);
+    (r, captured)
+}
+
+/// Whether this thread is being captured (no progress bars then).
+fn capturing() -> bool {
+    CAPTURE.with(|c| c.borrow().is_some())
+}
+
 /// Writes `bytes` to standard output and flushes; a closed pipe is returned as an error
-/// (`io::ErrorKind::BrokenPipe`), never a panic.
+/// (`io::ErrorKind::BrokenPipe`), never a panic. Under [`capture`], appends to the buffer.
 pub fn write_stdout(bytes: &[u8]) -> io::Result<()> {
+    let captured = CAPTURE.with(|c| match c.borrow_mut().as_mut() {
+        Some(c) => {
+            c.stdout.extend_from_slice(bytes);
+            true
+        }
+        None => false,
+    });
+    if captured {
+        return Ok(());
+    }
     let mut out = io::stdout().lock();
     out.write_all(bytes)?;
     out.flush()
 }
+
+/// Writes one line to standard error (a note or a warning); under [`capture`], to the buffer.
+pub fn write_stderr_line(line: String) {
+    let line = CAPTURE.with(|c| match c.borrow_mut().as_mut() {
+        Some(c) => {
+            c.stderr.push(line);
+            None
+        }
+        None => Some(line),
+    });
+    if let Some(line) = line {
+        eprintln!("{line}");
+    }
+}
+
+/// `eprintln!` through [`write_stderr_line`].
+macro_rules! errln {
+    ($($arg:tt)*) => {
+        $crate::output::write_stderr_line(format!($($arg)*))
+    };
+}
+pub(crate) use errln;
 
 /// `println!` through [`write_stdout`]: evaluates to `io::Result<()>`, to be `?`-ed.
 macro_rules! outln {
@@ -319,7 +390,7 @@ impl PlotTarget {
 
     /// The note on standard error after the files are written.
     pub fn note(&self) {
-        eprintln!(
+        errln!(
             "note: wrote the plot to {} and {}",
             self.svg.display(),
             self.png.display()
@@ -351,7 +422,7 @@ pub fn plot_contents<'a>(
 /// a terminal; `None` otherwise (scripts and pipes see nothing).
 pub fn progress_bar(len: usize, what: &str) -> Option<indicatif::ProgressBar> {
     use std::io::IsTerminal;
-    if !std::io::stderr().is_terminal() {
+    if capturing() || !std::io::stderr().is_terminal() {
         return None;
     }
     let b = indicatif::ProgressBar::new(len as u64);

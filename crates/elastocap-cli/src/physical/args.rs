@@ -84,7 +84,7 @@ impl MaterialArgs {
         };
         let (m, report) = spec.resolve()?;
         if let Some(w) = m.small_slope_warning() {
-            eprintln!("warning: {w}");
+            crate::output::errln!("warning: {w}");
         }
         Ok((m, report))
     }

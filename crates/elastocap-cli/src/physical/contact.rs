@@ -32,7 +32,7 @@ pub fn contact(args: ContactArgs) -> Result<()> {
     };
     let solutions = contacts(ind, &m, given, &opts)?;
     let selected = solutions.selected.unwrap_or_else(|| {
-        eprintln!(
+        crate::output::errln!(
             "warning: no stable branch carries this load under load control; reporting the \
              largest contact"
         );
@@ -40,10 +40,10 @@ pub fn contact(args: ContactArgs) -> Result<()> {
     });
     let (branches, notes) = (&solutions.branches, &solutions.notes);
     for n in notes {
-        eprintln!("note: {n}");
+        crate::output::errln!("note: {n}");
     }
     if branches.len() > 1 {
-        eprintln!(
+        crate::output::errln!(
             "note: {} contacts carry this load (stable and unstable branches); the one marked * \
              (JSON: the top-level keys) is the stable one with the largest contact, all are \
              listed (JSON: branches)",
@@ -54,7 +54,7 @@ pub fn contact(args: ContactArgs) -> Result<()> {
     let theta = wetting_angle(&m);
     let om = omega(ind, &m);
     if let Some(w) = m.contact_size_warning(c.contact_size) {
-        eprintln!("warning: {w}");
+        crate::output::errln!("warning: {w}");
     }
     if args.json {
         let doc = ContactReport::new(

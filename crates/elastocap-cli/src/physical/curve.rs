@@ -62,7 +62,7 @@ pub fn curve(args: CurveArgs) -> Result<()> {
     )?;
     let largest = c.points.iter().map(|p| p.contact_size).fold(0.0, f64::max);
     if let Some(w) = m.contact_size_warning(largest) {
-        eprintln!("warning: at the largest contact of the curve, {w}");
+        crate::output::errln!("warning: at the largest contact of the curve, {w}");
     }
     let header = [
         "contact_size",
@@ -125,7 +125,9 @@ pub fn curve(args: CurveArgs) -> Result<()> {
     }
     outputs.commit(&files)?;
     match &args.out {
-        Some(path) => eprintln!("note: wrote {} points to {}", rows.len(), path.display()),
+        Some(path) => {
+            crate::output::errln!("note: wrote {} points to {}", rows.len(), path.display())
+        }
         None => write_stdout(&doc)?,
     }
     if let Some(target) = &plot {

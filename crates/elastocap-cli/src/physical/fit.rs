@@ -135,7 +135,7 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
     };
     let weighted = !bars.is_empty() && args.scatter.is_none();
     if !bars.is_empty() && !weighted {
-        eprintln!(
+        crate::output::errln!(
             "note: --scatter given: the error columns ({}) do not weight the fit{}",
             bars.columns().join(", "),
             if plot.is_some() {
@@ -175,7 +175,7 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
         },
     )?;
     for w in &r.warnings {
-        eprintln!("warning: {w}");
+        crate::output::errln!("warning: {w}");
     }
     let mut files: Vec<(&std::path::Path, Vec<u8>)> = Vec::new();
     if let Some(path) = &args.out {

@@ -90,10 +90,10 @@ pub fn pulloff(args: PulloffArgs) -> Result<()> {
     let opts = args.options.options(args.material.poisson);
     let p = pull_off(ind, &m, args.control.control(), &opts)?;
     if let Some(w) = m.contact_size_warning(p.contact_size) {
-        eprintln!("warning: {w}");
+        crate::output::errln!("warning: {w}");
     }
     if p.liquid_asymptote {
-        eprintln!(
+        crate::output::errln!(
             "note: the pull-off lies beyond S = 1e6 (contact size {:e} m): its load is from the \
              liquid asymptote of the solver (error bound included)",
             p.contact_size
@@ -174,7 +174,7 @@ pub fn sweep(args: SweepArgs) -> Result<()> {
         SweepControlArg::Load => vec![Control::Load],
         SweepControlArg::Displacement => vec![Control::Displacement],
         SweepControlArg::Both if cylinder_without_reference => {
-            eprintln!(
+            crate::output::errln!(
                 "note: --control both: the cylinder's displacement control is skipped (it needs \
                  --reference-ratio L/l*)"
             );
