@@ -65,7 +65,7 @@ impl Driver {
         let addr = format!("127.0.0.1:{port}");
         let t0 = Instant::now();
         loop {
-            if let Ok(mut c) = std::panic::catch_unwind(|| Client::connect(&addr)) {
+            if let Ok(mut c) = Client::try_connect(&addr) {
                 if let Ok(r) = c.request("GET", "/status", None) {
                     if r.json()["value"]["ready"] == json!(true) {
                         break;
@@ -191,8 +191,26 @@ impl Driver {
         let b64 = self.cmd("GET", "/screenshot", json!({}));
         std::fs::write(path, base64_decode(b64.as_str().unwrap())).expect("write screenshot");
     }
-    /// The browser console's entries of level SEVERE.
+    /// The browser console's entries of level SEVERE, and the page's own error log, less the
+    /// network log's lines for the 400s of bad input (a half-typed "-" is bad input too:
+    /// its message is shown next to the field).
     fn console_errors(&self) -> Vec<String> {
+        let mut errors: Vec<String> = self
+            .js("return window.elastocap.errors")
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| format!("page: {e}"))
+            .collect();
+        errors.extend(
+            self.console()
+                .into_iter()
+                .filter(|e| !e.contains("the server responded with a status of 400 (Bad Request)")),
+        );
+        errors
+    }
+    /// The browser console's entries of level SEVERE.
+    fn console(&self) -> Vec<String> {
         let p = format!("/session/{}/se/log", self.session);
         let v = self.raw("POST", &p, Some(json!({"type": "browser"})));
         v["value"]
@@ -281,13 +299,13 @@ fn explorer_and_calculator_in_chromium() {
     let s = d.value("#x-S");
     assert_ne!(s, "0.3", "the slider did not move S");
     let want = cli_json(&["cylinder", "-S", &s, "-F", "-0.5", "--json"]);
-    assert_eq!(shown(&d, "#out-S"), want["tension"].as_f64().unwrap());
+    assert_eq!(shown(&d, "#out-S"), want["S"].as_f64().unwrap());
     assert_eq!(
         shown(&d, "#out-A"),
-        want["adhesion"].as_f64().unwrap(),
+        want["A"].as_f64().unwrap(),
         "A at S = {s}"
     );
-    assert_eq!(shown(&d, "#out-F"), want["load"].as_f64().unwrap());
+    assert_eq!(shown(&d, "#out-F"), want["F"].as_f64().unwrap());
     assert_eq!(shown(&d, "#out-d"), want["indentation"].as_f64().unwrap());
     for (svg, names) in [
         (
@@ -337,10 +355,10 @@ fn explorer_and_calculator_in_chromium() {
     let want = cli_json(&["sphere", "-S", &s, "-F", "-0.5", "--json"]);
     assert_eq!(
         shown(&d, "#out-A"),
-        want["adhesion"].as_f64().unwrap(),
+        want["A"].as_f64().unwrap(),
         "sphere A at S = {s}"
     );
-    assert_eq!(shown(&d, "#out-F"), want["load"].as_f64().unwrap());
+    assert_eq!(shown(&d, "#out-F"), want["F"].as_f64().unwrap());
 
     // a bad value: the CLI's message next to the field
     d.clear("#x-S");
@@ -354,10 +372,16 @@ fn explorer_and_calculator_in_chromium() {
         msg,
         cli_error(&["sphere", "-S", "abc", "-F", "-0.5", "--json"])
     );
-    // only the 400 of that bad value in the console
-    for e in d.console_errors() {
-        assert!(e.contains("400"), "console error: {e}");
-    }
+    let bad: Vec<String> = d
+        .console()
+        .into_iter()
+        .filter(|e| e.contains("S=abc"))
+        .collect();
+    assert!(
+        !bad.is_empty(),
+        "the bad value's 400 is not in the network log"
+    );
+    assert_eq!(d.console_errors(), Vec::<String>::new(), "console errors");
 
     // the calculator: type a load, compare with `contact --json`
     d.click("#tab-calculator");
@@ -367,10 +391,10 @@ fn explorer_and_calculator_in_chromium() {
         .as_u64()
         .unwrap();
     d.clear("#c-value");
-    d.keys("#c-value", "-2e-5");
+    d.keys("#c-value", "-2e-6");
     d.wait(
         "the calculator's redraw",
-        &format!("return window.elastocap.calcRedraws > {before} && document.getElementById('c-value').value === '-2e-5' && !window.elastocap.calcBusy()"),
+        &format!("return window.elastocap.calcRedraws > {before} && document.getElementById('c-value').value === '-2e-6' && !window.elastocap.calcBusy()"),
     );
     let want = cli_json(&[
         "contact",
@@ -383,9 +407,9 @@ fn explorer_and_calculator_in_chromium() {
         "--surface-tension",
         "0.02",
         "--work-of-adhesion",
-        "0.03",
+        "0.001",
         "--load",
-        "-2e-5",
+        "-2e-6",
         "--json",
     ]);
     assert_eq!(

@@ -99,14 +99,18 @@ pub struct Client {
 
 impl Client {
     pub fn connect(addr: &str) -> Client {
-        let s = TcpStream::connect(addr).expect("connect");
+        Client::try_connect(addr).unwrap_or_else(|e| panic!("connect {addr}: {e}"))
+    }
+
+    pub fn try_connect(addr: &str) -> std::io::Result<Client> {
+        let s = TcpStream::connect(addr)?;
         s.set_read_timeout(Some(Duration::from_secs(60))).unwrap();
         s.set_write_timeout(Some(Duration::from_secs(60))).unwrap();
         s.set_nodelay(true).unwrap();
-        Client {
+        Ok(Client {
             stream: BufReader::new(s),
             addr: addr.to_string(),
-        }
+        })
     }
 
     /// Sends a request (`target` is the path with its query) and reads the response.

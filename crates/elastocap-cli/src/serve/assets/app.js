@@ -51,9 +51,18 @@ function parseCsv(text) {
 // Numbers
 
 /** The shortest round-trip text of a number (what JSON holds), or '—'. */
-const exact = (v) => (v === null || v === undefined ? '—' : String(v));
-/** A number to `d` significant digits. */
-const sig = (v, d = 4) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : Number(v.toPrecision(d)).toString());
+const exact = (v) => {
+  if (v === null || v === undefined) return '—';
+  const a = Math.abs(v);
+  return a !== 0 && (a < 1e-3 || a >= 1e6) ? v.toExponential() : String(v);
+};
+/** A number to `d` significant digits (exponent form when small or large). */
+const sig = (v, d = 4) => {
+  if (v === null || v === undefined || !Number.isFinite(v)) return '—';
+  const a = Math.abs(v);
+  if (a !== 0 && (a < 1e-3 || a >= 1e6)) return Number(v.toPrecision(d)).toExponential();
+  return Number(v.toPrecision(d)).toString();
+};
 const pm = (v) => (v === null || v === undefined ? '' : '± ' + v.toExponential(1));
 
 // ---------------------------------------------------------------------------------------------
@@ -110,12 +119,19 @@ function linTicks(lo, hi, n) {
 function logTicks(lo, hi) {
   const a = Math.floor(Math.log10(lo)), b = Math.ceil(Math.log10(hi));
   const every = Math.max(1, Math.ceil((b - a) / 7));
+  const mult = b - a <= 3 ? [1, 2, 5] : [1];
   const out = [];
-  for (let e = a; e <= b; e += every) { const v = Math.pow(10, e); if (v >= lo * 0.999 && v <= hi * 1.001) out.push(v); }
+  for (let e = a; e <= b; e += every) {
+    for (const m of mult) { const v = m * Math.pow(10, e); if (v >= lo * 0.999 && v <= hi * 1.001) out.push(v); }
+  }
   return out;
 }
 function tickLabel(v, log) {
-  if (log) { const e = Math.round(Math.log10(v)); return e === 0 ? '1' : e === 1 ? '10' : '1e' + e; }
+  if (log) {
+    const e = Math.floor(Math.log10(v) + 1e-9), m = Math.round(v / Math.pow(10, e));
+    const p = e === 0 ? '1' : e === 1 ? '10' : '1e' + e;
+    return m === 1 ? p : e === 0 ? String(m) : e === 1 ? String(m * 10) : m + 'e' + e;
+  }
   const a = Math.abs(v);
   if (a !== 0 && (a < 1e-3 || a >= 1e5)) return v.toExponential(0);
   return Number(v.toPrecision(6)).toString();
@@ -285,7 +301,7 @@ async function runExplorer() {
   try {
     const [sol, prof] = await Promise.all([
       api(geometry, params),
-      api(geometry + '/profile', Object.assign({ points: 301 }, params)),
+      api(geometry + '/profile', Object.assign({ points: 161 }, params)),
     ]);
     clearErrors(xForm, 'x-error');
     if (!sol.ok) {
@@ -315,11 +331,10 @@ async function runExplorer() {
 }
 
 function drawNumbers(s) {
-  const given = s.given;
-  const isA = given && (given.adhesion !== undefined || given === 'adhesion' || given.kind === 'adhesion');
-  $('out-S').textContent = exact(s.tension);
-  $('out-A').textContent = exact(s.adhesion);
-  $('out-F').textContent = exact(s.load);
+  const isA = s.given === 'A';
+  $('out-S').textContent = exact(s.S);
+  $('out-A').textContent = exact(s.A);
+  $('out-F').textContent = exact(s.F);
   $('out-A-note').textContent = isA ? 'given' : pm(s.error_estimate) + ' (computed)';
   $('out-F-note').textContent = isA ? pm(s.error_estimate) + ' (computed)' : 'given';
   $('out-u').textContent = exact(s.u_edge);
@@ -362,8 +377,8 @@ function drawProfile(rows, s) {
   el('line', { x1: ex, y1: ey, x2: ex + b[0] * len, y2: ey + b[1] * len, stroke: '#b3261e', 'stroke-width': 1.2 }, g);
   const r = 40, sweep = a[0] * b[1] - a[1] * b[0] > 0 ? 1 : 0;
   el('path', { d: 'M' + (ex + a[0] * r) + ' ' + (ey + a[1] * r) + ' A ' + r + ' ' + r + ' 0 0 ' + sweep + ' ' + (ex + b[0] * r) + ' ' + (ey + b[1] * r), fill: 'none', stroke: '#b3261e', 'stroke-width': 1.5 }, g);
-  const deg = (Math.atan(c0) - Math.atan(s.u_edge)) * 180 / Math.PI;
-  text(g, ex + 46, ey + 18, 'slope jump A = ' + sig(s.adhesion) + ' (θ ≈ ' + sig(deg, 3) + '° in these units)', { fill: '#b3261e' });
+  text(g, ex + 46, ey + 16, 'wetting angle: slope jump A = ' + sig(s.A), { fill: '#b3261e' });
+  text(g, ex + 46, ey + 30, 'u(1⁻) = 1, u(1⁺) = 1 − A = ' + sig(s.u_edge), { fill: '#b3261e' });
 }
 
 function drawStress(rows) {
@@ -408,13 +423,13 @@ async function drawSweep(geometry, params, s, force) {
   const pts = rows.map((r) => [r.S, 1 / r.A]);
   const ys = pts.map((p) => p[1]).filter((v) => v > 0);
   chart($('plot-sweep'), {
-    xlabel: 'S = πγ/(2μℓ)', ylabel: '1/A at F = 0', xlog: true, ylog: true, legend: 'tl',
+    xlabel: 'S = πγ/(2μℓ)', ylabel: '1/A at F = 0', xlog: true, ylog: true, legend: 'br',
     xrange: Ss, yrange: [Math.min(0.3, ...ys) / 1.5, Math.max(3, ...ys) * 1.5],
     series: [
       { name: (params.layer !== undefined ? 'layer T = ' + params.layer : 'half-space') + ', F = 0', points: pts, color: '#1f5fa8' },
       { name: 'JKR ' + (geometry === 'sphere' ? '(9S/8)^1/2' : '2^3/2 S^1/2/π') + ' (half-space)', points: jkr, color: '#5d6773', dash: '6 4', width: 1.5, fit: false },
       { name: 'liquid 1/A = 1', points: [[1e-6, 1], [1e6, 1]], color: '#2e7d32', dash: '2 3', width: 1.5, fit: false },
-      { name: 'current (S, 1/A)' + (s.load === 0 ? '' : ' at F = ' + sig(s.load, 3)), points: [[s.tension, 1 / s.adhesion]], color: '#b3261e', marker: true },
+      { name: 'current (S, 1/A)' + (s.F === 0 ? '' : ' at F = ' + sig(s.F, 3)), points: [[s.S, 1 / s.A]], color: '#b3261e', marker: true },
     ],
   });
 }
@@ -458,6 +473,24 @@ function calcInput() {
   cTimer = setTimeout(() => { cTimer = null; runCalc(); }, 60);
 }
 
+const materialCache = new Map();
+
+/** The load curve and the two pull-offs of a material (cached: they do not depend on the load). */
+async function materialResults(base) {
+  const key = JSON.stringify(base);
+  if (materialCache.has(key)) return materialCache.get(key);
+  const dispOk = base.geometry === 'sphere' || base['reference-length'] !== undefined;
+  const [pl, pd, curve] = await Promise.all([
+    api('pulloff', Object.assign({ control: 'load' }, base)),
+    dispOk ? api('pulloff', Object.assign({ control: 'displacement' }, base)) : Promise.resolve(null),
+    api('curve', Object.assign({ points: 121 }, base)),
+  ]);
+  const out = { pl, pd, curve };
+  if (materialCache.size > 50) materialCache.clear();
+  if (pl.ok && curve.ok) materialCache.set(key, out);
+  return out;
+}
+
 async function runCalc() {
   const seq = ++cSeq;
   const t0 = cInputAt === null ? performance.now() : cInputAt;
@@ -465,15 +498,9 @@ async function runCalc() {
   const base = calcParams();
   const contactQ = Object.assign({}, base);
   contactQ[getGiven('c-given')] = $('c-value').value.trim();
-  const dispOk = base.geometry === 'sphere' || base['reference-length'] !== undefined;
   $('status').textContent = 'solving…';
   try {
-    const [contact, pl, pd, curve] = await Promise.all([
-      api('contact', contactQ),
-      api('pulloff', Object.assign({ control: 'load' }, base)),
-      dispOk ? api('pulloff', Object.assign({ control: 'displacement' }, base)) : Promise.resolve(null),
-      api('curve', Object.assign({ points: 121 }, base)),
-    ]);
+    const [contact, { pl, pd, curve }] = await Promise.all([api('contact', contactQ), materialResults(base)]);
     if (seq !== cSeq) return; // a newer input is on its way
     cDone = seq;
     clearErrors(cForm, 'c-error');
@@ -509,7 +536,7 @@ async function runCalc() {
 }
 
 function pullText(p) {
-  return exact(p.pull_off_force) + ' ' + p.load_unit + ' ' + pm(p.pull_off_force_error) + ' at ℓ = ' + sig(p.contact_size_at_pull_off, 6) +
+  return sig(p.pull_off_force, 10) + ' ' + p.load_unit + ' ' + pm(p.pull_off_force_error) + ' at ℓ = ' + sig(p.contact_size_at_pull_off, 6) +
     ' m (JKR ratio ' + sig(p.ratio_to_jkr, 5) + ')';
 }
 
@@ -519,7 +546,7 @@ function drawContact(c) {
   $('c-out-delta').textContent = exact(c.indentation);
   $('c-out-load').textContent = exact(c.load);
   $('c-out-load-err').textContent = unit + ' ' + pm(c.load_error);
-  $('c-out-SAF').textContent = 'S = ' + sig(c.tension_number, 6) + ', A = ' + sig(c.adhesion_number, 6) + ', F = ' + sig(c.load_number, 6);
+  $('c-out-SAF').textContent = 'S = ' + sig(c.S, 6) + ', A = ' + sig(c.A, 6) + ', F = ' + sig(c.F, 6);
   $('c-out-omega').textContent = exact(c.omega);
   $('c-out-theta').textContent = sig(c.wetting_angle_degrees, 6);
   $('c-out-regime').textContent = c.regime_description || '';
@@ -558,7 +585,16 @@ function drawCurve(rows, c, pl, pd) {
   if (pd) series.push({ name: 'pull-off, displacement control', points: [[pd.contact_size_at_pull_off, pd.pull_off_force]], color: '#7b1fa2', marker: true, fill: '#ffffff' });
   if (c) series.push({ name: 'current', points: [[c.contact_size, c.load]], color: '#b3261e', marker: true, size: 5 });
   const unit = c && c.units ? c.units.load : $('c-geometry').value === 'sphere' ? 'N' : 'N/m';
-  chart($('plot-curve'), { xlabel: 'contact size ℓ (m)', ylabel: 'load f (' + unit + ')', xlog: true, legend: 'tl', series });
+  // the adhesive range in view: from below the pull-off to a few pull-off forces (or the current load)
+  const loads = rows.map((r) => r.load);
+  let yrange;
+  if (loads.length) {
+    const lo = Math.min(...loads, c ? c.load : 0), hi = Math.max(...loads);
+    const top = Math.min(hi, Math.max(-3 * lo, c ? c.load + 0.5 * Math.abs(c.load) : 0, -lo));
+    const pad = 0.08 * (top - lo);
+    yrange = [lo - pad, top + pad];
+  }
+  chart($('plot-curve'), { xlabel: 'contact size ℓ (m)', ylabel: 'load f (' + unit + ')', xlog: true, legend: 'tl', yrange, series });
 }
 
 // ---------------------------------------------------------------------------------------------
