@@ -275,7 +275,7 @@ impl Rng {
 
 #[test]
 fn fuzz_malformed_and_extreme_requests() {
-    const COUNT: usize = 600;
+    const COUNT: usize = 4000;
     const BUDGET: Duration = Duration::from_secs(90);
     let mut server = Server::start(&["--time-limit", "5"]);
     let paths = [
@@ -449,6 +449,8 @@ fn fuzz_malformed_and_extreme_requests() {
         let mut s = std::net::TcpStream::connect(&server.addr).unwrap();
         s.set_read_timeout(Some(Duration::from_secs(10))).unwrap();
         let _ = s.write_all(&raw);
+        // no more bytes: a server waiting for the announced body sees the end
+        let _ = s.shutdown(std::net::Shutdown::Write);
         let mut buf = Vec::new();
         let _ = s.read_to_end(&mut buf);
         let head = String::from_utf8_lossy(&buf[..buf.len().min(16)]).to_string();
@@ -547,4 +549,63 @@ fn load_test_throughput_latency_memory() {
     );
     let mut c = Client::connect(&server.addr);
     assert_eq!(c.get("/api/v1/cylinder?S=0.3&F=0").status, 200);
+}
+
+#[test]
+fn time_limit_slots_and_hosts() {
+    // a solve longer than the time limit: 422 with the message; the server goes on answering
+    let server = Server::start(&["--time-limit", "0.2", "--jobs", "1"]);
+    let mut c = Client::connect(&server.addr);
+    let slow = "/api/v1/curve?geometry=sphere&radius=1e-3&shear-modulus=1000&surface-tension=0.02&work-of-adhesion=0.001&points=1001";
+    let t = Instant::now();
+    let r = c.get(slow);
+    assert_eq!(r.status, 422, "{}", r.text());
+    assert!(r.json()["error"]
+        .as_str()
+        .unwrap()
+        .contains("time limit of 0.2 s"));
+    assert!(t.elapsed() < Duration::from_secs(3), "{:?}", t.elapsed());
+    // the one slot is still taken by the slow solve: a request waits, then gets its answer or a
+    // 503 (busy), never a hang; once the slow solve ends, answers again
+    let r = c.get("/api/v1/cylinder?S=0.3&F=0");
+    assert!(
+        r.status == 200 || r.status == 503,
+        "{} {}",
+        r.status,
+        r.text()
+    );
+    let t = Instant::now();
+    loop {
+        let r = c.get("/api/v1/cylinder?S=0.3&F=0");
+        if r.status == 200 {
+            break;
+        }
+        assert!(
+            t.elapsed() < Duration::from_secs(30),
+            "no answer after the slow solve"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    // hosts: a bad one is refused with the flag's name; a non-loopback one is warned about
+    let out = web::cli(&["serve", "--host", "example.org", "--port", "0"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("invalid --host example.org"));
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_elastocap"))
+        .args(["serve", "--host", "0.0.0.0", "--port", "0"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    std::io::BufRead::read_line(
+        &mut std::io::BufReader::new(child.stderr.take().unwrap()),
+        &mut line,
+    )
+    .unwrap();
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(
+        line.starts_with("warning: serving on 0.0.0.0, not a loopback address"),
+        "{line}"
+    );
 }

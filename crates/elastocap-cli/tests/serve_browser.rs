@@ -274,6 +274,20 @@ fn slide(d: &Driver, key: &str, n: usize) -> Vec<f64> {
     last_redraws(d, n)
 }
 
+/// Sets the `<select id=ID>` to `value` as a user would (a change event) and waits for the
+/// redraw.
+fn change(d: &Driver, id: &str, value: &str) {
+    let before = d.js("return window.elastocap.redraws").as_u64().unwrap();
+    d.js(&format!(
+        "const g = document.getElementById('{id}'); g.value = '{value}'; \
+         g.dispatchEvent(new Event('change')); return true"
+    ));
+    d.wait(
+        "the redraw after a change",
+        &format!("return window.elastocap.redraws > {before} && !window.elastocap.busy()"),
+    );
+}
+
 const RIGHT: &str = "\u{E014}";
 const LEFT: &str = "\u{E012}";
 
@@ -346,8 +360,36 @@ fn explorer_and_calculator_in_chromium() {
     );
     d.screenshot(&docs.join("explorer.png"));
 
+    // an elastic layer under the cylinder (T = 1, bonded, nu = 0.5)
+    change(&d, "x-substrate", "layer");
+    let want = cli_json(&[
+        "cylinder",
+        "-S",
+        &s,
+        "-F",
+        "-0.5",
+        "--layer",
+        "1",
+        "--base",
+        "bonded",
+        "--poisson",
+        "0.5",
+        "--json",
+    ]);
+    assert_eq!(
+        shown(&d, "#out-A"),
+        want["A"].as_f64().unwrap(),
+        "layer A at S = {s}"
+    );
+    let sweep = d.series("plot-sweep");
+    assert!(
+        sweep.iter().any(|g| g.starts_with("layer T = 1")),
+        "{sweep:?}"
+    );
+    change(&d, "x-substrate", "half-space");
+
     // sphere
-    d.js("const g = document.getElementById('x-geometry'); g.value = 'sphere'; g.dispatchEvent(new Event('change')); return true");
+    change(&d, "x-geometry", "sphere");
     d.settled();
     let _ = slide(&d, RIGHT, 1); // the first sphere redraw also fetches its zero-load curve
     let sph = slide(&d, LEFT, 8);

@@ -240,8 +240,9 @@ pub const ENDPOINTS: &[Endpoint] = &[
 /// bounded work per request, whatever the CLI allows.
 fn count_cap(endpoint: &Endpoint, key: &str) -> Option<usize> {
     match (endpoint.words[0], key) {
-        ("pulloff-sweep", "points") => Some(200),
+        ("pulloff-sweep", "points") => Some(50),
         ("sweep", "points") => Some(400),
+        ("curve", "points") => Some(1001),
         (_, "points") => Some(5001),
         ("similarity", "at") => Some(1000),
         _ => None,
