@@ -3,7 +3,7 @@
 //! for comparison, and base64 (WebDriver screenshots). No dependency beyond std and serde_json.
 #![allow(dead_code)] // each test crate uses a different subset
 
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{BufRead, BufReader, Write};
 use std::net::TcpStream;
 use std::process::{Child, Command, Output, Stdio};
 use std::time::Duration;
