@@ -503,6 +503,25 @@ fn explorer_and_calculator_in_chromium() {
     );
     assert!(d.text(".err[data-for=\"radius\"]").contains("--radius"));
 
+    // the state in the URL reproduces a view; the SVG downloads are standalone documents
+    d.goto(&format!(
+        "{}/?view=explorer&x.geometry=sphere&x.S=10&x.given=A&x.value=1.5",
+        server.url()
+    ));
+    d.settled();
+    let want = cli_json(&["sphere", "-S", "10", "-A", "1.5", "--json"]);
+    assert_eq!(
+        shown(&d, "#out-F"),
+        want["F"].as_f64().unwrap(),
+        "the view from the URL"
+    );
+    assert_eq!(d.value("#x-geometry"), "sphere");
+    let svg = d.js("return svgText('plot-profile')");
+    let svg = svg.as_str().unwrap();
+    assert!(svg.starts_with("<?xml") && svg.contains("xmlns=\"http://www.w3.org/2000/svg\""));
+    assert!(svg.contains("data-series=\"free surface H(X)\""));
+    assert_eq!(d.console_errors(), Vec::<String>::new(), "console errors");
+
     let (mut c1, mut s1) = (cyl.clone(), sph.clone());
     let (mc, ms) = (median(&mut c1), median(&mut s1));
     println!(

@@ -282,14 +282,14 @@ impl IntoResponse for ApiError {
     }
 }
 
-/// Decodes `%XX` and `+` of a query component (invalid escapes are kept as they are).
+/// Decodes the `%XX` escapes of a query component (invalid escapes are kept as they are). A `+`
+/// stays a plus sign (`S=1e+3`): no value of the CLI holds a space (write `%20` if one must).
 fn percent_decode(s: &str) -> Result<String, ApiError> {
     let b = s.as_bytes();
     let mut out = Vec::with_capacity(b.len());
     let mut i = 0;
     while i < b.len() {
         match b[i] {
-            b'+' => out.push(b' '),
             b'%' if i + 2 < b.len() => {
                 let hex = std::str::from_utf8(&b[i + 1..i + 3]).ok();
                 match hex.and_then(|h| u8::from_str_radix(h, 16).ok()) {
@@ -843,6 +843,6 @@ mod tests {
             .unwrap_err()
             .message
             .contains("invalid key 'profile'"));
-        assert_eq!(percent_decode("a%2Cb+c%zz%4").unwrap(), "a,b c%zz%4");
+        assert_eq!(percent_decode("a%2Cb+c%zz%4%20").unwrap(), "a,b+c%zz%4 ");
     }
 }
