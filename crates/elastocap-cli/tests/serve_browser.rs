@@ -402,6 +402,18 @@ fn explorer_and_calculator_in_chromium() {
     );
     assert_eq!(shown(&d, "#out-F"), want["F"].as_f64().unwrap());
 
+    // the sphere on a layer is not solved: the library's message next to the layer's field
+    d.js("const g = document.getElementById('x-substrate'); g.value = 'layer'; g.dispatchEvent(new Event('change')); return true");
+    d.wait(
+        "the message next to the layer",
+        "return document.querySelector('.err[data-for=\"layer\"]').textContent.length > 0 && !window.elastocap.busy()",
+    );
+    assert_eq!(
+        d.text(".err[data-for=\"layer\"]"),
+        cli_error(&["sphere", "-S", &s, "-F", "-0.5", "--layer", "1", "--json"])
+    );
+    change(&d, "x-substrate", "half-space");
+
     // a bad value: the CLI's message next to the field
     d.clear("#x-S");
     d.keys("#x-S", "abc");

@@ -75,11 +75,28 @@ function clearErrors(form, general) {
   $(general).textContent = '';
 }
 
+/**
+ * The flag a message is about: `invalid --radius …`, clap's `… for '--tension <S>'`, the last
+ * flag before the first colon (`--layer 1 --poisson 0.7: invalid nu …`), else the first named.
+ */
+function flagOf(message) {
+  const direct = /invalid --([a-z][a-z-]*)/.exec(message) || /for '--([a-z][a-z-]*)/.exec(message);
+  if (direct) return direct[1];
+  const head = message.split(': ')[0];
+  const before = head.match(/--[a-z][a-z-]*/g);
+  if (before && head !== message) return before[before.length - 1].slice(2);
+  const any = /--([a-z][a-z-]*)/.exec(message);
+  return any ? any[1] : null;
+}
+
 /** Shows `message` (the CLI's words) next to the field of the flag it names, else generally. */
 function showError(form, general, message) {
-  const m = /--([a-z][a-z-]*)/.exec(message);
-  const flag = m ? m[1] : null;
-  const slot = flag ? form.querySelector('.err[data-for="' + flag + '"]') : null;
+  const flag = flagOf(message);
+  let slot = flag ? form.querySelector('.err[data-for="' + flag + '"]') : null;
+  if (!slot) {
+    // no flag named: a field whose alias the message names (e.g. "the sphere on a layer")
+    slot = Array.from(form.querySelectorAll('.err[data-alias]')).find((e) => new RegExp('\\b' + e.dataset.alias + '\\b').test(message)) || null;
+  }
   if (slot) {
     slot.textContent = message;
     const input = form.querySelector('[data-flag="' + flag + '"]');
