@@ -350,9 +350,13 @@ fn explorer_and_calculator_in_chromium() {
             "plot-sweep lacks {prefix}: {sweep:?}"
         );
     }
-    // the log–log stress
-    d.js("const s = document.getElementById('x-stress-scale'); s.value = 'log'; s.dispatchEvent(new Event('change')); return true");
-    assert!(d.series("plot-stress").iter().any(|g| g == "inside |σ|"));
+    let log = d.series("plot-stress-log");
+    for n in ["inside |σ|", "outside |σ|"] {
+        assert!(
+            log.iter().any(|g| g == n),
+            "plot-stress-log lacks {n}: {log:?}"
+        );
+    }
     assert_eq!(
         d.console_errors(),
         Vec::<String>::new(),

@@ -243,9 +243,9 @@ function svgText(id) {
 // ---------------------------------------------------------------------------------------------
 // State in the URL
 
-const X_KEYS = ['geometry', 'substrate', 'layer', 'base', 'poisson', 'S', 'given', 'value', 'stress'];
+const X_KEYS = ['geometry', 'substrate', 'layer', 'base', 'poisson', 'S', 'given', 'value'];
 const C_KEYS = ['geometry', 'radius', 'modulus', 'mu', 'E', 'nu', 'gamma', 'W', 'given', 'value', 'thickness', 'base', 'reflen'];
-const xField = { geometry: 'x-geometry', substrate: 'x-substrate', layer: 'x-layer', base: 'x-base', poisson: 'x-poisson', S: 'x-S', value: 'x-value', stress: 'x-stress-scale' };
+const xField = { geometry: 'x-geometry', substrate: 'x-substrate', layer: 'x-layer', base: 'x-base', poisson: 'x-poisson', S: 'x-S', value: 'x-value' };
 const cField = { geometry: 'c-geometry', radius: 'c-radius', modulus: 'c-modulus', mu: 'c-mu', E: 'c-E', nu: 'c-nu', gamma: 'c-gamma', W: 'c-W', value: 'c-value', thickness: 'c-thickness', base: 'c-base', reflen: 'c-reflen' };
 let view = 'explorer';
 
@@ -330,7 +330,7 @@ async function runExplorer() {
       if (prof.ok) {
         const rows = parseCsv(prof.text);
         drawProfile(rows, sol.json);
-        drawStress(rows);
+        drawStress(rows, sol.json.units);
       }
       await drawSweep(geometry, params, sol.json, false);
       const ms = performance.now() - t0;
@@ -398,28 +398,25 @@ function drawProfile(rows, s) {
   text(g, ex + 46, ey + 30, 'u(1⁻) = 1, u(1⁺) = 1 − A = ' + sig(s.u_edge), { fill: '#b3261e' });
 }
 
-function drawStress(rows) {
-  const log = $('x-stress-scale').value === 'log';
+function drawStress(rows, units) {
+  const unit = units && units.stress ? units.stress.replace('mu', 'μ').replace(' l', ' ℓ').replace('l/', 'ℓ/') : 'μℓ/R';
   const inside = rows.filter((r) => r.region === 'inside');
   const outside = rows.filter((r) => r.region === 'outside');
-  if (log) {
-    chart($('plot-stress'), {
-      xlabel: '|X − 1|', ylabel: '|stress| (units of 2μℓ/(πR))', xlog: true, ylog: true, legend: 'bl',
-      series: [
-        { name: 'inside |σ|', points: inside.map((r) => [Math.abs(r.X_minus_1), Math.abs(r.stress)]), color: '#1f5fa8' },
-        { name: 'outside |σ|', points: outside.map((r) => [Math.abs(r.X_minus_1), Math.abs(r.stress)]), color: '#c76b00' },
-      ],
-    });
-  } else {
-    const xmax = 2;
-    chart($('plot-stress'), {
-      xlabel: 'X = x/ℓ', ylabel: 'stress (units of 2μℓ/(πR))', legend: 'br', xrange: [0, xmax],
-      series: [
-        { name: 'inside', points: inside.map((r) => [r.X, r.stress]), color: '#1f5fa8' },
-        { name: 'outside', points: outside.filter((r) => r.X <= xmax).map((r) => [r.X, r.stress]), color: '#c76b00' },
-      ],
-    });
-  }
+  const xmax = 2;
+  chart($('plot-stress'), {
+    xlabel: 'X = x/ℓ', ylabel: 'stress (units of ' + unit + ')', legend: 'br', xrange: [0, xmax],
+    series: [
+      { name: 'inside', points: inside.map((r) => [r.X, r.stress]), color: '#1f5fa8' },
+      { name: 'outside', points: outside.filter((r) => r.X <= xmax).map((r) => [r.X, r.stress]), color: '#c76b00' },
+    ],
+  });
+  chart($('plot-stress-log'), {
+    xlabel: '|X − 1|', ylabel: '|stress| (units of ' + unit + ')', xlog: true, ylog: true, legend: 'bl',
+    series: [
+      { name: 'inside |σ|', points: inside.map((r) => [Math.abs(r.X_minus_1), Math.abs(r.stress)]), color: '#1f5fa8' },
+      { name: 'outside |σ|', points: outside.map((r) => [Math.abs(r.X_minus_1), Math.abs(r.stress)]), color: '#c76b00' },
+    ],
+  });
 }
 
 async function drawSweep(geometry, params, s, force) {
@@ -645,7 +642,6 @@ function init() {
   for (const id of ['x-value', 'x-layer', 'x-poisson']) $(id).addEventListener('input', explorerInput);
   for (const id of ['x-geometry', 'x-substrate', 'x-base']) $(id).addEventListener('change', explorerInput);
   document.querySelectorAll('input[name="given"]').forEach((r) => r.addEventListener('change', explorerInput));
-  $('x-stress-scale').addEventListener('change', () => { writeUrl(); if (xLast && xLast.profText) drawStress(parseCsv(xLast.profText)); });
   xForm.addEventListener('submit', (e) => e.preventDefault());
   cForm.addEventListener('submit', (e) => e.preventDefault());
   cForm.querySelectorAll('input:not([type=radio])').forEach((i) => i.addEventListener('input', calcInput));
