@@ -482,6 +482,24 @@ mod tests {
     }
 
     #[test]
+    fn capture_takes_what_a_command_prints_and_ends_with_it() {
+        let (r, c) = capture(|| {
+            outln!("one {}", 1).unwrap();
+            write_stdout(b"two").unwrap();
+            errln!("warning: {}", "three");
+            7
+        });
+        assert_eq!(r, 7);
+        assert_eq!(c.stdout, b"one 1\ntwo");
+        assert_eq!(c.stderr, ["warning: three"]);
+        assert!(!capturing());
+        // a panic inside ends the capture too
+        let caught = std::panic::catch_unwind(|| capture(|| panic!("boom")));
+        assert!(caught.is_err());
+        assert!(!capturing());
+    }
+
+    #[test]
     fn plan_refuses_the_same_file_twice() {
         let a = temp_dir("twice");
         let x = a.join("x.csv");
