@@ -3,7 +3,8 @@
 //! slider with the keyboard and types a load, waits for the redraw, checks that the shown
 //! numbers equal the CLI's JSON, that the plots hold their series, that a bad value shows the
 //! CLI's message next to its field, that the console has no errors; measures the redraw
-//! latency (cylinder ≤ 100 ms, sphere ≤ 300 ms) and saves screenshots to docs/.
+//! latency (cylinder ≤ 100 ms, sphere ≤ 300 ms) and saves screenshots (to docs/ with
+//! `ELASTOCAP_UPDATE_SCREENSHOTS=1`, else to the test's scratch directory).
 //!
 //! Needs Debian's `chromium` and `chromium-driver` (`.ci/run` installs them): without them the
 //! test fails with the command to install them.
@@ -295,7 +296,13 @@ const LEFT: &str = "\u{E012}";
 fn explorer_and_calculator_in_chromium() {
     let server = Server::start(&[]);
     let d = Driver::start();
-    let docs = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs");
+    // screenshots go to the test's scratch directory; to docs/ (the README's pictures) only
+    // when asked, so that running the tests leaves the checkout clean
+    let docs = if std::env::var_os("ELASTOCAP_UPDATE_SCREENSHOTS").is_some() {
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs")
+    } else {
+        std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+    };
     d.goto(&format!("{}/?x.S=0.3&x.value=0", server.url()));
     d.settled();
     assert_eq!(
