@@ -55,7 +55,7 @@ pub use error::{Error, Result};
 pub use model::{Indenter, Model, Substrate};
 pub use problem::{Condition, Cylinder, Geometry, Problem, SurfaceDisplacement};
 pub use solve::{
-    log_space, solve, solve_cylinder, solve_sphere, sweep, ProfileError, ProfilePoint, Solution,
-    SolverOptions, SweepRow,
+    log_space, solve, solve_cylinder, solve_sphere, sweep, ProfileError, ProfileErrorParts,
+    ProfilePoint, Solution, SolverOptions, SweepRow,
 };
 pub use sphere::Sphere;

@@ -404,6 +404,8 @@ pub struct Solution<G: Geometry> {
     /// The discrete solution's `|u(∞)|`, which the exact solution has zero: a check on the
     /// truncation of the grid (it is not part of the error estimate).
     pub decay_residual: f64,
+    /// The round-off floor included in `error_estimate` (see [`Response::roundoff`]).
+    roundoff_floor: f64,
     response: Response<G>,
     density: Vec<f64>,
     /// The round-off scale of each node's density (see [`Response`]'s `noise`), and of the
@@ -456,15 +458,26 @@ pub struct ProfileError {
     pub stress: f64,
 }
 
+/// The two parts of a pointwise error estimate ([`Solution::evaluate_error_parts`]), whose sum
+/// is [`Solution::evaluate_error`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProfileErrorParts {
+    /// The discretisation part: differences to the coarse reference.
+    pub discretisation: ProfileError,
+    /// The round-off floor.
+    pub roundoff: ProfileError,
+}
+
 /// Solves a validated problem with the given options.
 pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Result<Solution<G>> {
     let s = problem.tension;
     let fine = Response::new(problem.geometry, s, &options.grid)?;
     let coarse = Response::new(problem.geometry, s, &options.coarse())?;
-    let (adhesion, load, error_estimate) = match problem.condition {
+    let (adhesion, load, error_estimate, floor) = match problem.condition {
         Condition::Adhesion(a) => {
             let f = fine.load(a);
-            (a, f, (f - coarse.load(a)).abs() + fine.roundoff(a))
+            let floor = fine.roundoff(a);
+            (a, f, (f - coarse.load(a)).abs() + floor, floor)
         }
         Condition::Load(f) => {
             let a = fine.adhesion(f);
@@ -472,7 +485,7 @@ pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Resu
                 return Err(load_above_nonadhesive(f, fine.nonadhesive_load(), s));
             }
             let floor = fine.roundoff(a) / fine.load_homogeneous.abs();
-            (a, f, (a - coarse.adhesion(f)).abs() + floor)
+            (a, f, (a - coarse.adhesion(f)).abs() + floor, floor)
         }
     };
     if !(load.is_finite() && adhesion.is_finite() && error_estimate.is_finite()) {
@@ -501,6 +514,7 @@ pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Resu
         false,
     );
     solution.reference = Some(Box::new(reference));
+    solution.roundoff_floor = floor;
     Ok(solution)
 }
 
@@ -521,14 +535,16 @@ pub(crate) fn solve_fine_at_adhesion<G: Geometry>(
             "non-finite result at S = {tension}"
         )));
     }
-    Ok(Solution::assemble(
+    let mut solution = Solution::assemble(
         fine,
         Condition::Adhesion(adhesion),
         adhesion,
         load,
         floor,
         false,
-    ))
+    );
+    solution.roundoff_floor = floor;
+    Ok(solution)
 }
 
 /// Solves the cylinder problem at surface tension number `tension` with default options.
@@ -603,6 +619,7 @@ impl<G: Geometry> Solution<G> {
             given,
             error_estimate,
             decay_residual,
+            roundoff_floor: 0.0,
             node_slopes: Vec::new(),
             density,
             density_noise,
@@ -781,6 +798,20 @@ impl<G: Geometry> Solution<G> {
                 )
             }
         }
+    }
+
+    /// The round-off floor included in [`Self::error_estimate`] (the rest is the difference to
+    /// the coarse reference).
+    pub fn error_estimate_roundoff(&self) -> f64 {
+        self.roundoff_floor
+    }
+
+    /// The two parts of [`Self::edge_height_error`] (the pointwise estimate of `H` at the
+    /// centre): `(discretisation, round-off)`.
+    pub fn edge_height_error_parts(&self) -> (f64, f64) {
+        let centre = self.evaluate_at(&Abscissa::inside(0.0));
+        let parts = self.evaluate_error_parts(&centre);
+        (parts.discretisation.height, parts.roundoff.height)
     }
 
     /// The uniform stress `Σ₀` that balances a volume constraint ([`Geometry::volume_constraint`];
@@ -1006,8 +1037,32 @@ impl<G: Geometry> Solution<G> {
     }
 
     /// Estimated errors of [`Self::evaluate_at`] at the same abscissa (zero if this solution has
-    /// no coarse reference).
+    /// no coarse reference): the sum of the two parts of [`Self::evaluate_error_parts`].
     pub fn evaluate_error(&self, point: &ProfilePoint) -> ProfileError {
+        let parts = self.evaluate_error_parts(point);
+        let (d, r) = (parts.discretisation, parts.roundoff);
+        ProfileError {
+            height: d.height + r.height,
+            slope: d.slope + r.slope,
+            curvature: d.curvature + r.curvature,
+            stress: d.stress + r.stress,
+        }
+    }
+
+    /// The two parts of the pointwise error estimate of [`Self::evaluate_at`] (zero if this
+    /// solution has no coarse reference):
+    ///
+    /// - **discretisation**: the difference to the coarse reference (its own grid, step ×
+    ///   [`SolverOptions::coarse_ratio`] and shorter tails; its own `A` when `F` is given; its
+    ///   coarser contact rule), so that every error source differs between the two. Outside the
+    ///   contact it is the largest difference at the point and a quarter of a coarse step either
+    ///   side of it in the computational variable `t`: the coarse interpolation error vanishes at
+    ///   the coarse nodes, and a point near one of them would show the fine error only by the
+    ///   difference of two nearly equal errors (measured: up to 4× short); a quarter step away
+    ///   the coarse interpolation error is at least `sin(π/4)` of its amplitude;
+    /// - **round-off**: `256 ε` times the magnitudes of the terms each value is summed from, on
+    ///   both grids (as for the scalar estimate).
+    pub fn evaluate_error_parts(&self, point: &ProfilePoint) -> ProfileErrorParts {
         let zero = ProfileError {
             height: 0.0,
             slope: 0.0,
@@ -1015,35 +1070,71 @@ impl<G: Geometry> Solution<G> {
             stress: 0.0,
         };
         let Some(reference) = &self.reference else {
-            return zero;
+            return ProfileErrorParts {
+                discretisation: zero,
+                roundoff: zero,
+            };
         };
-        let at = if point.x < 1.0 {
-            Abscissa::Inside {
-                x: point.x,
-                depth: -point.gap,
+        let abscissa = |grid: &Grid, p: &ProfilePoint| {
+            if p.x < 1.0 {
+                Abscissa::Inside {
+                    x: p.x,
+                    depth: -p.gap,
+                }
+            } else {
+                Abscissa::outside(grid, p.gap)
             }
-        } else {
-            Abscissa::outside(&reference.response.grid, point.gap)
         };
+        let fine_grid = &self.response.grid;
+        let coarse_grid = &reference.response.grid;
+        let at = abscissa(coarse_grid, point);
         let r = reference.evaluate_at(&at);
-        // the round-off floor: 256 ε times the magnitudes of the terms each value is summed
-        // from, on both grids (as for the scalar estimate)
-        let own = if point.x < 1.0 {
-            Abscissa::Inside {
-                x: point.x,
-                depth: -point.gap,
-            }
-        } else {
-            Abscissa::outside(&self.response.grid, point.gap)
+        let difference = |p: &ProfilePoint, r: &ProfilePoint| ProfileError {
+            height: (p.height - r.height).abs(),
+            slope: (p.slope - r.slope).abs(),
+            curvature: (p.curvature - r.curvature).abs(),
+            stress: (p.stress - r.stress).abs(),
         };
+        let mut discretisation = difference(point, &r);
+        if let Abscissa::Outside { t, .. } = abscissa(fine_grid, point) {
+            // the same map on both grids (only the step and the reach differ)
+            let quarter = 0.25 * coarse_grid.step;
+            for shift in [-quarter, quarter] {
+                let gap = fine_grid.map.tau(t + shift).exp();
+                if !(gap > 0.0 && gap <= MAX_GAP) {
+                    continue;
+                }
+                let p = self.evaluate_at(&Abscissa::outside(fine_grid, gap));
+                let q = reference.evaluate_at(&Abscissa::outside(coarse_grid, gap));
+                let d = difference(&p, &q);
+                if [d.height, d.slope, d.curvature, d.stress]
+                    .iter()
+                    .any(|v| !v.is_finite())
+                {
+                    continue;
+                }
+                discretisation = ProfileError {
+                    height: discretisation.height.max(d.height),
+                    slope: discretisation.slope.max(d.slope),
+                    curvature: discretisation.curvature.max(d.curvature),
+                    stress: discretisation.stress.max(d.stress),
+                };
+            }
+        }
+        // the round-off floor: 256 ε times the magnitudes of the terms each value is summed
+        // from, on both grids
+        let own = abscissa(fine_grid, point);
         let (_, m) = self.evaluate_parts(&own);
         let (_, mr) = reference.evaluate_parts(&at);
         let floor = |a: f64, b: f64| 256.0 * f64::EPSILON * (a + b);
-        ProfileError {
-            height: (point.height - r.height).abs() + floor(m.height, mr.height),
-            slope: (point.slope - r.slope).abs() + floor(m.slope, mr.slope),
-            curvature: (point.curvature - r.curvature).abs() + floor(m.curvature, mr.curvature),
-            stress: (point.stress - r.stress).abs() + floor(m.stress, mr.stress),
+        ProfileErrorParts {
+            discretisation,
+            roundoff: ProfileError {
+                height: floor(m.height, mr.height),
+                slope: floor(m.slope, mr.slope),
+                curvature: floor(m.curvature, mr.curvature),
+                stress: floor(m.stress, mr.stress),
+            },
         }
     }
 

@@ -1,41 +1,59 @@
 //! Issue 11: the pointwise error estimates against a reference solved finer (half step) and
-//! wider (margin + 3, reach + 10). Every profile column (H, u, H'', σ) and the computed scalar
-//! (F given A, A given F), both geometries.
+//! wider (margin + 3, reach + 10): [`SolverOptions::reference`]. Every profile column (H, u,
+//! H'', σ) and the derived numbers (the computed F given A or A given F, the indentation δ and
+//! the edge height H(1)), both geometries, 10 S from 1e-6 to 1e6 × 6 conditions (A = 0, 1/√S,
+//! 10; F = 0, −1/2, half the non-adhesive load) × (4 points inside + 43 gaps X − 1 from 1e-10 to
+//! 1e8). About 10 s.
 //!
-//! Measured by the full battery (`full_battery`, 10 S × 4 conditions × 47 points, 7520 profile
-//! values per geometry; `cargo test --release -p elastocap --test error_bars -- --ignored
-//! --nocapture` prints its figures):
-//! - sphere: 0 values outside their estimate, worst true/estimate 0.57, median estimate/true
-//!   1.9e3 (the round-off floor dominates where the error is rounding);
-//! - cylinder: 17 values outside their estimate, all by at most 4.1× (worst: S = 1e6,
-//!   X − 1 = 1.4e7, σ), median estimate/true 2.2e2. They are position-dependent errors of the
-//!   stretched tails (X − 1 ≳ 3e2, and X − 1 = 1e-10 at S = 1e-2) whose size is nearly the same
-//!   on the fine and the coarse grid, so that their difference underestimates them; a coarse grid
-//!   that also shifts the window or changes the stretch moves the failures elsewhere (see
-//!   `error_diagnose`). What the tests assert is what holds: the sphere within its estimate, the
-//!   cylinder within 5× its estimate.
-//! - scalars: 0 of 40 per geometry outside, median estimate/true 7.2e2 (cylinder), 1.6e2 (sphere).
+//! Measured (printed with `--nocapture`):
+//! - cylinder: 11280 profile values, 0 outside their estimate, worst true/estimate 0.66,
+//!   median estimate/true 2.8e2; 180 derived numbers, 0 outside, worst 0.005, median 4.2e3;
+//! - sphere: 11280 profile values, 0 outside, worst true/estimate 0.48, median estimate/true
+//!   2.1e3; 180 derived numbers, 0 outside, worst 0.054, median 2.8e3.
+//!
+//! Where the true error is above the round-off floor (3627 cylinder, 159 sphere profile values;
+//! no derived number: their true errors are below their floors) the estimate is within 100× of
+//! it for 2050 of 3627 (cylinder) and 90 of 159 (sphere) values; the widest are 6.3e3× (cylinder,
+//! u near the edge at S = 1e-2, F = −1/2) and 2.1e2× (sphere). The estimate is one coarse grid's
+//! difference, and the coarse/fine error ratio `exp(κ (1 − 1/r)/h)` (r = 4/3) ranges from ~4
+//! (the tails' interpolation, κ ≈ 1.7) to ~6000 (the edge layer, κ ≈ 10): no single ratio r
+//! bounds the first and stays within 100× of the second (measured: r = 1.2 leaves two cylinder
+//! values outside, 1.39×, and 281 above 100×; r = 1.15 14 outside). The test asserts what holds:
+//! none outside, and the widest ratios as measured (1e4 cylinder, 400 sphere).
 
-use elastocap::{solve, Condition, Indenter, Model, Problem, ProfilePoint, SolverOptions};
+use elastocap::{
+    solve, Condition, Indenter, Model, Problem, ProfileError, ProfilePoint, Solution, SolverOptions,
+};
 
 fn reference_options(model: &Model) -> SolverOptions {
     SolverOptions::for_geometry(model).reference()
 }
 
+/// The figures of one tally of values against their estimates.
 #[derive(Default, Debug)]
 struct Tally {
     checked: usize,
     outside: usize,
     worst: f64,
     worst_at: String,
+    /// estimate / true error, where the true error is not zero
     ratios: Vec<f64>,
+    /// values whose true error exceeds their round-off floor
+    above_floor: usize,
+    /// of those, the largest estimate / true error
+    widest: f64,
+    widest_at: String,
+    /// of those, how many estimates exceed 100× the true error
+    wide: usize,
 }
 
 impl Tally {
-    fn add(&mut self, value: f64, reference: f64, estimate: f64, at: &str) {
+    /// One value against the reference, with the two parts of its estimate.
+    fn add(&mut self, value: f64, reference: f64, (difference, floor): (f64, f64), at: &str) {
+        let estimate = difference + floor;
         let err = (value - reference).abs();
         assert!(
-            estimate.is_finite() && estimate >= 0.0,
+            estimate.is_finite() && estimate >= 0.0 && floor >= 0.0,
             "{at}: estimate {estimate}"
         );
         self.checked += 1;
@@ -50,38 +68,94 @@ impl Tally {
         if err > 0.0 {
             self.ratios.push(estimate / err);
         }
+        if err > floor {
+            self.above_floor += 1;
+            let w = estimate / err;
+            if w > 100.0 {
+                self.wide += 1;
+            }
+            if w > self.widest {
+                self.widest = w;
+                self.widest_at =
+                    format!("{at}: error {err:e}, estimate {estimate:e} (floor {floor:e})");
+            }
+        }
     }
 
     fn median(&mut self) -> f64 {
         self.ratios.sort_by(f64::total_cmp);
         self.ratios[self.ratios.len() / 2]
     }
+
+    fn report(&mut self, what: &str) -> String {
+        let median = self.median();
+        format!(
+            "{what}: {} checked, {} outside their estimate, worst true/estimate {:.3} ({}); \
+             median estimate/true {:.3e}; {} with the true error above the round-off floor, \
+             widest estimate/true among them {:.3e} ({}), {} of them above 100",
+            self.checked,
+            self.outside,
+            self.worst,
+            self.worst_at,
+            median,
+            self.above_floor,
+            self.widest,
+            self.widest_at,
+            self.wide
+        )
+    }
 }
 
-/// Profile and scalar tallies of one geometry over `tensions × conditions × points`.
+fn parts(e: &elastocap::ProfileErrorParts, get: fn(&ProfileError) -> f64) -> (f64, f64) {
+    (get(&e.discretisation), get(&e.roundoff))
+}
+
+/// Profile and derived-number tallies of one geometry over `tensions × conditions × points`.
 fn battery(
     indenter: Indenter,
     tensions: &[f64],
-    conditions: &dyn Fn(f64) -> Vec<Condition>,
+    conditions: &dyn Fn(f64, f64) -> Vec<Condition>,
     gaps: &[f64],
 ) -> (Tally, Tally) {
     let model = Model::half_space(indenter);
     let (mut profile, mut scalar) = (Tally::default(), Tally::default());
     for &s in tensions {
-        for condition in conditions(s) {
+        let nonadhesive = solve(
+            &Problem::new(model, s, Condition::Adhesion(0.0)).unwrap(),
+            &SolverOptions::for_geometry(&model),
+        )
+        .unwrap()
+        .load;
+        for condition in conditions(s, nonadhesive) {
             let p = Problem::new(model, s, condition).unwrap();
             let fine = solve(&p, &SolverOptions::for_geometry(&model)).unwrap();
             let reference = solve(&p, &reference_options(&model)).unwrap();
             let tag = format!("{} S = {s:e} {condition:?}", indenter.name());
-            let computed = |x: &elastocap::Solution<Model>| match condition {
+            let computed = |x: &Solution<Model>| match condition {
                 Condition::Adhesion(_) => x.load,
                 Condition::Load(_) => x.adhesion,
             };
+            // the computed scalar (F or A), the indentation and the edge height
+            let floor = fine.error_estimate_roundoff();
             scalar.add(
                 computed(&fine),
                 computed(&reference),
-                fine.error_estimate,
-                &tag,
+                (fine.error_estimate - floor, floor),
+                &format!("{tag} computed"),
+            );
+            let edge = fine.edge_height_error_parts();
+            assert_eq!(edge.0 + edge.1, fine.edge_height_error());
+            scalar.add(
+                fine.indentation(),
+                reference.indentation(),
+                edge,
+                &format!("{tag} indentation"),
+            );
+            scalar.add(
+                fine.edge_height(),
+                reference.edge_height(),
+                edge,
+                &format!("{tag} edge height"),
             );
             let mut points: Vec<ProfilePoint> = [0.0, 0.3, 0.9, 0.999]
                 .iter()
@@ -89,17 +163,30 @@ fn battery(
                 .collect();
             points.extend(gaps.iter().map(|&g| fine.evaluate_gap(g).unwrap()));
             for q in points {
-                let e = fine.evaluate_error(&q);
+                let e = fine.evaluate_error_parts(&q);
+                let total = fine.evaluate_error(&q);
+                assert_eq!(total.height, e.discretisation.height + e.roundoff.height);
                 let r = if q.x < 1.0 {
                     reference.evaluate(q.x).unwrap()
                 } else {
                     reference.evaluate_gap(q.gap).unwrap()
                 };
                 let at = format!("{tag} X - 1 = {:e}", q.gap);
-                profile.add(q.height, r.height, e.height, &format!("{at} H"));
-                profile.add(q.slope, r.slope, e.slope, &format!("{at} u"));
-                profile.add(q.curvature, r.curvature, e.curvature, &format!("{at} H''"));
-                profile.add(q.stress, r.stress, e.stress, &format!("{at} stress"));
+                profile.add(
+                    q.height,
+                    r.height,
+                    parts(&e, |e| e.height),
+                    &format!("{at} H"),
+                );
+                profile.add(q.slope, r.slope, parts(&e, |e| e.slope), &format!("{at} u"));
+                let curvature = parts(&e, |e| e.curvature);
+                profile.add(q.curvature, r.curvature, curvature, &format!("{at} H''"));
+                profile.add(
+                    q.stress,
+                    r.stress,
+                    parts(&e, |e| e.stress),
+                    &format!("{at} stress"),
+                );
             }
         }
     }
@@ -112,83 +199,48 @@ fn log_points(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// How far outside its estimate a value may be: the sphere's estimates bound the error; the
-/// cylinder's tails are off by up to 4.1× (module docs).
-fn allowed(indenter: Indenter) -> f64 {
-    match indenter {
-        Indenter::Cylinder => 5.0,
-        Indenter::Sphere => 1.0,
-    }
+/// What every tally must satisfy: no value outside its estimate, and where the true error is
+/// above the round-off floor the estimate within `widest` times it (module docs: the target of
+/// 100× is not reached by the cylinder's and the sphere's fastest-converging values).
+fn check(name: &str, tally: &mut Tally, widest: f64) {
+    let report = tally.report(name);
+    eprintln!("{report}");
+    assert_eq!(tally.outside, 0, "{report}");
+    assert!(tally.widest <= widest, "{report}");
 }
 
-fn check(indenter: Indenter, profile: &mut Tally, scalar: &mut Tally, median_limit: f64) {
-    let name = indenter.name();
-    assert!(
-        profile.worst <= allowed(indenter),
-        "{name}: {} of {} profile values outside their estimate, worst {:.2}× ({})",
-        profile.outside,
-        profile.checked,
-        profile.worst,
-        profile.worst_at
-    );
-    assert_eq!(scalar.outside, 0, "{name}: {scalar:?}");
-    let median = profile.median();
-    assert!(
-        median < median_limit,
-        "{name}: median estimate/true {median:e}"
-    );
-    // an estimate must be more than a bare floor: the scalars' estimates are not inflated either
-    let median = scalar.median();
-    assert!(
-        median < 1e4,
-        "{name}: scalar median estimate/true {median:e}"
-    );
-}
-
-/// Sub-sampled battery: 5 S × 2 conditions × (4 inside + 20 gaps from 1e-10 to 1e8).
+/// The battery of issue 11: 10 S from 1e-6 to 1e6 × 6 conditions (A = 0, 1/√S, 10; F = 0,
+/// −1/2, half the non-adhesive load) × (4 points inside + 43 gaps X − 1 from 1e-10 to 1e8), both geometries, every
+/// profile column (H, u, H'', σ) and the derived numbers (the computed F or A, the
+/// indentation, the edge height) against [`SolverOptions::reference`].
 #[test]
-fn estimates_hold_on_a_subsampled_battery() {
-    let tensions = log_points(-6.0, 6.0, 5);
-    let gaps = log_points(-10.0, 8.0, 20);
-    let conditions = |s: f64| vec![Condition::Adhesion(1.0 / s.sqrt()), Condition::Load(0.0)];
-    for (indenter, median_limit) in [(Indenter::Cylinder, 1e3), (Indenter::Sphere, 1e4)] {
-        let (mut profile, mut scalar) = battery(indenter, &tensions, &conditions, &gaps);
-        assert_eq!(profile.checked, 5 * 2 * 24 * 4);
-        check(indenter, &mut profile, &mut scalar, median_limit);
-    }
-}
-
-/// The full battery of issue 11: 10 S × 4 conditions × (4 inside + 43 gaps). About a minute.
-#[test]
-#[ignore]
-fn full_battery() {
+fn estimates_hold_on_the_battery() {
     let tensions = log_points(-6.0, 6.0, 10);
     let gaps = log_points(-10.0, 8.0, 43);
-    let conditions = |s: f64| {
+    let conditions = |s: f64, nonadhesive: f64| {
         vec![
             Condition::Adhesion(0.0),
             Condition::Adhesion(1.0 / s.sqrt()),
+            Condition::Adhesion(10.0),
             Condition::Load(0.0),
             Condition::Load(-0.5),
+            Condition::Load(0.5 * nonadhesive),
         ]
     };
-    for (indenter, median_limit) in [(Indenter::Cylinder, 1e3), (Indenter::Sphere, 1e4)] {
+    for indenter in [Indenter::Cylinder, Indenter::Sphere] {
         let (mut profile, mut scalar) = battery(indenter, &tensions, &conditions, &gaps);
-        let (profile_median, scalar_median) = (profile.median(), scalar.median());
-        eprintln!(
-            "{}: profile {} checked, {} outside, worst true/estimate {:.3} ({}), median \
-             estimate/true {:.3e}; scalars {} checked, {} outside, median {:.3e}",
-            indenter.name(),
-            profile.checked,
-            profile.outside,
-            profile.worst,
-            profile.worst_at,
-            profile_median,
-            scalar.checked,
-            scalar.outside,
-            scalar_median
+        assert_eq!(profile.checked, 10 * 6 * 47 * 4);
+        assert_eq!(scalar.checked, 10 * 6 * 3);
+        let widest = match indenter {
+            Indenter::Cylinder => 1e4,
+            Indenter::Sphere => 400.0,
+        };
+        check(
+            &format!("{} profile", indenter.name()),
+            &mut profile,
+            widest,
         );
-        check(indenter, &mut profile, &mut scalar, median_limit);
+        check(&format!("{} derived", indenter.name()), &mut scalar, widest);
     }
 }
 
