@@ -361,6 +361,8 @@ pub struct PullOffReport {
     pub contact_size_error: f64,
     /// The indentation at pull-off (m), where computed.
     pub indentation_at_pull_off: Option<f64>,
+    /// Its estimated absolute error (m), where computed.
+    pub indentation_at_pull_off_error: Option<f64>,
     /// `S` at pull-off (`null` if infinite).
     #[serde(rename = "S")]
     #[schemars(with = "Option<f64>")]
@@ -422,6 +424,7 @@ impl PullOffReport {
             contact_size_at_pull_off: p.contact_size,
             contact_size_error: p.contact_size_error,
             indentation_at_pull_off: p.indentation,
+            indentation_at_pull_off_error: p.indentation_error,
             tension_number: p.tension_number,
             adhesion_number: p.adhesion_number,
             load_number: p.load_number,

@@ -279,6 +279,30 @@ fn family_load<G: Geometry>(g: G, m: f64, s: f64, step: f64) -> f64 {
     r.load(m * s)
 }
 
+/// `(m, F_c)` at `S_c` as [`pull_off_at`] computes them, on a grid of `step` with a stencil of
+/// step `delta` in `ln S` (a reference: finer in both).
+fn stationary_point<G: Geometry + Copy>(
+    g: G,
+    d: i32,
+    s_c: f64,
+    step: f64,
+    delta: f64,
+) -> (f64, f64) {
+    let grid = GridOptions {
+        step,
+        ..GridOptions::default()
+    };
+    let (mut fp, mut fh) = ([0.0; 5], [0.0; 5]);
+    for (i, k) in (-2i32..=2).enumerate() {
+        let r = Response::new(g, s_c * (f64::from(k) * delta).exp(), &grid).unwrap();
+        (fp[i], fh[i]) = (r.nonadhesive_load(), r.load_per_adhesion());
+    }
+    let dx = |f: &[f64; 5]| (f[0] - 8.0 * f[1] + 8.0 * f[3] - f[4]) / (12.0 * delta);
+    let d = f64::from(d);
+    let m = (d * fp[2] - dx(&fp)) / (s_c * (dx(&fh) + (1.0 - d) * fh[2]));
+    (m, fp[2] + m * s_c * fh[2])
+}
+
 fn check_pull_off<G: OuterSolution>(g: G, step: f64, f_c: f64, jkr_k: f64, coefficient: f64) {
     let d = g.load_exponent();
     let points: Vec<PullOff> = [1e-6, 1e-5, 1e-4]
@@ -294,6 +318,21 @@ fn check_pull_off<G: OuterSolution>(g: G, step: f64, f_c: f64, jkr_k: f64, coeff
         // the adhesion law holds at pull-off too: K_inner = K_outer(F_c), A_c S_c^{1/2} → K
         assert!(rel(g.jkr_adhesion(s, p.load), p.adhesion) < 1e-5 * (s / 1e-6).sqrt() * 10.0);
         assert!(p.error_estimate < 1e-7, "{p:?}");
+        // m and F_c within their estimates of a reference finer in the grid and the stencil
+        let (m_ref, f_ref) = stationary_point(g, d, s, 0.6 * step, 0.005);
+        assert!(
+            (p.adhesion_per_tension - m_ref).abs() <= p.adhesion_per_tension_error
+                && p.adhesion_per_tension_error < 1e-6 * m_ref,
+            "S_c = {s}: m {} vs {m_ref} (error {:e})",
+            p.adhesion_per_tension,
+            p.adhesion_per_tension_error
+        );
+        assert!(
+            (p.load - f_ref).abs() <= p.error_estimate,
+            "S_c = {s}: F_c {} vs {f_ref} (error {:e})",
+            p.load,
+            p.error_estimate
+        );
         // the JKR pull-off of the same material
         assert!(rel(p.jkr.tension, s) < 2.0 * s, "{p:?}");
     }

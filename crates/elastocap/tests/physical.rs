@@ -415,9 +415,23 @@ fn pull_off_accuracy_against_a_finer_grid() {
             p.force_error
         );
         assert!(p.force_error < 1e-8 * p.force.abs());
+        let name = format!("{} {}", ind.name(), control.name());
         assert!(
-            (p.contact_size - q.contact_size).abs()
-                <= p.contact_size_error.max(1e-9 * p.contact_size)
+            (p.contact_size - q.contact_size).abs() <= p.contact_size_error,
+            "{name}: l {} vs {} (error {:e})",
+            p.contact_size,
+            q.contact_size,
+            p.contact_size_error
+        );
+        // the indentation at pull-off, with its estimate (issue 11)
+        let (d, e, dq) = (
+            p.indentation.unwrap(),
+            p.indentation_error.unwrap(),
+            q.indentation.unwrap(),
+        );
+        assert!(
+            (d - dq).abs() <= e && e < 1e-9 * d.abs(),
+            "{name}: delta {d} vs {dq} (error {e:e})"
         );
     }
 }

@@ -504,8 +504,12 @@ pub struct PullOff {
     pub load: f64,
     /// The material constant `m = A/S`.
     pub adhesion_per_tension: f64,
+    /// Estimated absolute error of `adhesion_per_tension` where it is computed
+    /// ([`pull_off_at`]; zero where it is given, [`pull_off`]): as for `error_estimate`.
+    pub adhesion_per_tension_error: f64,
     /// Estimated absolute error of `load`: the difference to the same computation on the grid
-    /// coarser by 4/3.
+    /// coarser by 4/3, the stencil's truncation (the difference to the stencil of twice the
+    /// step) and the rounding of the loads propagated through the stencil.
     pub error_estimate: f64,
     /// The JKR pull-off of the same family (`F_c = −3` cylinder, `−1` sphere).
     pub jkr: FamilyPoint,
@@ -514,26 +518,46 @@ pub struct PullOff {
 /// `(m, F_c)` at `S_c` on one grid: the `m` that makes `S_c` stationary for `φ = F S^{-d}`, from
 /// `dF/dx = d F` (`x = ln S`) with `F = F_p + m S F_h`, i.e.
 /// `m = (d F_p − F_p,x) / (S [F_h,x + (1 − d) F_h])`; derivatives by the five-point stencil
-/// with step `delta` in `x` (at 0.01: truncation ~1e-10, rounding ~1e-11 relative).
+/// with step `delta` in `x` (at 0.01: truncation ~1e-10, rounding ~1e-11 relative). Also the
+/// round-off floors of `m` and `F_c`: the loads' floors ([`Response::roundoff`]) propagated
+/// through the stencil (whose weights sum to `18/(12 δ)` in magnitude) and the quotient.
 fn pull_off_on_grid<G: OuterSolution>(
     geometry: G,
     tension: f64,
     grid: &GridOptions,
     delta: f64,
-) -> Result<(f64, f64)> {
+) -> Result<[f64; 4]> {
     let d = f64::from(geometry.load_exponent());
     let mut fp = [0.0; 5];
     let mut fh = [0.0; 5];
+    let (mut floor_p, mut floor_h) = (0.0f64, 0.0f64);
     for (i, k) in (-2i32..=2).enumerate() {
         let s = tension * (f64::from(k) * delta).exp();
         let r = Response::new(geometry, s, grid)?;
         fp[i] = r.nonadhesive_load();
         fh[i] = r.load_per_adhesion();
+        // roundoff(A) = 256 ε (|F_p terms| + |A| |F_h terms|)
+        let (rp, r1) = (r.roundoff(0.0), r.roundoff(1.0));
+        floor_p = floor_p.max(rp);
+        floor_h = floor_h.max(r1 - rp);
     }
     let dx = |f: &[f64; 5]| (f[0] - 8.0 * f[1] + 8.0 * f[3] - f[4]) / (12.0 * delta);
     let (p, h) = (fp[2], fh[2]);
-    let m = (d * p - dx(&fp)) / (tension * (dx(&fh) + (1.0 - d) * h));
-    Ok((m, p + m * tension * h))
+    let numerator = d * p - dx(&fp);
+    let denominator = tension * (dx(&fh) + (1.0 - d) * h);
+    let m = numerator / denominator;
+    let f = p + m * tension * h;
+    let stencil = 18.0 / (12.0 * delta);
+    let numerator_floor = (d * floor_p + stencil * floor_p) + 4.0 * f64::EPSILON * numerator.abs();
+    let denominator_floor = tension * (stencil + (1.0 - d).abs()) * floor_h;
+    let m_floor = m.abs()
+        * (numerator_floor / numerator.abs() + denominator_floor / denominator.abs())
+        + 4.0 * f64::EPSILON * m.abs();
+    let f_floor = floor_p
+        + (tension * h).abs() * m_floor
+        + (m * tension).abs() * floor_h
+        + 4.0 * f64::EPSILON * (p.abs() + (m * tension * h).abs());
+    Ok([m, f, m_floor, f_floor])
 }
 
 /// The pull-off point whose material has surface tension number `S_c` there: the material
@@ -541,8 +565,10 @@ fn pull_off_on_grid<G: OuterSolution>(
 /// `A = m S`, and the load `F_c` there. With `x = ln S` and `F = F_p + m S F_h` (one
 /// [`Response`] per `S`), stationarity `dF/dx = d F` gives
 /// `m = (d F_p − F_p,x) / (S [F_h,x + (1 − d) F_h])` and `F_c = F_p + m S_c F_h`; the
-/// `x`-derivatives come from the five-point stencil with step 0.01 (truncation ~1e-10, estimated by the stencil of step 0.02 and included in the error estimate; rounding
-/// ~1e-11 relative). That the stationary point is the minimum is checked in `tests/matching.rs`.
+/// `x`-derivatives come from the five-point stencil with step 0.01. The error estimates of `m`
+/// and `F_c` are the differences to the same computation on the coarse grid (step × 4/3) and
+/// with the stencil of step 0.02 (the truncation, ~1e-10, is the same on both grids; the wider
+/// stencil's is 16 times larger), plus the rounding of the loads propagated through the stencil. That the stationary point is the minimum is checked in `tests/matching.rs`.
 /// As `S_c → 0`, `F_c → −3` (cylinder) or `−1` (sphere) and `A_c S_c^{1/2}` follows eq. 15/16.
 ///
 /// # Errors
@@ -560,11 +586,11 @@ pub fn pull_off_at<G: OuterSolution>(geometry: G, tension: f64) -> Result<PullOf
         step: options.grid.step * options.coarse_ratio,
         ..options.grid
     };
-    let (m, f) = pull_off_on_grid(geometry, tension, &options.grid, 0.01)?;
-    let (_, f_coarse) = pull_off_on_grid(geometry, tension, &coarse, 0.01)?;
+    let [m, f, m_floor, f_floor] = pull_off_on_grid(geometry, tension, &options.grid, 0.01)?;
+    let [m_coarse, f_coarse, ..] = pull_off_on_grid(geometry, tension, &coarse, 0.01)?;
     // the stencil's truncation is the same on both grids: estimated apart, by the stencil of
     // twice the step (whose O(δ⁴) truncation is 16 times larger)
-    let (_, f_wide) = pull_off_on_grid(geometry, tension, &options.grid, 0.02)?;
+    let [m_wide, f_wide, ..] = pull_off_on_grid(geometry, tension, &options.grid, 0.02)?;
     if !(m.is_finite() && m > 0.0) {
         return Err(Error::NoSolution(format!(
             "no material A/S > 0 has its pull-off at S = {tension} (A/S = {m})"
@@ -575,7 +601,8 @@ pub fn pull_off_at<G: OuterSolution>(geometry: G, tension: f64) -> Result<PullOf
         adhesion: m * tension,
         load: f,
         adhesion_per_tension: m,
-        error_estimate: (f - f_coarse).abs() + (f - f_wide).abs() + 1e3 * f64::EPSILON * f.abs(),
+        adhesion_per_tension_error: (m - m_coarse).abs() + (m - m_wide).abs() + m_floor,
+        error_estimate: (f - f_coarse).abs() + (f - f_wide).abs() + f_floor,
         jkr: geometry.jkr_pull_off(m),
     })
 }
@@ -624,6 +651,7 @@ pub fn pull_off<G: OuterSolution>(geometry: G, adhesion_per_tension: f64) -> Res
         adhesion: p.adhesion_number,
         load: p.load_number,
         adhesion_per_tension: m,
+        adhesion_per_tension_error: 0.0,
         error_estimate: p.force_error / scale,
         jkr: geometry.jkr_pull_off(m),
     })

@@ -22,6 +22,10 @@ pub struct PullOff {
     /// Indentation at pull-off (m), in the gauge of [`Contact::indentation`] (`None` where it
     /// was not computed: outside the solver's range).
     pub indentation: Option<f64>,
+    /// Estimated absolute error of [`Self::indentation`] (m): the pointwise estimate of `δ` at
+    /// the fine grid's pull-off size plus the difference to the coarse grid's `δ` at its own
+    /// pull-off size (the whole computation repeated, as for the force).
+    pub indentation_error: Option<f64>,
     /// `S` at pull-off.
     pub tension_number: f64,
     /// `A` at pull-off.
@@ -51,8 +55,14 @@ pub struct PullOff {
 /// derivative must then bracket the root within `±10⁻⁶`, and one secant step across that
 /// bracket gives it), falling back to the solver itself where the interpolant does not
 /// resolve `g`. Under displacement control `force_error` also carries `|df/d ln ℓ|` times the
-/// location tolerance. The whole search is repeated on the coarse grid of the error estimate
-/// (step × 4/3); `force_error` is the difference plus the round-off floor. Under load control
+/// location tolerance. On the coarse grid of the error estimate (step × 4/3) the search is
+/// repeated from the fine grid's `ln ℓ`: the interpolant over `ln ℓ ± 0.3` with its
+/// minimisation, derivative root and the solver's confirming five-point derivatives (or, where
+/// the interpolant does not resolve `g`, the derivative root from that point); the scan is not
+/// repeated (where this local repeat fails, the whole search is). `force_error` is the
+/// difference plus the round-off floor, `contact_size_error` the difference of the sizes plus
+/// the location tolerance, `indentation_error` the pointwise estimate of `δ` plus the
+/// difference of the two grids' `δ` at their own pull-off sizes. Under load control
 /// the pull-off of a soft cylinder (large ω) lies at `S ≫ 1e6`: `f` is then given by the liquid
 /// asymptote, whose minimum lies at `ln S* ≈ S/(2A) + 1 − c/2` and is `−2(2γW)^{1/2}(1 + 2/S*)`
 /// to relative `O(1/S*²)`; the contact size there is reported (it underflows to 0 when `S*` is
@@ -76,7 +86,17 @@ pub fn pull_off(
     let fine = search(&family, control, None)?;
     let coarse_family = family.with_options(options.coarse(indenter));
     let hint = (fine.contact_size > 0.0).then(|| fine.contact_size.ln());
-    let coarse = search(&coarse_family, control, hint).ok();
+    // the coarse repeat from the fine minimum; where that local search fails, the whole search
+    // (scan, bracket, minimisation) on the coarse grid; without it there is no error estimate
+    let coarse = match search(&coarse_family, control, hint) {
+        Ok(c) => c,
+        Err(_) => search(&coarse_family, control, None).map_err(|e| {
+            Error::Numerical(format!(
+                "the pull-off search on the coarse grid of the error estimate failed ({e}): the \
+                 force has no error estimate"
+            ))
+        })?,
+    };
     let m = material;
     let l = fine.contact_size;
     let scale = if l > 0.0 {
@@ -84,15 +104,8 @@ pub fn pull_off(
     } else {
         0.0
     };
-    let mut force_error = fine.bound;
-    let mut size_error = fine.size_tolerance * l;
-    match &coarse {
-        Some(c) => {
-            force_error += (c.force - fine.force).abs();
-            size_error += (c.contact_size - l).abs();
-        }
-        None => force_error += fine.force.abs() * 1e-6,
-    }
+    let mut force_error = fine.bound + (coarse.force - fine.force).abs();
+    let size_error = fine.size_tolerance * l + (coarse.contact_size - l).abs();
     if control == Control::Displacement && !fine.liquid && l > 0.0 {
         // the force is not stationary at the minimum of δ: the location tolerance (the
         // rounding of the five-point derivative, ~1e-11 in ln ℓ) enters through df/d ln ℓ
@@ -101,7 +114,7 @@ pub fn pull_off(
             / (2.0 * eta);
         force_error += slope.abs() * fine.size_tolerance;
     }
-    let (indentation, tension, adhesion, load_number) = if fine.liquid {
+    let (indentation, indentation_error, tension, adhesion, load_number) = if fine.liquid {
         let (s, a) = if l > 0.0 {
             (m.tension_number(l), m.adhesion_number(l))
         } else {
@@ -112,11 +125,27 @@ pub fn pull_off(
         } else {
             f64::NEG_INFINITY
         };
-        (None, s, a, f_num)
+        (None, None, s, a, f_num)
     } else {
         let p = family.point(l)?;
+        let (d, e) = family.indentation(l, &p);
+        let lc = coarse.contact_size;
+        let d_coarse = if coarse.liquid || lc <= 0.0 {
+            f64::NAN
+        } else {
+            let pc = coarse_family.point(lc)?;
+            coarse_family.indentation(lc, &pc).0
+        };
+        if !d_coarse.is_finite() {
+            return Err(Error::Numerical(
+                "the indentation at pull-off on the coarse grid of the error estimate is not \
+                 defined: it has no error estimate"
+                    .into(),
+            ));
+        }
         (
-            Some(family.indentation(l, &p).0),
+            Some(d),
+            Some(e + (d - d_coarse).abs()),
             p.tension,
             p.adhesion,
             p.load_number,
@@ -129,6 +158,7 @@ pub fn pull_off(
         contact_size: l,
         contact_size_error: size_error,
         indentation,
+        indentation_error,
         tension_number: tension,
         adhesion_number: adhesion,
         load_number,
@@ -414,11 +444,13 @@ fn cylinder_liquid_pull_off(family: &Family) -> Result<Search> {
         s - 2.0 * a * lam + (3.0 - c) * a + l * (4.0 * lam - 2.0 + 2.0 * c)
     };
     let mut lam = (s + (3.0 - c) * a) / (2.0 * a);
+    let mut last_step = f64::INFINITY;
     for _ in 0..50 {
         let h = 1e-6 * lam.abs().max(1.0);
         let der = (dfdl(lam + h) - dfdl(lam - h)) / (2.0 * h);
         let step = dfdl(lam) / der;
         lam -= step;
+        last_step = step.abs();
         if step.abs() <= 1e-14 * lam.abs() {
             break;
         }
@@ -428,17 +460,40 @@ fn cylinder_liquid_pull_off(family: &Family) -> Result<Search> {
             "liquid asymptote of the cylinder: no minimum beyond S = 1e6 (ln S* = {lam})"
         )));
     }
-    let l = s * (-lam).exp();
     // f − f_∞ with f_∞ = −(4μ/(πR)) s a = −2(2γW)^{1/2}, kept separate against cancellation
-    let excess = k * (l * (s - 2.0 * a * lam - (c - 1.0) * a) + l * l * (2.0 * lam + c));
+    let excess_at = |lam: f64| {
+        let l = s * (-lam).exp();
+        k * (l * (s - 2.0 * a * lam - (c - 1.0) * a) + l * l * (2.0 * lam + c))
+    };
+    let l = s * (-lam).exp();
+    let excess = excess_at(lam);
     let f_inf = m.liquid_pull_off_force(Indenter::Cylinder);
     let (_, _, b) = liquid_load(Indenter::Cylinder, lam.exp().min(f64::MAX));
     let bound = b * (1.0 + a / l.max(f64::MIN_POSITIVE)) * m.load_scale(Indenter::Cylinder, l);
+    let bound = bound.max(4.0 * f64::EPSILON * f_inf.abs());
+    // the location of the minimum of a force known to ±bound: every λ where f is within
+    // 2·bound of its minimum, |Δλ| ≤ (4 bound/|f_λλ|)^{1/2} (f_λλ by the second difference),
+    // plus the last Newton step; ℓ = s e^{−λ}, so this is the relative tolerance of ℓ
+    let h = 1e-3 * lam.abs().max(1.0);
+    let curvature = (excess_at(lam + h) - 2.0 * excess + excess_at(lam - h)) / (h * h);
+    let band = (4.0 * bound / curvature.abs()).sqrt();
+    let size_tolerance = if l == 0.0 {
+        // ℓ underflows (S* astronomically large): its error is below the smallest double
+        0.0
+    } else {
+        band + last_step + 4.0 * f64::EPSILON * lam.abs()
+    };
+    if !size_tolerance.is_finite() {
+        return Err(Error::Numerical(format!(
+            "liquid asymptote of the cylinder: the location of the minimum (ln S* = {lam}) has \
+             no error estimate"
+        )));
+    }
     Ok(Search {
         force: f_inf + excess,
         contact_size: l,
-        size_tolerance: 1e-6,
-        bound: bound.max(4.0 * f64::EPSILON * f_inf.abs()),
+        size_tolerance,
+        bound,
         liquid: true,
     })
 }
