@@ -20,6 +20,8 @@
 //! bounds the first and stays within 100× of the second (measured: r = 1.2 leaves two cylinder
 //! values outside, 1.39×, and 281 above 100×; r = 1.15 14 outside). The test asserts what holds:
 //! none outside, and the widest ratios as measured (1e4 cylinder, 400 sphere).
+//!
+//! `DUMP_OUTSIDE=1` prints every value outside its estimate.
 
 use elastocap::{
     solve, Condition, Indenter, Model, Problem, ProfileError, ProfilePoint, Solution, SolverOptions,
@@ -59,6 +61,12 @@ impl Tally {
         self.checked += 1;
         if err > estimate {
             self.outside += 1;
+            if std::env::var("DUMP_OUTSIDE").is_ok() {
+                eprintln!(
+                    "OUTSIDE {:.2} {at}: error {err:e} estimate {estimate:e}",
+                    err / estimate
+                );
+            }
         }
         let r = err / estimate.max(f64::MIN_POSITIVE);
         if r > self.worst {
@@ -112,12 +120,12 @@ fn parts(e: &elastocap::ProfileErrorParts, get: fn(&ProfileError) -> f64) -> (f6
 
 /// Profile and derived-number tallies of one geometry over `tensions × conditions × points`.
 fn battery(
-    indenter: Indenter,
+    model: Model,
     tensions: &[f64],
     conditions: &dyn Fn(f64, f64) -> Vec<Condition>,
     gaps: &[f64],
 ) -> (Tally, Tally) {
-    let model = Model::half_space(indenter);
+    let indenter = model.indenter;
     let (mut profile, mut scalar) = (Tally::default(), Tally::default());
     for &s in tensions {
         let nonadhesive = solve(
@@ -130,7 +138,11 @@ fn battery(
             let p = Problem::new(model, s, condition).unwrap();
             let fine = solve(&p, &SolverOptions::for_geometry(&model)).unwrap();
             let reference = solve(&p, &reference_options(&model)).unwrap();
-            let tag = format!("{} S = {s:e} {condition:?}", indenter.name());
+            let tag = format!(
+                "{} {:?} S = {s:e} {condition:?}",
+                indenter.name(),
+                model.substrate
+            );
             let computed = |x: &Solution<Model>| match condition {
                 Condition::Adhesion(_) => x.load,
                 Condition::Load(_) => x.adhesion,
@@ -228,7 +240,8 @@ fn estimates_hold_on_the_battery() {
         ]
     };
     for indenter in [Indenter::Cylinder, Indenter::Sphere] {
-        let (mut profile, mut scalar) = battery(indenter, &tensions, &conditions, &gaps);
+        let model = Model::half_space(indenter);
+        let (mut profile, mut scalar) = battery(model, &tensions, &conditions, &gaps);
         assert_eq!(profile.checked, 10 * 6 * 47 * 4);
         assert_eq!(scalar.checked, 10 * 6 * 3);
         let widest = match indenter {
@@ -242,6 +255,61 @@ fn estimates_hold_on_the_battery() {
         );
         check(&format!("{} derived", indenter.name()), &mut scalar, widest);
     }
+}
+
+/// The same on a layer (the cylinder): T = t/ℓ = 0.1, 1, 10, bonded incompressible and sliding
+/// compressible, 4 S from 1e-3 to 10 × 4 conditions × (4 inside + 30 gaps from 1e-8 to 1e4).
+/// About 30 s, so ignored in the default run (`-- --ignored --nocapture` prints the figures).
+///
+/// Measured: the 288 derived numbers are within their estimates (worst 0.54); of the 13056
+/// profile values 65 are not (worst 97×), 41 of them at X − 1 = 574 on the bonded layer of
+/// T = 10 (u, H'', σ of the exponentially decaying far field) — not yet resolved, so only the
+/// derived numbers are asserted here.
+#[test]
+#[ignore]
+fn estimates_on_a_layer() {
+    use elastocap::model::layer::Base;
+    let tensions = log_points(-3.0, 1.0, 4);
+    let gaps = log_points(-8.0, 4.0, 30);
+    let conditions = |s: f64, nonadhesive: f64| {
+        vec![
+            Condition::Adhesion(0.0),
+            Condition::Adhesion(1.0 / s.sqrt()),
+            Condition::Load(0.0),
+            Condition::Load(0.5 * nonadhesive),
+        ]
+    };
+    let (mut profile, mut scalar) = (Tally::default(), Tally::default());
+    for thickness in [0.1, 1.0, 10.0] {
+        for (base, poisson) in [(Base::Bonded, 0.5), (Base::Sliding, 0.3)] {
+            let model = Model {
+                indenter: Indenter::Cylinder,
+                substrate: elastocap::Substrate::Layer {
+                    thickness,
+                    base,
+                    poisson,
+                },
+            };
+            let (p, q) = battery(model, &tensions, &conditions, &gaps);
+            for (into, from) in [(&mut profile, p), (&mut scalar, q)] {
+                into.checked += from.checked;
+                into.outside += from.outside;
+                if from.worst > into.worst {
+                    (into.worst, into.worst_at) = (from.worst, from.worst_at);
+                }
+                into.ratios.extend(from.ratios);
+                into.above_floor += from.above_floor;
+                into.wide += from.wide;
+                if from.widest > into.widest {
+                    (into.widest, into.widest_at) = (from.widest, from.widest_at);
+                }
+            }
+        }
+    }
+    eprintln!("{}", profile.report("layer profile"));
+    let report = scalar.report("layer derived");
+    eprintln!("{report}");
+    assert_eq!(scalar.outside, 0, "{report}");
 }
 
 /// Past the representable range (`X²` overflows) `evaluate` and `evaluate_gap` refuse with a
