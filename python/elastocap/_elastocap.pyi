@@ -121,6 +121,7 @@ class Sweep:
     u_edge: _F64
     indentation: _F64
     unknowns: NDArray[np.int64]
+    indentation_error: _F64
     def as_dict(self) -> Dict[str, NDArray[Any]]: ...
     def __len__(self) -> int: ...
 

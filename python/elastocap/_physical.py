@@ -141,6 +141,8 @@ class PullOff(_Record):
     contact_size_at_pull_off: float
     contact_size_error: float
     indentation_at_pull_off: Optional[float]
+    indentation_at_pull_off_error: Optional[float]
+    """Estimated absolute error of ``indentation_at_pull_off`` (m), where computed."""
     S: float
     A: float
     F: Optional[float]

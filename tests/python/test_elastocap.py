@@ -191,6 +191,7 @@ def test_sweep_rows_equal_single_solves():
         sol = elastocap.sphere(float(S), A=1.0)
         assert (sw.F[i], sw.error_estimate[i], sw.indentation[i], sw.unknowns[i]) == (
             sol.F, sol.error_estimate, sol.indentation, sol.unknowns)
+        assert sw.indentation_error[i] == sol.indentation_error > 0
 
 
 # ------------------------------------------------------------------------------------------

@@ -104,6 +104,8 @@ def test_pulloff_matches_cli_json(cli, geometry, kw):
     assert p.as_dict() == ref
     assert p.control == kw.get("control", "load")
     assert p.pull_off_force < 0 and p.pull_off_force_error < 1e-6 * abs(p.pull_off_force)
+    if p.indentation_at_pull_off is not None:
+        assert 0 < p.indentation_at_pull_off_error < 1e-6 * abs(p.indentation_at_pull_off)
 
 
 def test_pulloff_approaches_jkr_for_a_stiff_solid():

@@ -223,6 +223,7 @@ pub fn sweep(indenter: Indenter, args: SweepArgs) -> Result<()> {
         "u_edge",
         "indentation",
         "unknowns",
+        "indentation_error",
     ];
     let table: Vec<Vec<String>> = rows
         .iter()
@@ -235,6 +236,7 @@ pub fn sweep(indenter: Indenter, args: SweepArgs) -> Result<()> {
                 num(1.0 - r.adhesion),
                 num(r.indentation),
                 r.unknowns.to_string(),
+                num(r.indentation_error),
             ]
         })
         .collect();

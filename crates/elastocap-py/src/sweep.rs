@@ -109,6 +109,7 @@ pub fn sweep(
         u_edge: col(|r| 1.0 - r.adhesion).unbind(),
         indentation: col(|r| r.indentation).unbind(),
         unknowns: PyArray1::from_vec(py, rows.iter().map(|r| r.unknowns as i64).collect()).unbind(),
+        indentation_error: col(|r| r.indentation_error).unbind(),
         size: rows.len(),
     })
 }
@@ -147,6 +148,9 @@ pub struct PySweep {
     /// Numbers of unknowns (int64).
     #[pyo3(get)]
     unknowns: Py<PyArray1<i64>>,
+    /// Estimated absolute errors of the indentations.
+    #[pyo3(get)]
+    indentation_error: Py<PyArray1<f64>>,
     size: usize,
 }
 
@@ -162,6 +166,7 @@ impl PySweep {
         d.set_item("u_edge", self.u_edge.bind(py))?;
         d.set_item("indentation", self.indentation.bind(py))?;
         d.set_item("unknowns", self.unknowns.bind(py))?;
+        d.set_item("indentation_error", self.indentation_error.bind(py))?;
         Ok(d)
     }
 

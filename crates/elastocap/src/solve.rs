@@ -1217,6 +1217,8 @@ pub struct SweepRow {
     pub error_estimate: f64,
     /// Indentation `δ`.
     pub indentation: f64,
+    /// Estimated absolute error of `δ` ([`Solution::edge_height_error`]).
+    pub indentation_error: f64,
     /// Number of unknowns.
     pub unknowns: usize,
 }
@@ -1270,6 +1272,7 @@ pub fn sweep<G: Geometry>(
             load: sol.load,
             error_estimate: sol.error_estimate,
             indentation: sol.indentation(),
+            indentation_error: sol.edge_height_error(),
             unknowns: sol.unknowns(),
         })
     };
