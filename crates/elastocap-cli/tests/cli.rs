@@ -851,10 +851,13 @@ fn sweep_args<'a>(given: [&'a str; 2], min: &'a str, max: &'a str, n: &'a str) -
 fn sweep_is_log_spaced_with_the_right_columns() {
     let doc = ok(&sweep_args(["-F", "0"], "1e-6", "1e6", "13"));
     let csv = Csv::parse(&doc);
-    for c in ["S", "A", "F", "error_estimate"] {
+    for c in ["S", "A", "F", "error_estimate", "indentation_error"] {
         csv.col(c);
     }
     assert_eq!(csv.rows.len(), 13);
+    for (d, e) in csv.values("indentation").iter().zip(csv.values("indentation_error")) {
+        assert!(e > 0.0 && e < 1e-6 * d.abs().max(1.0), "indentation {d} error {e}");
+    }
     let s = csv.values("S");
     assert_eq!(s[0], 1e-6, "first S is the minimum, exactly");
     assert_eq!(s[12], 1e6, "last S is the maximum, exactly");
