@@ -855,8 +855,15 @@ fn sweep_is_log_spaced_with_the_right_columns() {
         csv.col(c);
     }
     assert_eq!(csv.rows.len(), 13);
-    for (d, e) in csv.values("indentation").iter().zip(csv.values("indentation_error")) {
-        assert!(e > 0.0 && e < 1e-6 * d.abs().max(1.0), "indentation {d} error {e}");
+    for (d, e) in csv
+        .values("indentation")
+        .iter()
+        .zip(csv.values("indentation_error"))
+    {
+        assert!(
+            e > 0.0 && e < 1e-6 * d.abs().max(1.0),
+            "indentation {d} error {e}"
+        );
     }
     let s = csv.values("S");
     assert_eq!(s[0], 1e-6, "first S is the minimum, exactly");

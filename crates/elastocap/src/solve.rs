@@ -960,25 +960,39 @@ impl<G: Geometry> Solution<G> {
     /// The profile at an abscissa and, for each value, the sum of the magnitudes of the terms
     /// it is summed from (its round-off scale).
     fn evaluate_parts(&self, at: &Abscissa) -> (ProfilePoint, ProfileError) {
-        let (sigma, sigma_mag) = self.stress_parts(at);
-        let stress = 2.0 / PI * sigma;
+        self.evaluate_parts_with(at, true)
+    }
+
+    /// [`Self::evaluate_parts`], optionally without the displacement `H` (NaN then: its
+    /// integral over the whole surface is the dearest part of a point).
+    fn evaluate_parts_with(
+        &self,
+        at: &Abscissa,
+        with_height: bool,
+    ) -> (ProfilePoint, ProfileError) {
+        // Σ by the kernel: used inside and near the edge only (far out the stress is the
+        // interpolated density's), so formed only there
         match *at {
-            Abscissa::Inside { x, depth } => (
-                ProfilePoint {
-                    x,
-                    gap: -depth,
-                    height: 0.5 * x * x + self.edge_height() - 0.5,
-                    slope: x,
-                    curvature: 1.0,
-                    stress,
-                },
-                ProfileError {
-                    height: 0.5 * x * x + 0.5 + self.height_data().edge_height_magnitude,
-                    slope: x,
-                    curvature: 1.0,
-                    stress: 2.0 / PI * sigma_mag,
-                },
-            ),
+            Abscissa::Inside { x, depth } => {
+                let (sigma, sigma_mag) = self.stress_parts(at);
+                let stress = 2.0 / PI * sigma;
+                (
+                    ProfilePoint {
+                        x,
+                        gap: -depth,
+                        height: 0.5 * x * x + self.edge_height() - 0.5,
+                        slope: x,
+                        curvature: 1.0,
+                        stress,
+                    },
+                    ProfileError {
+                        height: 0.5 * x * x + 0.5 + self.height_data().edge_height_magnitude,
+                        slope: x,
+                        curvature: 1.0,
+                        stress: 2.0 / PI * sigma_mag,
+                    },
+                )
+            }
             Abscissa::Outside { gap, tau, t, node } => {
                 let x = 1.0 + gap;
                 let from_left = tau <= 0.0;
@@ -997,6 +1011,8 @@ impl<G: Geometry> Solution<G> {
                 // where Σ is a small difference of O(ln X) terms, the sinc interpolant of the
                 // density is (its absolute error is divided by the Jacobian).
                 let (curvature, stress, curvature_mag, stress_mag) = if tau <= 0.0 {
+                    let (sigma, sigma_mag) = self.stress_parts(at);
+                    let stress = 2.0 / PI * sigma;
                     let c_mag = sigma_mag / self.tension + kappa.abs() * slope_mag;
                     (
                         sigma / self.tension - kappa * slope,
@@ -1015,7 +1031,11 @@ impl<G: Geometry> Solution<G> {
                         2.0 / PI * self.tension * (v_mag + kappa.abs() * slope_mag),
                     )
                 };
-                let (height, height_mag) = self.displacement_parts(at);
+                let (height, height_mag) = if with_height {
+                    self.displacement_parts(at)
+                } else {
+                    (f64::NAN, f64::NAN)
+                };
                 (
                     ProfilePoint {
                         x,
@@ -1055,7 +1075,8 @@ impl<G: Geometry> Solution<G> {
     /// - **discretisation**: the difference to the coarse reference (its own grid, step ×
     ///   [`SolverOptions::coarse_ratio`] and shorter tails; its own `A` when `F` is given; its
     ///   coarser contact rule), so that every error source differs between the two. Outside the
-    ///   contact it is the largest difference at the point and a quarter of a coarse step either
+    ///   contact (for `u`, `H''` and `σ`; `H`, an integral over the whole surface, is smooth in
+    ///   the point) it is the largest difference at the point and a quarter of a coarse step either
     ///   side of it in the computational variable `t`: the coarse interpolation error vanishes at
     ///   the coarse nodes, and a point near one of them would show the fine error only by the
     ///   difference of two nearly equal errors (measured: up to 4× short); a quarter step away
@@ -1088,7 +1109,7 @@ impl<G: Geometry> Solution<G> {
         let fine_grid = &self.response.grid;
         let coarse_grid = &reference.response.grid;
         let at = abscissa(coarse_grid, point);
-        let r = reference.evaluate_at(&at);
+        let (r, mr) = reference.evaluate_parts(&at);
         let difference = |p: &ProfilePoint, r: &ProfilePoint| ProfileError {
             height: (p.height - r.height).abs(),
             slope: (p.slope - r.slope).abs(),
@@ -1104,17 +1125,23 @@ impl<G: Geometry> Solution<G> {
                 if !(gap > 0.0 && gap <= MAX_GAP) {
                     continue;
                 }
-                let p = self.evaluate_at(&Abscissa::outside(fine_grid, gap));
-                let q = reference.evaluate_at(&Abscissa::outside(coarse_grid, gap));
+                // H is an integral over the whole surface, smooth in the point (and the
+                // dearest part of it): only the interpolated columns are sampled
+                let p = self
+                    .evaluate_parts_with(&Abscissa::outside(fine_grid, gap), false)
+                    .0;
+                let q = reference
+                    .evaluate_parts_with(&Abscissa::outside(coarse_grid, gap), false)
+                    .0;
                 let d = difference(&p, &q);
-                if [d.height, d.slope, d.curvature, d.stress]
+                if [d.slope, d.curvature, d.stress]
                     .iter()
                     .any(|v| !v.is_finite())
                 {
                     continue;
                 }
                 discretisation = ProfileError {
-                    height: discretisation.height.max(d.height),
+                    height: discretisation.height,
                     slope: discretisation.slope.max(d.slope),
                     curvature: discretisation.curvature.max(d.curvature),
                     stress: discretisation.stress.max(d.stress),
@@ -1125,7 +1152,6 @@ impl<G: Geometry> Solution<G> {
         // from, on both grids
         let own = abscissa(fine_grid, point);
         let (_, m) = self.evaluate_parts(&own);
-        let (_, mr) = reference.evaluate_parts(&at);
         let floor = |a: f64, b: f64| 256.0 * f64::EPSILON * (a + b);
         ProfileErrorParts {
             discretisation,
