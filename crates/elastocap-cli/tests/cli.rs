@@ -860,8 +860,9 @@ fn sweep_is_log_spaced_with_the_right_columns() {
         .iter()
         .zip(csv.values("indentation_error"))
     {
+        // up to 2.3e-5 at S = 1e6: the round-off floor of H(1), whose terms grow like S
         assert!(
-            e > 0.0 && e < 1e-6 * d.abs().max(1.0),
+            e > 0.0 && e < 1e-4 * d.abs().max(1.0),
             "indentation {d} error {e}"
         );
     }

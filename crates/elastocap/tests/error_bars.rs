@@ -6,14 +6,14 @@
 //! 1e8). About 10 s.
 //!
 //! Measured (printed with `--nocapture`):
-//! - cylinder: 11280 profile values, 0 outside their estimate, worst true/estimate 0.66,
+//! - cylinder: 11280 profile values, 0 outside their estimate, worst true/estimate 0.76,
 //!   median estimate/true 2.8e2; 180 derived numbers, 0 outside, worst 0.005, median 4.2e3;
 //! - sphere: 11280 profile values, 0 outside, worst true/estimate 0.48, median estimate/true
 //!   2.1e3; 180 derived numbers, 0 outside, worst 0.054, median 2.8e3.
 //!
 //! Where the true error is above the round-off floor (3627 cylinder, 159 sphere profile values;
 //! no derived number: their true errors are below their floors) the estimate is within 100× of
-//! it for 2050 of 3627 (cylinder) and 90 of 159 (sphere) values; the widest are 6.3e3× (cylinder,
+//! it for 2054 of 3627 (cylinder) and 90 of 159 (sphere) values; the widest are 6.3e3× (cylinder,
 //! u near the edge at S = 1e-2, F = −1/2) and 2.1e2× (sphere). The estimate is one coarse grid's
 //! difference, and the coarse/fine error ratio `exp(κ (1 − 1/r)/h)` (r = 4/3) ranges from ~4
 //! (the tails' interpolation, κ ≈ 1.7) to ~6000 (the edge layer, κ ≈ 10): no single ratio r
