@@ -1075,8 +1075,9 @@ impl<G: Geometry> Solution<G> {
     /// - **discretisation**: the difference to the coarse reference (its own grid, step ×
     ///   [`SolverOptions::coarse_ratio`] and shorter tails; its own `A` when `F` is given; its
     ///   coarser contact rule), so that every error source differs between the two. Outside the
-    ///   contact (for `u`, `H''` and `σ`; `H`, an integral over the whole surface, is smooth in
-    ///   the point) it is the largest difference at the point and a quarter of a coarse step either
+    ///   contact (for `u`, `H''` and `σ`, and for `H` where it is integrated from the slope;
+    ///   the surface displacement's `H`, an integral over the whole surface, is smooth in the
+    ///   point) it is the largest difference at the point and a quarter of a coarse step either
     ///   side of it in the computational variable `t`: the coarse interpolation error vanishes at
     ///   the coarse nodes, and a point near one of them would show the fine error only by the
     ///   difference of two nearly equal errors (measured: up to 4× short); a quarter step away
@@ -1120,18 +1121,20 @@ impl<G: Geometry> Solution<G> {
         if let Abscissa::Outside { t, .. } = abscissa(fine_grid, point) {
             // the same map on both grids (only the step and the reach differ)
             let quarter = 0.25 * coarse_grid.step;
+            let sampled_h = self.geometry.surface().is_none();
             for shift in [-quarter, quarter] {
                 let gap = fine_grid.map.tau(t + shift).exp();
                 if !(gap > 0.0 && gap <= MAX_GAP) {
                     continue;
                 }
-                // H is an integral over the whole surface, smooth in the point (and the
-                // dearest part of it): only the interpolated columns are sampled
+                // H by the surface displacement is an integral over the whole surface, smooth
+                // in the point (and the dearest part of it): sampled only where it is
+                // integrated from the slope (a layer), like u
                 let p = self
-                    .evaluate_parts_with(&Abscissa::outside(fine_grid, gap), false)
+                    .evaluate_parts_with(&Abscissa::outside(fine_grid, gap), sampled_h)
                     .0;
                 let q = reference
-                    .evaluate_parts_with(&Abscissa::outside(coarse_grid, gap), false)
+                    .evaluate_parts_with(&Abscissa::outside(coarse_grid, gap), sampled_h)
                     .0;
                 let d = difference(&p, &q);
                 if [d.slope, d.curvature, d.stress]
@@ -1140,8 +1143,13 @@ impl<G: Geometry> Solution<G> {
                 {
                     continue;
                 }
+                let dh = if sampled_h && d.height.is_finite() {
+                    d.height
+                } else {
+                    0.0
+                };
                 discretisation = ProfileError {
-                    height: discretisation.height,
+                    height: discretisation.height.max(dh),
                     slope: discretisation.slope.max(d.slope),
                     curvature: discretisation.curvature.max(d.curvature),
                     stress: discretisation.stress.max(d.stress),
