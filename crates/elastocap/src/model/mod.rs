@@ -13,6 +13,7 @@ pub mod cylinder;
 pub mod cylinder_layer;
 pub mod indenter;
 pub mod layer;
+pub mod layer_axisymmetric;
 pub mod problem;
 pub mod sphere;
 pub mod substrate;

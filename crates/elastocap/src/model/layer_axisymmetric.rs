@@ -1,0 +1,746 @@
+//! The sphere (axisymmetric) on an elastic layer of thickness `T = t/ℓ` on a rigid base: the
+//! layer's correction `Σ_R` to the half-space stress, as a dense operator on the surface
+//! displacement `H(r)` (docs/layers.md; the plane-strain analogue is
+//! [`crate::model::cylinder_layer`]). This module is the building block of the sphere-on-layer
+//! solver; it is not wired into [`crate::Model`] yet.
+//!
+//! # The operator
+//!
+//! Lengths are in units of the contact radius `ℓ`; `H(r)` is radial, with the layer's gauge
+//! `H(∞) = 0`. The half-space stress is `π(−Δ)^{1/2} H` (2-D multiplier `π|k|`); on the layer
+//! it is `π P(|k|T)/T` ([`LayerResponse::stiffness`]), so the correction has the multiplier
+//!
+//! $$ m(k) = \frac{\pi}{T}\big[P(kT) - kT\big], \qquad
+//!    \Sigma_R(r) = \int_0^\infty m(k)\,\hat H(k)\,J_0(kr)\,k\,dk, \qquad
+//!    \hat H(k) = \int_0^\infty H(s)\,J_0(ks)\,s\,ds . $$
+//!
+//! **Projection–slice.** The Abel transform `A[H](x) = 2∫_{|x|}^∞ H(r) r dr/√(r² − x²)` has the
+//! 1-D Fourier transform `2π Ĥ(|k|)`, so every radial multiplier is the cylinder's 1-D operator
+//! conjugated by `A`:
+//!
+//! $$ \Sigma_R = A^{-1}\Big[\pi\!\int\! L(x-y)\,A[H](y)\,dy\Big], \qquad
+//!    A^{-1}[G](r) = -\frac1\pi\int_r^\infty \frac{G'(x)\,dx}{\sqrt{x^2-r^2}}, $$
+//!
+//! with the cylinder's kernel `L(z) = ℒ(z/T)/T²` ([`LayerResponse::kernel`]). For the bonded
+//! incompressible layer (`P ~ (3/2)/q²`), the part `p/sinh² q` of `P − q` (`p = 3/2`) has the
+//! regularised 1-D kernel `ℒ_p(w) = −(p/π)[(πw/2) coth(πw/2) − 1]` (equivalently
+//! `−(πp/T⁴) M ∗ Ψ₁` on `Ψ₁'' = A[H]`, and `Ψ₁ = A[Ψ]` with `ΔΨ = H`: the Abel transform
+//! commutes with the Laplacian), and the volume constraint is the 1-D one on the projection,
+//! `∫ A[H] dx = 2π ∫ H r dr = 0`. The inverse transform needs `G'`; it is taken on the kernel,
+//! never on data: `G' = π L ∗ (A[H])'`, or `L' ∗ A[H]`.
+//!
+//! **Pair kernel.** With `J₀(kr) = (2/π)∫_r^∞ sin(kx) dx/√(x² − r²)` and
+//! `J₀(ks) = (2/π)∫_0^s cos(ky) dy/√(s² − y²)`, `Σ_R(r) = ∫_0^∞ k(r, s) H(s) s ds` with
+//!
+//! $$ k(r,s) = \int_0^\infty m(k) J_0(kr) J_0(ks)\,k\,dk
+//!    = -2\int_0^\infty\!d\alpha\int_0^\pi\!d\varphi\; L'(r\cosh\alpha - s\cos\varphi), $$
+//!
+//! the double Abel transform of the cylinder's kernel. It is analytic in `s` for
+//! `|Im s| < 2T` (because `m` decays like `(kT)³e^{−2kT}`), so on the solver's grid the outside
+//! integral is a trapezoidal sum, `Σ_R(r_j) ≈ Σ_k w_k s_k k(r_j, s_k) H_k`, exponentially
+//! accurate like the cylinder's. In the Abel form every pair `(r, s)` costs a 2-D integral,
+//! concentrated in an angle `~T/√(rs)` when `|r − s| ≲ T ≪ r`; in the Fourier–Bessel form the
+//! kernel is separable: one Gauss–Legendre rule in `q = kT` serves all pairs,
+//!
+//! $$ k(r_j, s_l) = \frac{\pi}{T^3}\sum_i W_i\, J_0(q_i r_j/T)\,J_0(q_i s_l/T), \qquad
+//!    W_i = \omega_i\,[P(q_i) - q_i]\,q_i , $$
+//!
+//! a product `B D Bᵀ` of an `n × N` table of `J₀` ([`bessel_j0`]). This is what is implemented;
+//! the Abel form (with `ℒ` and no Bessel function) is the independent check of the tests
+//! (`tests/layer_axisymmetric.rs`), together with Hankel quadrature of analytic transforms.
+//! The rule has `N ≈ 1.1 q_max R/T` nodes (`R` the largest radius, `q_max` = 28 where
+//! `q³e^{−2q}` is below 1e-18): the integrand oscillates with frequency `(r + s)/T`.
+//!
+//! **Incompressible layer.** There `m ~ (3π/2)/(T³k²)` and `k(r, s)` diverges logarithmically:
+//! a uniform pressure does not deform the layer, and `Σ_R` exists only for a displacement of
+//! zero volume, `V = ∫ H s ds = 0`. The regularised kernel
+//! `k̃(r, s) = ∫ m(k) k [J₀(kr)J₀(ks) − 1] dk` (a logarithmic kernel, analytic like the others:
+//! no second antiderivative `Ψ` is needed) gives `Σ_R` exactly when `V = 0`; the solver imposes
+//! `V = 0` with [`Discretisation::volume_weights`] (the same quadrature as the kernel, so that the
+//! term `V ∫ m k dk` vanishes to rounding) and balances it with a uniform pressure, as the
+//! cylinder does. The sums use `J₀ − 1` ([`bessel_j0_minus_1`]): `J₀J₀ − 1 = e_r e_s + e_r + e_s`,
+//! `e = J₀ − 1`, again separable.
+//!
+//! **Contact region.** For `r < 1`, `H = (r² − 1)/2 + H(1)`: `Ĥ_c(k) = H(1) J₁(k)/k − J₂(k)/k²`
+//! and `V_c = H(1)/2 − 1/8`, in closed form; the stress is
+//! `Σ_R(r) = Σ_k C_{rk} H_k + c(r) H(1) + d(r)` at any `r`, inside or outside.
+//!
+//! **Limits.** As `T → ∞` at fixed `H`, `Σ_R(r) = (π V/T³) ∫_0^∞ (P − q) q dq + O(T⁻⁵)`; with
+//! `V = 0` (the incompressible layer), `Σ_R → (π Ĥ₂/T⁵) ∫_0^∞ (P − q) q³ dq`,
+//! `Ĥ₂ = −¼∫ H s³ ds`.
+
+use crate::error::{Error, Result};
+use crate::mesh::Grid;
+use crate::model::layer::{gauss_legendre, Base, LayerResponse};
+use std::f64::consts::PI;
+use std::sync::OnceLock;
+
+/// Upper end of the rule in `q = kT`: `P(q) − q` decays like `q³e^{−2q}` (below 1e-18 of its
+/// scale here, `q⁴e^{−2q}` below 2e-18).
+pub const Q_MAX: f64 = 28.0;
+
+/// Gauss–Legendre points per panel of the rule in `q`.
+const PANEL_POINTS: usize = 24;
+
+/// The half phase `(r + s) Δq/(2T)` of the oscillation on one panel of the rule in `q`: 24-point
+/// Gauss–Legendre integrates `cos(ω x)` on `[−1, 1]` to 1e-17 for `ω ≤ 12` (its error is
+/// `~J₄₈(ω)`); 10 leaves a margin for the smooth factor.
+const PANEL_PHASE: f64 = 10.0;
+
+/// Widest panel of the rule in `q` (the nearest pole of `P` is `0.24 i` at ν = 0.49).
+const PANEL_MAX: f64 = 0.5;
+
+/// `Σ (−1)^k (x²/4)^k / (k! (k+n)!) / 2ⁿ = J_n(x)/xⁿ` from the term `skip` on (`|x| ≤ 2`).
+fn bessel_series(n: u32, x: f64, skip: usize) -> f64 {
+    let y = -0.25 * x * x;
+    let mut term = 1.0 / (2f64.powi(n as i32) * (1..=n).map(f64::from).product::<f64>());
+    let mut sum = 0.0;
+    for k in 0..60usize {
+        if k >= skip {
+            sum += term;
+            if term.abs() <= 1e-18 * sum.abs() {
+                break;
+            }
+        }
+        term *= y / ((k + 1) as f64 * (k + 1 + n as usize) as f64);
+    }
+    sum
+}
+
+/// `(J₀(x), J₁(x))` for `x ≥ 0`, to about 1e-16 absolute (relative to the envelope
+/// `min(1, √(2/(πx)))`; the argument `x` itself is taken as exact).
+///
+/// Power series for `x ≤ 2`; Miller's backward recurrence from order `2⌈(x + 40)/2⌉` (where
+/// `J_M(x) < 1e-17`), normalised by `J₀ + 2Σ J_{2k} = 1`, for `2 < x ≤ 20`; Hankel's asymptotic
+/// expansion beyond (its smallest term is `~e^{−2x}`), with `cos(x − π/4) = (cos x + sin x)/√2`
+/// so that no rounded `π/4` is subtracted. Measured against mpmath at 818 points in `[0, 3000]`:
+/// at most 2.4e-16 (series), 3.5e-16 (recurrence) and 0.45e-16 of the envelope (asymptotic). No
+/// crate of the workspace provides `J₀`, and this is all the module needs.
+pub fn bessel_j01(x: f64) -> (f64, f64) {
+    let x = x.abs();
+    if x <= 2.0 {
+        return (bessel_series(0, x, 0), x * bessel_series(1, x, 0));
+    }
+    if x <= 20.0 {
+        let m = 2 * ((x + 40.0) / 2.0).ceil() as usize;
+        let two_over_x = 2.0 / x;
+        let (mut jp, mut j) = (0.0f64, 1e-30f64);
+        let mut norm = 0.0;
+        for k in (1..=m).rev() {
+            let jm = k as f64 * two_over_x * j - jp;
+            jp = j;
+            j = jm;
+            // j = J_{k−1}
+            if (k - 1) % 2 == 0 && k > 1 {
+                norm += 2.0 * j;
+            }
+        }
+        norm += j;
+        return (j / norm, jp / norm);
+    }
+    // Hankel: J_ν = √(2/(πx)) (P_ν cos ω − Q_ν sin ω), ω = x − νπ/2 − π/4
+    let pq = |nu: f64| {
+        let mu = 4.0 * nu * nu;
+        let (mut p, mut q) = (1.0, 0.0);
+        let mut term = 1.0;
+        for k in 1..80usize {
+            let odd = (2 * k - 1) as f64;
+            let next = term * (mu - odd * odd) / (8.0 * k as f64 * x);
+            if next.abs() >= term.abs() {
+                break;
+            }
+            term = next;
+            match k % 4 {
+                1 => q += term,
+                2 => p -= term,
+                3 => q -= term,
+                _ => p += term,
+            }
+            if term.abs() < 1e-18 {
+                break;
+            }
+        }
+        (p, q)
+    };
+    let (s, c) = x.sin_cos();
+    let scale = (1.0 / (PI * x)).sqrt();
+    let (p0, q0) = pq(0.0);
+    let (p1, q1) = pq(1.0);
+    // cos(x − π/4) = (c + s)/√2, sin(x − π/4) = (s − c)/√2;
+    // cos(x − 3π/4) = (s − c)/√2, sin(x − 3π/4) = −(s + c)/√2
+    let j0 = scale * (p0 * (c + s) - q0 * (s - c));
+    let j1 = scale * (p1 * (s - c) + q1 * (s + c));
+    (j0, j1)
+}
+
+/// `J₀(x)` ([`bessel_j01`]).
+pub fn bessel_j0(x: f64) -> f64 {
+    bessel_j01(x).0
+}
+
+/// `J₀(x) − 1`, without cancellation at small `x`.
+pub fn bessel_j0_minus_1(x: f64) -> f64 {
+    if x.abs() <= 2.0 {
+        bessel_series(0, x, 1)
+    } else {
+        bessel_j0(x) - 1.0
+    }
+}
+
+/// `(J₁(x)/x, J₂(x)/x²)`, and the same minus their values `1/2`, `1/8` at `x = 0`, without
+/// cancellation: the Hankel transform of the contact's shape is `H(1)J₁(k)/k − J₂(k)/k²`.
+pub fn bessel_contact_factors(x: f64) -> [f64; 4] {
+    if x.abs() <= 2.0 {
+        [
+            bessel_series(1, x, 0),
+            bessel_series(2, x, 0),
+            bessel_series(1, x, 1),
+            bessel_series(2, x, 1),
+        ]
+    } else {
+        let (j0, j1) = bessel_j01(x);
+        let a = j1 / x;
+        let b = (2.0 * a - j0) / (x * x);
+        [a, b, a - 0.5, b - 0.125]
+    }
+}
+
+/// 24-point Gauss–Legendre nodes and weights on `[−1, 1]`.
+fn panel_rule() -> &'static [(f64, f64)] {
+    static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    RULE.get_or_init(|| gauss_legendre(PANEL_POINTS))
+}
+
+/// Gauss–Legendre nodes and weights on `[a, b]` in panels no wider than `width` (24 points
+/// each), for outside parts given as functions ([`AxisymmetricLayer::discretise`]).
+pub fn gauss_legendre_panels(a: f64, b: f64, width: f64) -> (Vec<f64>, Vec<f64>) {
+    let panels = ((b - a) / width).ceil().max(1.0) as usize;
+    let h = (b - a) / panels as f64;
+    let mut nodes = Vec::with_capacity(panels * PANEL_POINTS);
+    let mut weights = Vec::with_capacity(panels * PANEL_POINTS);
+    for p in 0..panels {
+        let lo = a + p as f64 * h;
+        for &(x, w) in panel_rule() {
+            nodes.push(lo + 0.5 * h * (1.0 + x));
+            weights.push(0.5 * h * w);
+        }
+    }
+    (nodes, weights)
+}
+
+/// The rule in `q = kT` for radii up to `reach`: nodes `q_i` and `W_i = ω_i (P(q_i) − q_i) q_i`.
+#[derive(Clone, Debug)]
+struct Rule {
+    q: Vec<f64>,
+    w: Vec<f64>,
+    reach: f64,
+}
+
+/// The layer under an axisymmetric indenter: `Σ_R` for a given `T`, `ν` and base.
+#[derive(Clone, Copy, Debug)]
+pub struct AxisymmetricLayer {
+    /// `T = t/ℓ`.
+    pub thickness: f64,
+    /// The layer's response (`ν`, base).
+    pub response: &'static LayerResponse,
+}
+
+impl AxisymmetricLayer {
+    /// The layer of thickness number `T` (in [`crate::model::cylinder_layer::THICKNESS_RANGE`])
+    /// with Poisson ratio `ν` and `base`.
+    pub fn new(thickness: f64, poisson: f64, base: Base) -> Result<AxisymmetricLayer> {
+        let (lo, hi) = crate::model::cylinder_layer::THICKNESS_RANGE;
+        crate::error::check_range("T (thickness number t/l)", thickness, lo, hi)?;
+        Ok(AxisymmetricLayer {
+            thickness,
+            response: LayerResponse::get(poisson, base)?,
+        })
+    }
+
+    /// Whether the layer is the bonded incompressible one (`P ~ p/q²`): its kernel is
+    /// regularised and its displacement must have zero volume (module docs).
+    pub fn conserves_volume(&self) -> bool {
+        self.response.pole() != 0.0
+    }
+
+    /// The multiplier `m(k) = π(P(kT) − kT)/T` of `Σ_R` on `Ĥ(k)`.
+    pub fn multiplier(&self, k: f64) -> f64 {
+        PI / self.thickness * self.response.stiffness_excess(k.abs() * self.thickness)
+    }
+
+    /// The rule in `q` for radii (of nodes and of evaluation points) up to `reach`.
+    fn rule(&self, reach: f64) -> Rule {
+        let reach = reach.max(1.0);
+        let width = (PANEL_PHASE * self.thickness / reach).min(PANEL_MAX);
+        let panels = (Q_MAX / width).ceil() as usize;
+        let h = Q_MAX / panels as f64;
+        let mut q = Vec::with_capacity(panels * PANEL_POINTS);
+        let mut w = Vec::with_capacity(panels * PANEL_POINTS);
+        for p in 0..panels {
+            let lo = p as f64 * h;
+            for &(x, wt) in panel_rule() {
+                let qi = lo + 0.5 * h * (1.0 + x);
+                q.push(qi);
+                w.push(0.5 * h * wt * self.response.stiffness_excess(qi) * qi);
+            }
+        }
+        Rule { q, w, reach }
+    }
+
+    /// The basis function of the sums at `q r/T`: `J₀`, or `J₀ − 1` on the incompressible layer.
+    fn basis(&self, x: f64) -> f64 {
+        if self.conserves_volume() {
+            bessel_j0_minus_1(x)
+        } else {
+            bessel_j0(x)
+        }
+    }
+
+    /// The pair kernel `k(r, s)` (`k̃` on the incompressible layer), so that
+    /// `Σ_R(r) = ∫_0^∞ k(r, s) H(s) s ds`; one rule per call (for checks and single values).
+    pub fn kernel(&self, r: f64, s: f64) -> f64 {
+        let rule = self.rule(r.max(s));
+        let t = self.thickness;
+        let (mut sum, mut ar, mut as_) = (0.0, 0.0, 0.0);
+        for (&q, &w) in rule.q.iter().zip(&rule.w) {
+            let (br, bs) = (self.basis(q * r / t), self.basis(q * s / t));
+            sum += w * br * bs;
+            ar += w * br;
+            as_ += w * bs;
+        }
+        if self.conserves_volume() {
+            sum += ar + as_;
+        }
+        PI / t.powi(3) * sum
+    }
+
+    /// The discretisation of `Σ_R` on outside nodes `s_k` (radii, any positive values) with
+    /// quadrature weights `w_k` (so that `∫ F(s) ds ≈ Σ_k w_k F(s_k)` for the outside part),
+    /// for evaluation points up to the radius `reach` (at least the largest node; farther points
+    /// cost a new rule, see [`Discretisation::weights_at`]).
+    pub fn discretise(&self, nodes: &[f64], weights: &[f64], reach: f64) -> Result<Discretisation> {
+        if nodes.len() != weights.len() {
+            return Err(Error::Numerical(format!(
+                "axisymmetric layer: {} nodes but {} weights",
+                nodes.len(),
+                weights.len()
+            )));
+        }
+        if let Some(bad) = nodes.iter().find(|s| !(s.is_finite() && **s > 0.0)) {
+            return Err(Error::Numerical(format!(
+                "axisymmetric layer: node radius {bad} is not positive and finite"
+            )));
+        }
+        let largest = nodes.iter().fold(1.0f64, |m, &s| m.max(s));
+        let rule = self.rule(largest.max(reach));
+        let basis = self.basis_table(&rule, nodes);
+        let a = basis
+            .chunks_exact(rule.q.len().max(1))
+            .map(|row| dot(row, &rule.w))
+            .collect();
+        Ok(Discretisation {
+            layer: *self,
+            rule,
+            nodes: nodes.to_vec(),
+            weights: weights.to_vec(),
+            basis,
+            a,
+        })
+    }
+
+    /// [`Self::discretise`] on the solver's sinc grid: nodes `r_k = 1 + ξ_k`, trapezoidal
+    /// weights `h X'_k` in the grid's `t` (as [`crate::model::cylinder_layer`] uses them).
+    pub fn on_grid(&self, grid: &Grid) -> Result<Discretisation> {
+        let nodes: Vec<f64> = grid.gap.iter().map(|&xi| 1.0 + xi).collect();
+        let weights: Vec<f64> = (0..grid.len())
+            .map(|k| grid.step * grid.jacobian(k))
+            .collect();
+        let reach = nodes.iter().fold(1.0f64, |m, &s| m.max(s));
+        self.discretise(&nodes, &weights, reach)
+    }
+
+    /// `n × N` row-major table of the basis at `q_i s_l/T`.
+    fn basis_table(&self, rule: &Rule, radii: &[f64]) -> Vec<f64> {
+        let t = self.thickness;
+        let mut table = Vec::with_capacity(radii.len() * rule.q.len());
+        for &s in radii {
+            table.extend(rule.q.iter().map(|&q| self.basis(q * s / t)));
+        }
+        table
+    }
+}
+
+/// `Σ a_i b_i` with four accumulators (vectorisable; the order is fixed, so results are
+/// reproducible).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        acc[0] += x[0] * y[0];
+        acc[1] += x[1] * y[1];
+        acc[2] += x[2] * y[2];
+        acc[3] += x[3] * y[3];
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// The dense weights of `Σ_R` at the nodes: `Σ_R(r_j) ≈ Σ_k matrix[j n + k] H_k + edge[j] H(1)
+/// + own[j]`.
+#[derive(Clone, Debug)]
+pub struct NodeWeights {
+    /// Number of nodes `n`.
+    pub n: usize,
+    /// `C[j, k] = w_k s_k k(r_j, s_k)`, row-major `n × n`.
+    pub matrix: Vec<f64>,
+    /// `c_j`: the coefficient of `H(1)` (the contact region's uniform part).
+    pub edge: Vec<f64>,
+    /// `d_j`: the stress of the contact region's shape `(r² − 1)/2`.
+    pub own: Vec<f64>,
+}
+
+/// The weights of `Σ_R` at one radius: `Σ_R(r) ≈ Σ_k row[k] H_k + edge H(1) + own`.
+#[derive(Clone, Debug)]
+pub struct PointWeights {
+    /// `w_k s_k k(r, s_k)`.
+    pub row: Vec<f64>,
+    /// The coefficient of `H(1)`.
+    pub edge: f64,
+    /// The stress of the contact's shape.
+    pub own: f64,
+}
+
+/// `Σ_R` discretised on a set of outside nodes ([`AxisymmetricLayer::discretise`]): the rule in
+/// `q`, the table of `J₀` (or `J₀ − 1`) at the nodes, and their sums.
+#[derive(Clone, Debug)]
+pub struct Discretisation {
+    layer: AxisymmetricLayer,
+    rule: Rule,
+    nodes: Vec<f64>,
+    weights: Vec<f64>,
+    basis: Vec<f64>,
+    /// `a_l = Σ_i W_i b(q_i s_l/T)` (used on the incompressible layer).
+    a: Vec<f64>,
+}
+
+impl Discretisation {
+    /// Number of nodes.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Whether there are no nodes.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// Number of nodes `N` of the rule in `q` (the inner dimension of the product).
+    pub fn rule_len(&self) -> usize {
+        self.rule.q.len()
+    }
+
+    /// The node radii.
+    pub fn nodes(&self) -> &[f64] {
+        &self.nodes
+    }
+
+    fn scale(&self) -> f64 {
+        PI / self.layer.thickness.powi(3)
+    }
+
+    /// The contact terms `(c, d)` at a radius whose basis row is `b`.
+    fn contact_terms(&self, b: &[f64]) -> (f64, f64) {
+        let t = self.layer.thickness;
+        let inc = self.layer.conserves_volume();
+        let (mut c, mut d) = (0.0, 0.0);
+        for ((&q, &w), &bi) in self.rule.q.iter().zip(&self.rule.w).zip(b) {
+            let [j1x, j2x2, j1x_m, j2x2_m] = bessel_contact_factors(q / t);
+            if inc {
+                // J₀Ĥ_c − V_c = e Ĥ_c + (Ĥ_c − V_c), e = J₀ − 1
+                c += w * (bi * j1x + j1x_m);
+                d -= w * (bi * j2x2 + j2x2_m);
+            } else {
+                c += w * bi * j1x;
+                d -= w * bi * j2x2;
+            }
+        }
+        (self.scale() * c, self.scale() * d)
+    }
+
+    /// The dense weights at the nodes themselves (the nodes are also the evaluation points):
+    /// one `n × N × n` product, half of it by symmetry.
+    pub fn node_weights(&self) -> NodeWeights {
+        let n = self.len();
+        let nq = self.rule_len();
+        let scale = self.scale();
+        let inc = self.layer.conserves_volume();
+        let mut kernel = vec![0.0; n * n];
+        let mut scaled = vec![0.0; nq];
+        for j in 0..n {
+            let bj = &self.basis[j * nq..(j + 1) * nq];
+            for ((s, &b), &w) in scaled.iter_mut().zip(bj).zip(&self.rule.w) {
+                *s = w * b;
+            }
+            for l in j..n {
+                let bl = &self.basis[l * nq..(l + 1) * nq];
+                let mut v = dot(&scaled, bl);
+                if inc {
+                    v += self.a[j] + self.a[l];
+                }
+                v *= scale;
+                kernel[j * n + l] = v;
+                kernel[l * n + j] = v;
+            }
+        }
+        let mut matrix = kernel;
+        for row in matrix.chunks_exact_mut(n.max(1)) {
+            for ((m, &s), &w) in row.iter_mut().zip(&self.nodes).zip(&self.weights) {
+                *m *= w * s;
+            }
+        }
+        let (edge, own) = (0..n)
+            .map(|j| self.contact_terms(&self.basis[j * nq..(j + 1) * nq]))
+            .unzip();
+        NodeWeights {
+            n,
+            matrix,
+            edge,
+            own,
+        }
+    }
+
+    /// The weights of `Σ_R` at any radius `r ≥ 0` (inside or outside the contact). Beyond the
+    /// discretisation's reach a finer rule is built for this call (`O(n N)` Bessel functions).
+    pub fn weights_at(&self, r: f64) -> PointWeights {
+        if r > self.rule.reach {
+            let wider = self
+                .layer
+                .discretise(&self.nodes, &self.weights, r)
+                .expect("the nodes were checked");
+            return wider.weights_at(r);
+        }
+        let t = self.layer.thickness;
+        let nq = self.rule_len();
+        let b: Vec<f64> = self
+            .rule
+            .q
+            .iter()
+            .map(|&q| self.layer.basis(q * r / t))
+            .collect();
+        let a_r = dot(&b, &self.rule.w);
+        let scaled: Vec<f64> = b.iter().zip(&self.rule.w).map(|(b, w)| b * w).collect();
+        let inc = self.layer.conserves_volume();
+        let scale = self.scale();
+        let row = (0..self.len())
+            .map(|l| {
+                let mut v = dot(&scaled, &self.basis[l * nq..(l + 1) * nq]);
+                if inc {
+                    v += a_r + self.a[l];
+                }
+                scale * v * self.weights[l] * self.nodes[l]
+            })
+            .collect();
+        let (edge, own) = self.contact_terms(&b);
+        PointWeights { row, edge, own }
+    }
+
+    /// `Σ_R(r)` for the displacement `H_k` at the nodes and, if given, the contact region
+    /// `H = (r² − 1)/2 + H(1)` for `r < 1` (without it, `H = 0` for `r < 1` unless nodes lie
+    /// there: a general radial function can be given on nodes covering `[0, ∞)`).
+    pub fn stress_at(&self, r: f64, heights: &[f64], edge_height: Option<f64>) -> f64 {
+        let w = self.weights_at(r);
+        let mut sum = dot(&w.row, heights);
+        if let Some(h1) = edge_height {
+            sum += w.edge * h1 + w.own;
+        }
+        sum
+    }
+
+    /// The volume `V = ∫_0^∞ H s ds = Σ_k v_k H_k + H(1)/2 − 1/8` with the quadrature of the
+    /// kernel: `(v_k, 1/2, −1/8)`. The incompressible layer needs `V = 0` (module docs).
+    pub fn volume_weights(&self) -> (Vec<f64>, f64, f64) {
+        let v = self
+            .nodes
+            .iter()
+            .zip(&self.weights)
+            .map(|(s, w)| s * w)
+            .collect();
+        (v, 0.5, -0.125)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `J_n(x) = (1/π)∫_0^π cos(nθ − x sin θ) dθ` by the trapezoidal rule (compensated sum),
+    /// exact up to rounding for `N > x/2 + 30` points (the error is `~J_{2N}(x)`); the rounding
+    /// of `x sin θ` leaves `~x·1e-16/√N`.
+    fn bessel_by_integral(n: i32, x: f64) -> f64 {
+        let m = (x / 2.0 + 40.0) as usize;
+        let h = PI / m as f64;
+        let (mut sum, mut c) = (0.0f64, 0.0f64);
+        for i in 0..=m {
+            let th = i as f64 * h;
+            let w = if i == 0 || i == m { 0.5 } else { 1.0 };
+            let y = w * (n as f64 * th - x * th.sin()).cos() - c;
+            let t = sum + y;
+            c = (t - sum) - y;
+            sum = t;
+        }
+        sum * h / PI
+    }
+
+    #[test]
+    fn bessel_functions_match_the_integral_representation() {
+        let mut worst = [0.0f64; 3];
+        let mut x = 0.0;
+        // (beyond x ~ 200 the rounding of x sin θ makes the reference the noisier one: there the
+        // table below and the comparison with the recurrence decide)
+        while x < 200.0 {
+            let (j0, j1) = bessel_j01(x);
+            let e0 = (j0 - bessel_by_integral(0, x)).abs();
+            let e1 = (j1 - bessel_by_integral(1, x)).abs();
+            let region = if x <= 2.0 {
+                0
+            } else if x <= 20.0 {
+                1
+            } else {
+                2
+            };
+            worst[region] = worst[region].max(e0).max(e1);
+            // absolute; the reference carries ~x·1e-16/√N of rounding (N = x/2 + 40)
+            let tol = 1e-15 + 3e-16 * x / (0.5 * x + 40.0).sqrt();
+            assert!(e0 < tol && e1 < tol, "x = {x}: J0 {e0:.1e}, J1 {e1:.1e}");
+            x += if x < 30.0 { 0.0137 } else { 0.137 };
+        }
+        eprintln!(
+            "worst absolute J0/J1 error (series, Miller, Hankel): {:.2e} {:.2e} {:.2e}",
+            worst[0], worst[1], worst[2]
+        );
+        // the asymptotic expansion against Miller's recurrence from far up (x in [20, 40]; the
+        // recurrence's own error, ~4e-16 absolute, sets the tolerance)
+        for i in 0..200 {
+            let x = 20.0 + 0.1 * i as f64;
+            let m = 2 * ((x + 60.0) / 2.0).ceil() as usize;
+            let (mut jp, mut j, mut norm) = (0.0f64, 1e-30f64, 0.0f64);
+            for k in (1..=m).rev() {
+                let jm = 2.0 * k as f64 / x * j - jp;
+                jp = j;
+                j = jm;
+                if (k - 1) % 2 == 0 && k > 1 {
+                    norm += 2.0 * j;
+                }
+            }
+            norm += j;
+            let (a, b) = bessel_j01(x);
+            assert!(
+                (a - j / norm).abs() < 8e-16 && (b - jp / norm).abs() < 8e-16,
+                "x = {x}: {a} vs {}, {b} vs {}",
+                j / norm,
+                jp / norm
+            );
+        }
+        // values from mpmath (40 digits, rounded to 18)
+        for &(x, j0, j1) in &[
+            (0.5, 0.938469807240812904, 0.242268457674873886),
+            (1.0, 0.765197686557966551, 0.440050585744933516),
+            (2.0, 0.223890779141235668, 0.576724807756873387),
+            (3.75, -0.401406054936174335, 0.0332293491296797285),
+            (10.0, -0.245935764451348335, 0.0434727461688614367),
+            (19.5, 0.178853827040172893, -0.0208770701480975223),
+            (20.5, 0.115096960253674762, 0.136254688193395737),
+            (24.75, 0.0620957917320076898, -0.14663042728184799),
+            (25.25, 0.124142086036339093, -0.0965392097194813861),
+            (57.125, 0.103217850438205744, -0.0212329091086969932),
+            (1000.5, 0.0194865599871301374, 0.016027715373203338),
+            (2999.75, -0.00450468632383101633, 0.0138532045357715753),
+        ] {
+            let (a, b) = bessel_j01(x);
+            assert!(
+                (a - j0).abs() < 4e-16 && (b - j1).abs() < 4e-16,
+                "{x}: {a} {b}"
+            );
+        }
+    }
+
+    #[test]
+    fn small_argument_forms_agree_with_the_direct_ones() {
+        for &x in &[1e-8, 1e-3, 0.3, 1.0, 1.9, 2.0] {
+            let (j0, j1) = bessel_j01(x);
+            let e = bessel_j0_minus_1(x);
+            assert!((e - (j0 - 1.0)).abs() < 2e-16, "{x}");
+            assert!((e + 0.25 * x * x).abs() <= 0.02 * x.powi(4) + 1e-300, "{x}");
+            let [a, b, am, bm] = bessel_contact_factors(x);
+            assert!(
+                (a - j1 / x).abs() < 2.3e-16 && (am - (a - 0.5)).abs() < 2.3e-16,
+                "{x}"
+            );
+            let j2 = 2.0 * j1 / x - j0;
+            assert!((b - j2 / (x * x)).abs() < 4e-16 / (x * x));
+            assert!((bm - (b - 0.125)).abs() < 1e-16);
+        }
+        // continuity across the switches at 2 and 20 (x and the next double)
+        for &x in &[2.0f64, 20.0] {
+            let up = f64::from_bits(x.to_bits() + 1);
+            let (l, r) = (bessel_j01(x), bessel_j01(up));
+            let dx = up - x;
+            let (d0, d1) = (-l.1 * dx, (l.0 - l.1 / x) * dx);
+            assert!(
+                (r.0 - l.0 - d0).abs() < 5e-16 && (r.1 - l.1 - d1).abs() < 5e-16,
+                "{x}"
+            );
+            let [a, b, ..] = bessel_contact_factors(x);
+            let [c, d, ..] = bessel_contact_factors(up);
+            assert!((a - c).abs() < 2e-15 && (b - d).abs() < 2e-15, "{x}");
+        }
+    }
+
+    /// The rule in `q` converges: a rule for a reach 1.6 times larger (finer panels) gives the
+    /// same kernel to 1e-14 of its largest value.
+    #[test]
+    fn rule_is_converged() {
+        for &(nu, base) in &[
+            (0.0, Base::Bonded),
+            (0.5, Base::Bonded),
+            (0.5, Base::Sliding),
+        ] {
+            for &t in &[0.1, 1.0, 1000.0] {
+                let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
+                let reach = 1.0 + 30.0 * t;
+                let nodes: Vec<f64> = (0..40)
+                    .map(|i| 1.0 + (reach - 1.0) * (i as f64 / 39.0).powi(2))
+                    .collect();
+                let weights = vec![1.0; nodes.len()];
+                let a = layer
+                    .discretise(&nodes, &weights, reach)
+                    .unwrap()
+                    .node_weights();
+                let b = layer
+                    .discretise(&nodes, &weights, 1.6 * reach)
+                    .unwrap()
+                    .node_weights();
+                let scale = a.matrix.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let err = a
+                    .matrix
+                    .iter()
+                    .zip(&b.matrix)
+                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+                assert!(
+                    err < 1e-14 * scale,
+                    "nu {nu} {base} T {t}: {err:.2e} of {scale:.2e}"
+                );
+                // symmetric kernel: C[j,k]/(w_k s_k) = C[k,j]/(w_j s_j)
+                let n = a.n;
+                for j in 0..n {
+                    for k in 0..n {
+                        let x = a.matrix[j * n + k] / nodes[k];
+                        let y = a.matrix[k * n + j] / nodes[j];
+                        assert!((x - y).abs() <= 1e-15 * scale);
+                    }
+                }
+            }
+        }
+    }
+}
