@@ -53,13 +53,15 @@
 //!
 //! **Incompressible layer.** There `m ~ (3π/2)/(T³k²)` and `k(r, s)` diverges logarithmically:
 //! a uniform pressure does not deform the layer, and `Σ_R` exists only for a displacement of
-//! zero volume, `V = ∫ H s ds = 0`. The regularised kernel
-//! `k̃(r, s) = ∫ m(k) k [J₀(kr)J₀(ks) − 1] dk` (a logarithmic kernel, analytic like the others:
-//! no second antiderivative `Ψ` is needed) gives `Σ_R` exactly when `V = 0`; the solver imposes
-//! `V = 0` with [`Discretisation::volume_weights`] (the same quadrature as the kernel, so that the
-//! term `V ∫ m k dk` vanishes to rounding) and balances it with a uniform pressure, as the
-//! cylinder does. The sums use `J₀ − 1` ([`bessel_j0_minus_1`]): `J₀J₀ − 1 = e_r e_s + e_r + e_s`,
-//! `e = J₀ − 1`, again separable.
+//! zero volume, `V = ∫ H s ds = 0`. The library applies the multiplier to `Ĥ(k) − V`, i.e.
+//! uses the kernel `k̂(r, s) = ∫ m(k) k J₀(kr)[J₀(ks) − 1] dk` (convergent; a logarithmic
+//! kernel, analytic like the others: no second antiderivative `Ψ` is needed). It gives `Σ_R`
+//! exactly when `V = 0`, and for `V ≠ 0` the stress of `H` less its volume as a point load at the
+//! origin, which removes the infinite uniform pressure and keeps the rounding of `V` from being
+//! amplified by the volume response (`~ln(r/T)/T³`, against `Σ_R ~ T⁻⁵` for thick layers). The
+//! solver imposes `V = 0` with [`Discretisation::volume_weights`] and balances it with a uniform
+//! pressure, as the cylinder does. The sums use `e = J₀ − 1` ([`bessel_j0_minus_1`]):
+//! `J₀(kr)[J₀(ks) − 1] = e_r e_s + e_s`, again a symmetric product plus column sums.
 //!
 //! **Contact region.** For `r < 1`, `H = (r² − 1)/2 + H(1)`: `Ĥ_c(k) = H(1) J₁(k)/k − J₂(k)/k²`
 //! and `V_c = H(1)/2 − 1/8`, in closed form; the stress is
@@ -301,15 +303,15 @@ impl AxisymmetricLayer {
     pub fn kernel(&self, r: f64, s: f64) -> f64 {
         let rule = self.rule(r.max(s));
         let t = self.thickness;
-        let (mut sum, mut ar, mut as_) = (0.0, 0.0, 0.0);
+        let (mut sum, mut as_) = (0.0, 0.0);
         for (&q, &w) in rule.q.iter().zip(&rule.w) {
             let (br, bs) = (self.basis(q * r / t), self.basis(q * s / t));
             sum += w * br * bs;
-            ar += w * br;
             as_ += w * bs;
         }
         if self.conserves_volume() {
-            sum += ar + as_;
+            // J₀(kr)[J₀(ks) − 1] = e_r e_s + e_s
+            sum += as_;
         }
         PI / t.powi(3) * sum
     }
@@ -420,7 +422,7 @@ pub struct Discretisation {
     nodes: Vec<f64>,
     weights: Vec<f64>,
     basis: Vec<f64>,
-    /// `a_l = Σ_i W_i b(q_i s_l/T)` (used on the incompressible layer).
+    /// `a_l = Σ_i W_i (J₀ − 1)(q_i s_l/T)` (used on the incompressible layer).
     a: Vec<f64>,
 }
 
@@ -457,9 +459,9 @@ impl Discretisation {
         for ((&q, &w), &bi) in self.rule.q.iter().zip(&self.rule.w).zip(b) {
             let [j1x, j2x2, j1x_m, j2x2_m] = bessel_contact_factors(q / t);
             if inc {
-                // J₀Ĥ_c − V_c = e Ĥ_c + (Ĥ_c − V_c), e = J₀ − 1
-                c += w * (bi * j1x + j1x_m);
-                d -= w * (bi * j2x2 + j2x2_m);
+                // J₀(kr)(Ĥ_c − V_c) = (1 + e_r)(Ĥ_c − V_c), e = J₀ − 1
+                c += w * (bi * j1x_m + j1x_m);
+                d -= w * (bi * j2x2_m + j2x2_m);
             } else {
                 c += w * bi * j1x;
                 d -= w * bi * j2x2;
@@ -484,13 +486,17 @@ impl Discretisation {
             }
             for l in j..n {
                 let bl = &self.basis[l * nq..(l + 1) * nq];
-                let mut v = dot(&scaled, bl);
-                if inc {
-                    v += self.a[j] + self.a[l];
-                }
-                v *= scale;
+                let v = scale * dot(&scaled, bl);
                 kernel[j * n + l] = v;
                 kernel[l * n + j] = v;
+            }
+        }
+        if inc {
+            // J₀(kr)[J₀(ks) − 1] = e_r e_s + e_s: the column sums a_l
+            for row in kernel.chunks_exact_mut(n.max(1)) {
+                for (k, &a) in row.iter_mut().zip(&self.a) {
+                    *k += scale * a;
+                }
             }
         }
         let mut matrix = kernel;
@@ -528,7 +534,6 @@ impl Discretisation {
             .iter()
             .map(|&q| self.layer.basis(q * r / t))
             .collect();
-        let a_r = dot(&b, &self.rule.w);
         let scaled: Vec<f64> = b.iter().zip(&self.rule.w).map(|(b, w)| b * w).collect();
         let inc = self.layer.conserves_volume();
         let scale = self.scale();
@@ -536,7 +541,7 @@ impl Discretisation {
             .map(|l| {
                 let mut v = dot(&scaled, &self.basis[l * nq..(l + 1) * nq]);
                 if inc {
-                    v += a_r + self.a[l];
+                    v += self.a[l];
                 }
                 scale * v * self.weights[l] * self.nodes[l]
             })
