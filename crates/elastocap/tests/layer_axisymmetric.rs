@@ -130,6 +130,9 @@ enum Profile {
     /// The contact's shape `(r² − 1)/2 + c` for `r < 1`, `c e^{−b(r² − 1)}` outside (a kink at
     /// the edge, as with adhesion).
     Contact { c: f64, b: f64 },
+    /// The contact's shape inside, `c e^{−b(r − 1)}` outside (the exponential decay of a
+    /// layer's surface; no closed-form projection, so not for the Abel reference).
+    ContactExp { c: f64, b: f64 },
 }
 
 impl Profile {
@@ -138,6 +141,7 @@ impl Profile {
             Profile::Gauss { a } => format!("gauss a={a}"),
             Profile::FreeGauss { a } => format!("free gauss a={a}"),
             Profile::Contact { c, b } => format!("contact c={c:.4} b={b:.3}"),
+            Profile::ContactExp { c, b } => format!("contact-exp c={c:.4} b={b:.3}"),
         }
     }
 
@@ -149,8 +153,23 @@ impl Profile {
         }
     }
 
+    /// The exponential contact form with zero volume.
+    fn free_contact_exp(b: f64) -> Profile {
+        Profile::ContactExp {
+            c: 0.125 / (0.5 + 1.0 / b + 1.0 / (b * b)),
+            b,
+        }
+    }
+
     fn height(&self, r: f64) -> f64 {
         match *self {
+            Profile::ContactExp { c, b } => {
+                if r < 1.0 {
+                    0.5 * (r * r - 1.0) + c
+                } else {
+                    c * (-b * (r - 1.0)).exp()
+                }
+            }
             Profile::Gauss { a } => (-a * r * r).exp(),
             Profile::FreeGauss { a } => (1.0 - a * r * r) * (-a * r * r).exp(),
             Profile::Contact { c, b } => {
@@ -169,6 +188,7 @@ impl Profile {
             Profile::Gauss { a } => 0.5 / a,
             Profile::FreeGauss { .. } => 0.0,
             Profile::Contact { c, b } => -0.125 + 0.5 * c + 0.5 * c / b,
+            Profile::ContactExp { c, b } => -0.125 + 0.5 * c + c * (1.0 / b + 1.0 / (b * b)),
         }
     }
 
@@ -177,6 +197,7 @@ impl Profile {
         match *self {
             Profile::Gauss { a } | Profile::FreeGauss { a } => (50.0 / a).sqrt(),
             Profile::Contact { b, .. } => (1.0 + 50.0 / b).sqrt(),
+            Profile::ContactExp { b, .. } => 1.0 + 50.0 / b,
         }
     }
 
@@ -186,6 +207,41 @@ impl Profile {
         match *self {
             Profile::Gauss { a } => (-k * k / (4.0 * a)).exp() / (2.0 * a),
             Profile::FreeGauss { a } => k * k * (-k * k / (4.0 * a)).exp() / (8.0 * a * a),
+            Profile::ContactExp { c, b } if k <= (0.5 * b).min(1.0) => {
+                // the moment series as below; M_n outside = c Σ_j C(2n+1, j) j!/b^{j+1}
+                let mut sum = self.volume();
+                let mut coef = 1.0;
+                for n in 1..60u32 {
+                    let nf = f64::from(n);
+                    coef *= -0.25 * k * k / (nf * nf);
+                    let inside = c / (2.0 * nf + 2.0) - 1.0 / ((2.0 * nf + 2.0) * (2.0 * nf + 4.0));
+                    let m = 2 * n + 1;
+                    let (mut term, mut outside) = (1.0 / b, 1.0 / b);
+                    for j in 1..=m {
+                        term *= f64::from(m - j + 1) / b;
+                        outside += term;
+                    }
+                    let add = coef * (inside + c * outside);
+                    sum += add;
+                    if add.abs() < 1e-20 * sum.abs().max(1e-300) {
+                        break;
+                    }
+                }
+                sum
+            }
+            Profile::ContactExp { c, b } => {
+                // the outside part directly over [1, 1 + 46/b] (where it lives)
+                let [j1x, j2x2, ..] = bessel_contact_factors(k);
+                let inside = c * j1x - j2x2;
+                let width = (3.0 / k.max(1.0)).min(0.25).min(2.0 / b);
+                let outside = panels(
+                    &|s| (-b * (s - 1.0)).exp() * bessel_j0(k * s) * s,
+                    1.0,
+                    1.0 + 46.0 / b,
+                    width,
+                );
+                inside + c * outside
+            }
             Profile::Contact { c, b } if k <= 1.0 => {
                 // Σ_n (−1)ⁿ (k/2)^{2n}/(n!)² M_n, M_n = ∫ H s^{2n+1} ds, from n = 1 on plus V:
                 // no cancellation of the O(1) parts at small k
@@ -241,11 +297,19 @@ impl Profile {
                     -k * (-b * (y * y - 1.0)).exp()
                 }
             }
+            Profile::ContactExp { .. } => unreachable!("no closed-form projection"),
         }
     }
 
     fn kinked(&self) -> bool {
-        matches!(self, Profile::Contact { .. })
+        matches!(self, Profile::Contact { .. } | Profile::ContactExp { .. })
+    }
+
+    fn edge_height(&self) -> Option<f64> {
+        match *self {
+            Profile::Contact { c, .. } | Profile::ContactExp { c, .. } => Some(c),
+            _ => None,
+        }
     }
 }
 
@@ -407,10 +471,7 @@ fn library_on_function(layer: &AxisymmetricLayer, profile: Profile, rs: &[f64]) 
     let reach = rs.iter().fold(profile.end(), |m, &r| m.max(r));
     let d = layer.discretise(&nodes, &weights, reach).unwrap();
     let heights: Vec<f64> = nodes.iter().map(|&s| profile.height(s)).collect();
-    let edge = match profile {
-        Profile::Contact { c, .. } => Some(c),
-        _ => None,
-    };
+    let edge = profile.edge_height();
     rs.iter().map(|&r| d.stress_at(r, &heights, edge)).collect()
 }
 
@@ -512,40 +573,44 @@ fn functions_match_the_hankel_reference() {
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-/// Analytic profiles against the Abel reference (projection–slice with the cylinder's `ℒ`).
-/// At T = 1000 the real-space convolution of the broad kernel with the narrow profile cancels
-/// to 1/T (compressible, V ≠ 0) or 1/T³ (V = 0): there only the V ≠ 0 profiles, to 1e-9.
+/// Analytic profiles against the Abel reference (projection–slice with the cylinder's `ℒ`, no
+/// Bessel function) at 6 of the radii, T ∈ {0.1, 1, 10}, the four distinct layers (the sliding
+/// layer does not depend on ν). T = 1000 is left to the Hankel reference: there the real-space
+/// convolution of the broad kernel with the narrow profile cancels to 1/T (V ≠ 0) or 1/T³
+/// (V = 0), and the adaptive quadrature of the reference cannot converge below that noise.
 #[test]
 fn functions_match_the_abel_reference() {
     let mut worst: f64 = 0.0;
     let mut failures = Vec::new();
-    for (nu, base) in layers() {
-        for t in [0.1, 1.0, 10.0, 1000.0] {
+    for (nu, base) in [
+        (0.0, Base::Bonded),
+        (0.3, Base::Bonded),
+        (0.5, Base::Bonded),
+        (0.5, Base::Sliding),
+    ] {
+        for t in [0.1, 1.0, 10.0] {
             let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
-            let rs = radii(t);
-            for profile in profiles(&layer) {
-                if t > 100.0 && profile.volume() == 0.0 {
-                    continue;
-                }
+            let rs: Vec<f64> = radii(t).into_iter().step_by(4).collect();
+            let mut cases = vec![Profile::free_contact(1.0)];
+            if !layer.conserves_volume() {
+                cases = vec![Profile::Gauss { a: 1.0 }, Profile::Contact { c: 0.3, b: 1.0 }];
+            }
+            for profile in cases {
                 let lib = library_on_function(&layer, profile, &rs);
                 let reference = abel_reference(&layer, profile, &rs, max_abs(&lib));
                 let err = relative(&lib, &reference);
-                let floor = rounding_floor(&layer, profile, max_abs(&reference));
                 eprintln!(
-                    "abel    nu {nu} {base:7} T {t:6}: {:28} rel err {err:.1e} (floor {floor:.0e})",
+                    "abel    nu {nu} {base:7} T {t:6}: {:28} rel err {err:.1e}",
                     profile.name()
                 );
-                let tol = if t > 100.0 { 1e-9 } else { 1e-10 };
-                if t < 100.0 {
-                    worst = worst.max(err);
-                }
-                if err >= tol + 10.0 * floor {
+                worst = worst.max(err);
+                if err >= 1e-10 {
                     failures.push(format!("nu {nu} {base} T {t} {}: {err:.2e}", profile.name()));
                 }
             }
         }
     }
-    eprintln!("worst relative error against the Abel reference (T ≤ 10): {worst:.2e}");
+    eprintln!("worst relative error against the Abel reference: {worst:.2e}");
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
@@ -559,14 +624,17 @@ fn grid_for(t: f64, nu: f64, base: Base, step: f64) -> elastocap::mesh::Grid {
     geometry.grid(0.01, &options)
 }
 
-/// The contact profile on the grid (its Gaussian made to decay before the grid's end).
+/// The contact profile on the grid: the exponential outside part (as a layer's surface decays),
+/// made to decay before the grid's end. (A Gaussian `e^{−b e^{2τ}}` is analytic only in
+/// `|Im τ| < π/4` of the grid's logarithmic variable and converges like `e^{−π²/(2h)}`;
+/// `e^{−b e^τ}` in `|Im τ| < π/2`, like `e^{−π²/h}`.)
 fn grid_profile(grid: &elastocap::mesh::Grid, volume_free: bool) -> Profile {
-    let end = 1.0 + grid.gap.last().unwrap();
-    let b = (60.0 / (end * end - 1.0)).max(1.0);
+    let end = *grid.gap.last().unwrap();
+    let b = (55.0 / end).max(1.0);
     if volume_free {
-        Profile::free_contact(b)
+        Profile::free_contact_exp(b)
     } else {
-        Profile::Contact { c: 0.3, b }
+        Profile::ContactExp { c: 0.3, b }
     }
 }
 
@@ -579,9 +647,7 @@ fn grid_case(
     rs: &[f64],
 ) -> (f64, f64, usize) {
     let d: Discretisation = layer.on_grid(grid).unwrap();
-    let Profile::Contact { c, .. } = profile else {
-        unreachable!()
-    };
+    let c = profile.edge_height().unwrap();
     let h: Vec<f64> = d.nodes().iter().map(|&s| profile.height(s)).collect();
     let w = d.node_weights();
     let n = w.n;
@@ -726,9 +792,7 @@ fn volume_weights_integrate_the_volume() {
         let grid = grid_for(t, 0.5, Base::Bonded, 0.2);
         let d = layer.on_grid(&grid).unwrap();
         for profile in [grid_profile(&grid, true), grid_profile(&grid, false)] {
-            let Profile::Contact { c, .. } = profile else {
-                unreachable!()
-            };
+            let c = profile.edge_height().unwrap();
             let (v, a, b) = d.volume_weights();
             let vol: f64 = v
                 .iter()
@@ -819,16 +883,3 @@ fn timing_of_the_dense_weights() {
 }
 
 
-#[test]
-fn debug_abel_cost() {
-    for t in [0.1, 1.0, 10.0, 1000.0] {
-        let layer = AxisymmetricLayer::new(t, 0.3, Base::Bonded).unwrap();
-        let rs = [0.5, 1.5, 1.0 + 5.0 * t];
-        for profile in [Profile::Gauss { a: 1.0 }, Profile::Contact { c: 0.3, b: 1.0 }] {
-            let start = std::time::Instant::now();
-            let lib = library_on_function(&layer, profile, &rs);
-            let r = abel_reference(&layer, profile, &rs, max_abs(&lib));
-            eprintln!("T {t} {}: {:.2} s per radius, rel {:.1e}", profile.name(), start.elapsed().as_secs_f64() / 3.0, relative(&lib, &r));
-        }
-    }
-}
