@@ -574,28 +574,21 @@ fn functions_match_the_hankel_reference() {
 }
 
 /// Analytic profiles against the Abel reference (projection–slice with the cylinder's `ℒ`, no
-/// Bessel function) at 6 of the radii, T ∈ {0.1, 1, 10}, the four distinct layers (the sliding
-/// layer does not depend on ν). T = 1000 is left to the Hankel reference: there the real-space
+/// Bessel function) at 6 of the radii, T ∈ {0.1, 1, 10}, the compressible layers (the sliding
+/// layer does not depend on ν). Left to the Hankel reference: T = 1000, where the real-space
 /// convolution of the broad kernel with the narrow profile cancels to 1/T (V ≠ 0) or 1/T³
-/// (V = 0), and the adaptive quadrature of the reference cannot converge below that noise.
+/// (V = 0) and the adaptive quadrature of the reference cannot converge below that noise; and
+/// the incompressible layer, whose `ℒ_p` grows linearly, so that its convolution with the
+/// zero-volume projection cancels likewise and the reference takes minutes.
 #[test]
 fn functions_match_the_abel_reference() {
     let mut worst: f64 = 0.0;
     let mut failures = Vec::new();
-    for (nu, base) in [
-        (0.0, Base::Bonded),
-        (0.3, Base::Bonded),
-        (0.5, Base::Bonded),
-        (0.5, Base::Sliding),
-    ] {
+    for (nu, base) in [(0.0, Base::Bonded), (0.3, Base::Bonded), (0.5, Base::Sliding)] {
         for t in [0.1, 1.0, 10.0] {
             let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
             let rs: Vec<f64> = radii(t).into_iter().step_by(4).collect();
-            let mut cases = vec![Profile::free_contact(1.0)];
-            if !layer.conserves_volume() {
-                cases = vec![Profile::Gauss { a: 1.0 }, Profile::Contact { c: 0.3, b: 1.0 }];
-            }
-            for profile in cases {
+            for profile in [Profile::Gauss { a: 1.0 }, Profile::Contact { c: 0.3, b: 1.0 }] {
                 let lib = library_on_function(&layer, profile, &rs);
                 let reference = abel_reference(&layer, profile, &rs, max_abs(&lib));
                 let err = relative(&lib, &reference);

@@ -48,8 +48,18 @@
 //! a product `B D Bᵀ` of an `n × N` table of `J₀` ([`bessel_j0`]). This is what is implemented;
 //! the Abel form (with `ℒ` and no Bessel function) is the independent check of the tests
 //! (`tests/layer_axisymmetric.rs`), together with Hankel quadrature of analytic transforms.
-//! The rule has `N ≈ 1.1 q_max R/T` nodes (`R` the largest radius, `q_max` = 28 where
-//! `q³e^{−2q}` is below 1e-18): the integrand oscillates with frequency `(r + s)/T`.
+//! The rule has `N = 24⌈q_max R/(10T)⌉ ≈ 67 R/T` nodes (at least 1344; `R` the largest radius,
+//! `q_max` = 28 where `q⁴e^{−2q}` is below 2e-18): the integrand oscillates with frequency
+//! `(r + s)/T`, and 24-point panels take a phase of 20 each. Building the weights costs `n N`
+//! Bessel functions and `n² N/2` multiply-adds (module tests: ~50 ms for `n = 250` on the grid
+//! of a layer, `R/T ≈ 35`).
+//!
+//! **Accuracy** (`tests/layer_axisymmetric.rs`): against Hankel quadrature of closed-form
+//! transforms and against the Abel form, 1e-15 … 5e-13 of `max|Σ_R|` for T ∈ {0.1, 1, 10, 1000}
+//! and every layer; on the solver's grid the trapezoidal sums converge like `e^{−c/h}` and reach
+//! 1e-14 at the default steps (5e-13 at T = 1000, step 0.3). One floor is intrinsic: on a
+//! compressible layer the response to the volume `V` is `~V/T³` and a zero-volume profile's
+//! `Σ_R ~ T⁻⁵`, so the rounding of `V` costs `~1e-15 T²` of it (1e-9 at T = 1000).
 //!
 //! **Incompressible layer.** There `m ~ (3π/2)/(T³k²)` and `k(r, s)` diverges logarithmically:
 //! a uniform pressure does not deform the layer, and `Σ_R` exists only for a displacement of
