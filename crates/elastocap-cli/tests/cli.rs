@@ -1096,8 +1096,8 @@ fn layer_flags_solve_on_a_layer_and_refuse_bad_input() {
         &[&["S/T"], &["too thin"]],
     );
     refused(
-        &["sphere", "-S", "1", "-F", "0", "--layer", "1"],
-        &[&["sphere on a layer"]],
+        &["sphere", "-S", "1e4", "-F", "0", "--layer", "0.01"],
+        &[&["S/T"], &["too thin"]],
     );
     // the sweep takes the same flags
     let csv = ok(&[

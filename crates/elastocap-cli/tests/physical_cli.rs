@@ -548,13 +548,15 @@ fn contact_and_pulloff_on_a_layer() {
         ),
         "--thickness",
     );
-    fails_with(
-        &with(
-            &["contact"],
-            &with(SPHERE, &["--load", "0", "--thickness", "1e-4"]),
-        ),
-        "sphere on a layer",
-    );
+    // the sphere on a layer: the contact on a thin film is smaller than on the half-space
+    let thick = ok_json(&with(&["contact"], &with(SPHERE, &["--load", "0", "--json"])));
+    let film = ok_json(&with(
+        &["contact"],
+        &with(SPHERE, &["--load", "0", "--thickness", "1e-4", "--json"]),
+    ));
+    assert_eq!(film["substrate"]["kind"], "layer");
+    assert_eq!(thick["substrate"]["kind"], "half-space");
+    assert!(num(&film, "contact_size") < num(&thick, "contact_size"));
     fails_with(
         &with(
             &["contact"],

@@ -663,9 +663,12 @@ impl<G: Geometry> Solution<G> {
         } else {
             (TanhSinh::default_rule(), Some(g.contact_rule_stresses()))
         };
+        // a displacement integrated from the slope does not need the stress inside
+        let needs_stress = g.surface().is_some();
         let (contact_stress, contact_noise): (Vec<_>, Vec<_>) = rule
             .nodes
             .iter()
+            .filter(|_| needs_stress)
             .enumerate()
             .map(|(i, &(t, omt, w))| {
                 let at = Abscissa::Inside { x: t, depth: omt };
@@ -929,7 +932,16 @@ impl<G: Geometry> Solution<G> {
     /// The profile at an abscissa and, for each value, the sum of the magnitudes of the terms
     /// it is summed from (its round-off scale).
     fn evaluate_parts(&self, at: &Abscissa) -> (ProfilePoint, ProfileError) {
-        let (sigma, sigma_mag) = self.stress_parts(at);
+        // Σ by the kernel: inside and near the edge (farther out the stress is S(u' + κu))
+        let near = match *at {
+            Abscissa::Inside { .. } => true,
+            Abscissa::Outside { tau, .. } => tau <= 0.0,
+        };
+        let (sigma, sigma_mag) = if near {
+            self.stress_parts(at)
+        } else {
+            (f64::NAN, f64::NAN)
+        };
         let stress = 2.0 / PI * sigma;
         match *at {
             Abscissa::Inside { x, depth } => (

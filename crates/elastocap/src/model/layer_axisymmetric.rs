@@ -572,6 +572,112 @@ impl Discretisation {
         sum
     }
 
+    /// The largest radius the rule in `q` resolves (evaluation points farther out need a new
+    /// rule, [`Self::weights_at`]).
+    pub fn reach(&self) -> f64 {
+        self.rule.reach
+    }
+
+    /// `(f₁, f₂)` of the contact region at node `i` of the rule: `Ĥ_c = H(1) f₁ − f₂`
+    /// (`J₁(k)/k`, `J₂(k)/k²`, less `1/2`, `1/8` on the incompressible layer, where the kernel
+    /// acts on `Ĥ − V`).
+    fn contact_factors(&self, q: f64) -> (f64, f64) {
+        let [j1x, j2x2, j1x_m, j2x2_m] = bessel_contact_factors(q / self.layer.thickness);
+        if self.layer.conserves_volume() {
+            (j1x_m, j2x2_m)
+        } else {
+            (j1x, j2x2)
+        }
+    }
+
+    /// The weights of `∫ g(k) m(k) [Ĥ(k) (− V)] k dk` for an evaluation factor `g` given at the
+    /// nodes of the rule: `J₀(kr)` gives `Σ_R(r)`, `J₁(k)/k` gives `∫_0^1 Σ_R r dr`.
+    fn weights_of(&self, g: &[f64]) -> PointWeights {
+        let nq = self.rule_len();
+        let scaled: Vec<f64> = g.iter().zip(&self.rule.w).map(|(g, w)| g * w).collect();
+        let scale = self.scale();
+        let row = (0..self.len())
+            .map(|l| {
+                let v = dot(&scaled, &self.basis[l * nq..(l + 1) * nq]);
+                scale * v * self.weights[l] * self.nodes[l]
+            })
+            .collect();
+        let (mut edge, mut own) = (0.0, 0.0);
+        for (&q, &sg) in self.rule.q.iter().zip(&scaled) {
+            let (f1, f2) = self.contact_factors(q);
+            edge += sg * f1;
+            own -= sg * f2;
+        }
+        PointWeights {
+            row,
+            edge: scale * edge,
+            own: scale * own,
+        }
+    }
+
+    /// The weights of the moment `∫_0^1 Σ_R(r) r dr` (the layer's part of the load of a
+    /// sphere): [`Self::weights_of`] with `∫_0^1 J₀(kr) r dr = J₁(k)/k`.
+    pub fn moment_weights(&self) -> PointWeights {
+        let t = self.layer.thickness;
+        let g: Vec<f64> = self
+            .rule
+            .q
+            .iter()
+            .map(|&q| bessel_contact_factors(q / t)[0])
+            .collect();
+        self.weights_of(&g)
+    }
+
+    /// The transform of a displacement on the rule, premultiplied by the weights:
+    /// `a_i = (π/T³) W_i [Σ_l b(q_i s_l/T) w_l s_l H_l + f₁ H(1) − f₂]`, so that
+    /// `Σ_R(r) = Σ_i J₀(q_i r/T) a_i` at any `r` up to [`Self::reach`]
+    /// ([`Self::stress_from_transform`]); with the sums of the magnitudes of the terms from the
+    /// round-off scales `heights_noise`, `edge_noise`.
+    pub fn transform(
+        &self,
+        heights: &[f64],
+        heights_noise: &[f64],
+        edge_height: f64,
+        edge_noise: f64,
+    ) -> (Vec<f64>, Vec<f64>) {
+        let nq = self.rule_len();
+        let scale = self.scale();
+        let mut a = vec![0.0; nq];
+        let mut m = vec![0.0; nq];
+        for l in 0..self.len() {
+            let ws = self.weights[l] * self.nodes[l];
+            let (h, hm) = (ws * heights[l], (ws * heights_noise[l]).abs());
+            let b = &self.basis[l * nq..(l + 1) * nq];
+            for ((ai, mi), &bi) in a.iter_mut().zip(m.iter_mut()).zip(b) {
+                *ai += bi * h;
+                *mi += (bi * hm).abs();
+            }
+        }
+        for (i, &q) in self.rule.q.iter().enumerate() {
+            let (f1, f2) = self.contact_factors(q);
+            let w = scale * self.rule.w[i];
+            m[i] = (w * (m[i] + (f1 * edge_noise).abs() + f2.abs())).abs();
+            a[i] = w * (a[i] + f1 * edge_height - f2);
+        }
+        (a, m)
+    }
+
+    /// `Σ_R(r) = Σ_i J₀(q_i r/T) a_i` from [`Self::transform`], with its magnitude; `None`
+    /// beyond [`Self::reach`], where the rule does not resolve `J₀(q r/T)`.
+    pub fn stress_from_transform(&self, r: f64, a: &[f64], noise: &[f64]) -> Option<(f64, f64)> {
+        if r > self.rule.reach {
+            return None;
+        }
+        let t = self.layer.thickness;
+        let (mut sum, mut mag) = (0.0, 0.0);
+        for ((&q, &ai), &mi) in self.rule.q.iter().zip(a).zip(noise) {
+            let j = bessel_j0(q * r / t);
+            sum += j * ai;
+            mag += (j * mi).abs();
+        }
+        Some((sum, mag))
+    }
+
     /// The volume `V = ∫_0^∞ H s ds = Σ_k v_k H_k + H(1)/2 − 1/8` with the quadrature of the
     /// kernel: `(v_k, 1/2, −1/8)`. The incompressible layer needs `V = 0` (module docs).
     pub fn volume_weights(&self) -> (Vec<f64>, f64, f64) {

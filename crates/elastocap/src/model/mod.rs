@@ -16,18 +16,20 @@ pub mod layer;
 pub mod layer_axisymmetric;
 pub mod problem;
 pub mod sphere;
+pub mod sphere_layer;
 pub mod substrate;
 
 pub use indenter::Indenter;
 pub use substrate::Substrate;
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::kernel::{Abscissa, SincTables};
 use crate::mesh::Grid;
 use crate::problem::{Geometry, LoadFunctional, SurfaceDisplacement};
 use cylinder::Cylinder;
 use cylinder_layer::CylinderOnLayer;
 use sphere::Sphere;
+use sphere_layer::SphereOnLayer;
 
 /// One contact model: an indenter on a substrate. It is the [`Geometry`] every front end solves
 /// (`cylinder`, `sphere`, the physical commands, Python), so that a new indenter or substrate
@@ -52,17 +54,32 @@ impl Model {
 }
 
 impl Model {
-    /// The geometry of an indenter on a layer (`None` on the half-space).
+    /// The geometry of the cylinder on a layer (`None` otherwise).
     fn on_layer(&self) -> Option<Result<CylinderOnLayer>> {
         match (self.indenter, self.substrate) {
             (
-                _,
+                Indenter::Cylinder,
                 Substrate::Layer {
                     thickness,
                     base,
                     poisson,
                 },
             ) => Some(CylinderOnLayer::new(thickness, poisson, base)),
+            _ => None,
+        }
+    }
+
+    /// The geometry of the sphere on a layer (`None` otherwise).
+    fn sphere_on_layer(&self) -> Option<Result<SphereOnLayer>> {
+        match (self.indenter, self.substrate) {
+            (
+                Indenter::Sphere,
+                Substrate::Layer {
+                    thickness,
+                    base,
+                    poisson,
+                },
+            ) => Some(SphereOnLayer::new(thickness, poisson, base)),
             _ => None,
         }
     }
@@ -96,7 +113,11 @@ macro_rules! dispatch {
                 $body
             }
             (Indenter::Sphere, Substrate::Layer { .. }) => {
-                unreachable!("the sphere on a layer is rejected by Model::validate")
+                let $g = &$model
+                    .sphere_on_layer()
+                    .and_then(|g| g.ok())
+                    .expect("a layer validated by Model::validate");
+                $body
             }
         }
     };
@@ -110,12 +131,10 @@ impl Geometry for Model {
         self.substrate
     }
     fn validate(&self, tension: f64) -> Result<()> {
+        if let Some(layer) = self.sphere_on_layer() {
+            return layer?.validate(tension);
+        }
         if let Some(layer) = self.on_layer() {
-            if self.indenter == Indenter::Sphere {
-                return Err(Error::Unsupported(
-                    "the sphere on a layer is not solved yet (only the cylinder is)".into(),
-                ));
-            }
             return layer?.validate(tension);
         }
         Ok(())

@@ -288,11 +288,6 @@ impl Options {
         if let Some(layer) = self.layer {
             positive("t (layer thickness, m)", layer.thickness)?;
             crate::model::layer::check_poisson(layer.poisson)?;
-            if indenter == Indenter::Sphere {
-                return Err(Error::Unsupported(
-                    "the sphere on a layer is not solved yet (only the cylinder is)".into(),
-                ));
-            }
             if let Some(l) = self.reference_length {
                 return Err(Error::InvalidParameter {
                     name: "L (reference length, m)",
