@@ -549,7 +549,10 @@ fn contact_and_pulloff_on_a_layer() {
         "--thickness",
     );
     // the sphere on a layer: the contact on a thin film is smaller than on the half-space
-    let thick = ok_json(&with(&["contact"], &with(SPHERE, &["--load", "0", "--json"])));
+    let thick = ok_json(&with(
+        &["contact"],
+        &with(SPHERE, &["--load", "0", "--json"]),
+    ));
     let film = ok_json(&with(
         &["contact"],
         &with(SPHERE, &["--load", "0", "--thickness", "1e-4", "--json"]),

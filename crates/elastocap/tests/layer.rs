@@ -429,15 +429,6 @@ fn bad_layers_are_rejected_with_the_parameter_and_its_range() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("S/T") && e.contains("too thin"), "{e}");
-    // the sphere on a layer is not solved yet
-    let m = Model {
-        indenter: Indenter::Sphere,
-        substrate: Substrate::layer(1.0, Base::Bonded, 0.5).unwrap(),
-    };
-    let e = Problem::new(m, 1.0, Condition::Load(0.0))
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("sphere on a layer"), "{e}");
 }
 
 /// The edge layer is universal where `S ≪ T`: on the layer as on the half-space, the scaled

@@ -477,7 +477,9 @@ fn library_on_function(layer: &AxisymmetricLayer, profile: Profile, rs: &[f64]) 
 
 fn radii(t: f64) -> Vec<f64> {
     let mut rs = vec![0.05, 0.3, 0.6, 0.9, 0.99];
-    for g in [1e-6, 1e-3, 0.01, 0.05, 0.1, 0.2, 0.4, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0] {
+    for g in [
+        1e-6, 1e-3, 0.01, 0.05, 0.1, 0.2, 0.4, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0,
+    ] {
         rs.push(1.0 + g);
     }
     for m in [0.5, 2.0, 5.0, 10.0, 20.0] {
@@ -564,7 +566,10 @@ fn functions_match_the_hankel_reference() {
                     worst = worst.max(err);
                 }
                 if err >= 1e-10 + 10.0 * floor {
-                    failures.push(format!("nu {nu} {base} T {t} {}: {err:.2e}", profile.name()));
+                    failures.push(format!(
+                        "nu {nu} {base} T {t} {}: {err:.2e}",
+                        profile.name()
+                    ));
                 }
             }
         }
@@ -584,11 +589,18 @@ fn functions_match_the_hankel_reference() {
 fn functions_match_the_abel_reference() {
     let mut worst: f64 = 0.0;
     let mut failures = Vec::new();
-    for (nu, base) in [(0.0, Base::Bonded), (0.3, Base::Bonded), (0.5, Base::Sliding)] {
+    for (nu, base) in [
+        (0.0, Base::Bonded),
+        (0.3, Base::Bonded),
+        (0.5, Base::Sliding),
+    ] {
         for t in [0.1, 1.0, 10.0] {
             let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
             let rs: Vec<f64> = radii(t).into_iter().step_by(4).collect();
-            for profile in [Profile::Gauss { a: 1.0 }, Profile::Contact { c: 0.3, b: 1.0 }] {
+            for profile in [
+                Profile::Gauss { a: 1.0 },
+                Profile::Contact { c: 0.3, b: 1.0 },
+            ] {
                 let lib = library_on_function(&layer, profile, &rs);
                 let reference = abel_reference(&layer, profile, &rs, max_abs(&lib));
                 let err = relative(&lib, &reference);
@@ -598,7 +610,10 @@ fn functions_match_the_abel_reference() {
                 );
                 worst = worst.max(err);
                 if err >= 1e-10 {
-                    failures.push(format!("nu {nu} {base} T {t} {}: {err:.2e}", profile.name()));
+                    failures.push(format!(
+                        "nu {nu} {base} T {t} {}: {err:.2e}",
+                        profile.name()
+                    ));
                 }
             }
         }
@@ -700,7 +715,11 @@ fn grid_weights_match_the_reference() {
 /// Convergence in the step of the grid: the error falls as the step shrinks, like `e^{−c/h}`.
 #[test]
 fn grid_converges_with_the_step() {
-    for (nu, base) in [(0.3, Base::Bonded), (0.5, Base::Bonded), (0.5, Base::Sliding)] {
+    for (nu, base) in [
+        (0.3, Base::Bonded),
+        (0.5, Base::Bonded),
+        (0.5, Base::Sliding),
+    ] {
         for t in [0.1, 1.0, 1000.0] {
             let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
             let mut errors = Vec::new();
@@ -734,14 +753,7 @@ fn grid_converges_with_the_step() {
 fn thick_layers_approach_the_half_space_at_the_rate_of_the_multiplier() {
     for (nu, base) in layers() {
         let resp = LayerResponse::get(nu, base).unwrap();
-        let moment = |m: i32| {
-            panels(
-                &|q| resp.stiffness_excess(q) * q.powi(m),
-                0.0,
-                40.0,
-                0.25,
-            )
-        };
+        let moment = |m: i32| panels(&|q| resp.stiffness_excess(q) * q.powi(m), 0.0, 40.0, 0.25);
         let probe = [0.0, 0.5, 2.0];
         let mut cases = vec![(Profile::FreeGauss { a: 1.0 }, 5)];
         if resp.pole() == 0.0 {
@@ -874,5 +886,3 @@ fn timing_of_the_dense_weights() {
         }
     }
 }
-
-

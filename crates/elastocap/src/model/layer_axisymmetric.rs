@@ -150,34 +150,10 @@ pub fn bessel_j01(x: f64) -> (f64, f64) {
         norm += j;
         return (j / norm, jp / norm);
     }
-    // Hankel: J_ν = √(2/(πx)) (P_ν cos ω − Q_ν sin ω), ω = x − νπ/2 − π/4
-    let pq = |nu: f64| {
-        let mu = 4.0 * nu * nu;
-        let (mut p, mut q) = (1.0, 0.0);
-        let mut term = 1.0;
-        for k in 1..80usize {
-            let odd = (2 * k - 1) as f64;
-            let next = term * (mu - odd * odd) / (8.0 * k as f64 * x);
-            if next.abs() >= term.abs() {
-                break;
-            }
-            term = next;
-            match k % 4 {
-                1 => q += term,
-                2 => p -= term,
-                3 => q -= term,
-                _ => p += term,
-            }
-            if term.abs() < 1e-18 {
-                break;
-            }
-        }
-        (p, q)
-    };
     let (s, c) = x.sin_cos();
     let scale = (1.0 / (PI * x)).sqrt();
-    let (p0, q0) = pq(0.0);
-    let (p1, q1) = pq(1.0);
+    let (p0, q0) = hankel_pq(0.0, x);
+    let (p1, q1) = hankel_pq(1.0, x);
     // cos(x − π/4) = (c + s)/√2, sin(x − π/4) = (s − c)/√2;
     // cos(x − 3π/4) = (s − c)/√2, sin(x − 3π/4) = −(s + c)/√2
     let j0 = scale * (p0 * (c + s) - q0 * (s - c));
@@ -185,9 +161,42 @@ pub fn bessel_j01(x: f64) -> (f64, f64) {
     (j0, j1)
 }
 
-/// `J₀(x)` ([`bessel_j01`]).
+/// Hankel's asymptotic series `(P_ν(x), Q_ν(x))` of `J_ν = √(2/(πx)) (P_ν cos ω − Q_ν sin ω)`,
+/// `ω = x − νπ/2 − π/4`, summed to the smallest term (`~e^{−2x}`) or 1e-18.
+fn hankel_pq(nu: f64, x: f64) -> (f64, f64) {
+    let mu = 4.0 * nu * nu;
+    let (mut p, mut q) = (1.0, 0.0);
+    let mut term = 1.0;
+    for k in 1..80usize {
+        let odd = (2 * k - 1) as f64;
+        let next = term * (mu - odd * odd) / (8.0 * k as f64 * x);
+        if next.abs() >= term.abs() {
+            break;
+        }
+        term = next;
+        match k % 4 {
+            1 => q += term,
+            2 => p -= term,
+            3 => q -= term,
+            _ => p += term,
+        }
+        if term.abs() < 1e-18 {
+            break;
+        }
+    }
+    (p, q)
+}
+
+/// `J₀(x)`: the same numbers as [`bessel_j01`], without `J₁` beyond `x = 20`.
 pub fn bessel_j0(x: f64) -> f64 {
-    bessel_j01(x).0
+    let x = x.abs();
+    if x <= 20.0 {
+        return bessel_j01(x).0;
+    }
+    let (s, c) = x.sin_cos();
+    let scale = (1.0 / (PI * x)).sqrt();
+    let (p0, q0) = hankel_pq(0.0, x);
+    scale * (p0 * (c + s) - q0 * (s - c))
 }
 
 /// `J₀(x) − 1`, without cancellation at small `x`.
@@ -350,6 +359,18 @@ impl AxisymmetricLayer {
             .chunks_exact(rule.q.len().max(1))
             .map(|row| dot(row, &rule.w))
             .collect();
+        let contact = rule
+            .q
+            .iter()
+            .map(|&q| {
+                let [j1x, j2x2, j1x_m, j2x2_m] = bessel_contact_factors(q / self.thickness);
+                if self.conserves_volume() {
+                    (j1x_m, j2x2_m)
+                } else {
+                    (j1x, j2x2)
+                }
+            })
+            .collect();
         Ok(Discretisation {
             layer: *self,
             rule,
@@ -357,6 +378,7 @@ impl AxisymmetricLayer {
             weights: weights.to_vec(),
             basis,
             a,
+            contact,
         })
     }
 
@@ -434,6 +456,10 @@ pub struct Discretisation {
     basis: Vec<f64>,
     /// `a_l = Σ_i W_i (J₀ − 1)(q_i s_l/T)` (used on the incompressible layer).
     a: Vec<f64>,
+    /// `(f₁, f₂)` of the contact region at each node of the rule: `Ĥ_c = H(1) f₁ − f₂`
+    /// (`J₁(k)/k`, `J₂(k)/k²`, less `1/2`, `1/8` on the incompressible layer, where the kernel
+    /// acts on `Ĥ − V`).
+    contact: Vec<(f64, f64)>,
 }
 
 impl Discretisation {
@@ -463,18 +489,16 @@ impl Discretisation {
 
     /// The contact terms `(c, d)` at a radius whose basis row is `b`.
     fn contact_terms(&self, b: &[f64]) -> (f64, f64) {
-        let t = self.layer.thickness;
         let inc = self.layer.conserves_volume();
         let (mut c, mut d) = (0.0, 0.0);
-        for ((&q, &w), &bi) in self.rule.q.iter().zip(&self.rule.w).zip(b) {
-            let [j1x, j2x2, j1x_m, j2x2_m] = bessel_contact_factors(q / t);
+        for ((&w, &bi), &(f1, f2)) in self.rule.w.iter().zip(b).zip(&self.contact) {
             if inc {
                 // J₀(kr)(Ĥ_c − V_c) = (1 + e_r)(Ĥ_c − V_c), e = J₀ − 1
-                c += w * (bi * j1x_m + j1x_m);
-                d -= w * (bi * j2x2_m + j2x2_m);
+                c += w * (bi * f1 + f1);
+                d -= w * (bi * f2 + f2);
             } else {
-                c += w * bi * j1x;
-                d -= w * bi * j2x2;
+                c += w * bi * f1;
+                d -= w * bi * f2;
             }
         }
         (self.scale() * c, self.scale() * d)
@@ -487,16 +511,20 @@ impl Discretisation {
         let nq = self.rule_len();
         let scale = self.scale();
         let inc = self.layer.conserves_volume();
-        let mut kernel = vec![0.0; n * n];
-        let mut scaled = vec![0.0; nq];
-        for j in 0..n {
-            let bj = &self.basis[j * nq..(j + 1) * nq];
-            for ((s, &b), &w) in scaled.iter_mut().zip(bj).zip(&self.rule.w) {
-                *s = w * b;
+        // (B D) Bᵀ by one dense product (faer), scaled by π/T³
+        let mut scaled = self.basis.clone();
+        for row in scaled.chunks_exact_mut(nq.max(1)) {
+            for (s, &w) in row.iter_mut().zip(&self.rule.w) {
+                *s *= scale * w;
             }
-            for l in j..n {
-                let bl = &self.basis[l * nq..(l + 1) * nq];
-                let v = scale * dot(&scaled, bl);
+        }
+        let mut kernel = vec![0.0; n * n];
+        crate::linalg::matmul_transpose_add(n, n, nq, &mut kernel, &scaled, &self.basis);
+        // exactly symmetric: the mean of the two halves (the blocked product may round them
+        // differently)
+        for j in 0..n {
+            for l in j + 1..n {
+                let v = 0.5 * (kernel[j * n + l] + kernel[l * n + j]);
                 kernel[j * n + l] = v;
                 kernel[l * n + j] = v;
             }
@@ -578,18 +606,6 @@ impl Discretisation {
         self.rule.reach
     }
 
-    /// `(f₁, f₂)` of the contact region at node `i` of the rule: `Ĥ_c = H(1) f₁ − f₂`
-    /// (`J₁(k)/k`, `J₂(k)/k²`, less `1/2`, `1/8` on the incompressible layer, where the kernel
-    /// acts on `Ĥ − V`).
-    fn contact_factors(&self, q: f64) -> (f64, f64) {
-        let [j1x, j2x2, j1x_m, j2x2_m] = bessel_contact_factors(q / self.layer.thickness);
-        if self.layer.conserves_volume() {
-            (j1x_m, j2x2_m)
-        } else {
-            (j1x, j2x2)
-        }
-    }
-
     /// The weights of `∫ g(k) m(k) [Ĥ(k) (− V)] k dk` for an evaluation factor `g` given at the
     /// nodes of the rule: `J₀(kr)` gives `Σ_R(r)`, `J₁(k)/k` gives `∫_0^1 Σ_R r dr`.
     fn weights_of(&self, g: &[f64]) -> PointWeights {
@@ -603,8 +619,7 @@ impl Discretisation {
             })
             .collect();
         let (mut edge, mut own) = (0.0, 0.0);
-        for (&q, &sg) in self.rule.q.iter().zip(&scaled) {
-            let (f1, f2) = self.contact_factors(q);
+        for (&sg, &(f1, f2)) in scaled.iter().zip(&self.contact) {
             edge += sg * f1;
             own -= sg * f2;
         }
@@ -653,8 +668,7 @@ impl Discretisation {
                 *mi += (bi * hm).abs();
             }
         }
-        for (i, &q) in self.rule.q.iter().enumerate() {
-            let (f1, f2) = self.contact_factors(q);
+        for (i, &(f1, f2)) in self.contact.iter().enumerate() {
             let w = scale * self.rule.w[i];
             m[i] = (w * (m[i] + (f1 * edge_noise).abs() + f2.abs())).abs();
             a[i] = w * (a[i] + f1 * edge_height - f2);

@@ -45,6 +45,25 @@ pub fn matmul_add(n: usize, c: &mut [f64], a: &[f64], b: &[f64]) {
     faer::linalg::matmul::matmul(ct, faer::Accum::Add, bt, at, 1.0, faer::Par::Seq);
 }
 
+/// `C += A Bᵀ` for row-major `A` (`m × k`), `B` (`n × k`) and `C` (`m × n`): the product of two
+/// tables whose rows are the points (sequential, as [`matmul_add`]).
+pub fn matmul_transpose_add(m: usize, n: usize, k: usize, c: &mut [f64], a: &[f64], b: &[f64]) {
+    assert!(a.len() == m * k && b.len() == n * k && c.len() == m * n);
+    // the column-major views of the row-major buffers are Aᵀ (k × m), Bᵀ (k × n), Cᵀ (n × m),
+    // and Cᵀ = B Aᵀ = (Bᵀ)ᵀ Aᵀ
+    let at = faer::MatRef::from_column_major_slice(a, k, m);
+    let bt = faer::MatRef::from_column_major_slice(b, k, n);
+    let ct = faer::MatMut::from_column_major_slice_mut(c, n, m);
+    faer::linalg::matmul::matmul(
+        ct,
+        faer::Accum::Add,
+        bt.transpose(),
+        at,
+        1.0,
+        faer::Par::Seq,
+    );
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -64,5 +83,16 @@ mod tests {
         let mut c = vec![1.0; 4];
         matmul_add(2, &mut c, &[1.0, 2.0, 3.0, 4.0], &[5.0, 6.0, 7.0, 8.0]);
         assert_eq!(c, vec![20.0, 23.0, 44.0, 51.0]);
+    }
+
+    #[test]
+    fn multiplies_by_a_transpose() {
+        // A = [[1, 2, 3], [4, 5, 6]] (2 × 3), B = [[1, 0, 1], [0, 1, 0], [2, 2, 2]] (3 × 3):
+        // A Bᵀ = [[4, 2, 12], [10, 5, 30]]
+        let mut c = vec![0.0; 6];
+        let a = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let b = [1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 2.0, 2.0, 2.0];
+        matmul_transpose_add(2, 3, 3, &mut c, &a, &b);
+        assert_eq!(c, vec![4.0, 2.0, 12.0, 10.0, 5.0, 30.0]);
     }
 }
