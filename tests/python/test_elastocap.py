@@ -573,6 +573,24 @@ def test_layer_solution_matches_cli_json(cli, kw, flags):
     assert elastocap.cylinder(0.1, F=0.0).substrate == {"kind": "half-space"}
 
 
+@pytest.mark.parametrize(
+    "kw, flags",
+    [
+        ({"layer": 1.0}, ["--layer", "1"]),
+        ({"layer": 0.5, "base": "sliding"}, ["--layer", "0.5", "--base", "sliding"]),
+    ],
+)
+def test_sphere_on_a_layer_matches_cli_json(cli, kw, flags):
+    sol = elastocap.sphere(0.1, F=0.0, **kw)
+    ref = cli.json("sphere", "-S", "0.1", "-F", "0", *flags)
+    d = sol.as_dict()
+    for key, value in d.items():
+        assert value == ref[key], key
+    assert sol.substrate["kind"] == "layer"
+    # a layer is stiffer than the half-space: holding the contact at zero load takes more adhesion
+    assert sol.A > elastocap.sphere(0.1, F=0.0).A
+
+
 def test_layer_sweep_matches_single_solves():
     sw = elastocap.sweep("cylinder", 0.01, 1.0, 3, A=0.5, layer=2.0, base="sliding")
     for i, s in enumerate(sw.S):
@@ -589,7 +607,7 @@ def test_bad_layer_keywords_raise_the_library_message(cli):
         elastocap.cylinder(1.0, F=0.0, layer=1.0, base="glued")
     with pytest.raises(ValueError, match="give its thickness number layer="):
         elastocap.cylinder(1.0, F=0.0, base="sliding")
-    with pytest.raises(ValueError, match="sphere on a layer"):
-        elastocap.sphere(1.0, F=0.0, layer=1.0)
+    with pytest.raises(ValueError, match="too thin"):
+        elastocap.sphere(1e4, F=0.0, layer=0.01)
     with pytest.raises(ValueError, match="too thin"):
         elastocap.cylinder(1e4, F=0.0, layer=0.01)

@@ -405,5 +405,14 @@ def test_bad_layer_keywords_in_si():
         elastocap.contact("cylinder", **GEL, load=0.0, base="sliding")
     with pytest.raises(ValueError, match=r"invalid t \(layer thickness, m\)"):
         elastocap.contact("cylinder", **GEL, load=0.0, thickness=-1.0)
-    with pytest.raises(ValueError, match="sphere on a layer"):
-        elastocap.contact("sphere", **GEL, load=0.0, thickness=5e-5)
+    with pytest.raises(ValueError, match=r"invalid t \(layer thickness, m\)"):
+        elastocap.contact("sphere", **GEL, load=0.0, thickness=-1.0)
+
+
+def test_sphere_contact_on_a_layer_matches_the_cli(cli):
+    c = elastocap.contact("sphere", **GEL, load=0.0, thickness=5e-5)
+    ref = cli.json("contact", "--geometry", "sphere", *GEL_FLAGS, "--load", "0",
+                   "--thickness", "5e-5")
+    assert c.substrate == ref["substrate"]
+    assert c.contact_size == ref["contact_size"]
+    assert c.contact_size < elastocap.contact("sphere", **GEL, load=0.0).contact_size

@@ -14,6 +14,10 @@
 //! solver's sinc grid (`Grid::layered`, the dense matrix and the weights at any radius), with a
 //! convergence study in the step, the thick-layer rate, the volume weights, and a check that the
 //! comparisons do see a wrong operator.
+//!
+//! The four comparisons with the adaptive references take minutes and are `#[ignore]`d (run
+//! them with `-- --ignored`); `cargo test` runs the rest, and `tests/sphere_layer.rs` checks the
+//! operator inside the solver (the JKR limit against the classical layer solver to 5e-11).
 
 use elastocap::mesh::GridOptions;
 use elastocap::model::cylinder_layer::CylinderOnLayer;
@@ -544,6 +548,7 @@ fn max_abs(v: &[f64]) -> f64 {
 /// radii inside and outside the contact, T ∈ {0.1, 1, 10, 1000}, six layers: within 1e-10 of
 /// `max|Σ_R|` (plus the rounding floor of [`rounding_floor`]).
 #[test]
+#[ignore = "minutes (adaptive quadrature references): cargo test --test layer_axisymmetric -- --ignored"]
 fn functions_match_the_hankel_reference() {
     let mut worst: f64 = 0.0;
     let mut failures = Vec::new();
@@ -586,6 +591,7 @@ fn functions_match_the_hankel_reference() {
 /// the incompressible layer, whose `ℒ_p` grows linearly, so that its convolution with the
 /// zero-volume projection cancels likewise and the reference takes minutes.
 #[test]
+#[ignore = "minutes (adaptive quadrature references): cargo test --test layer_axisymmetric -- --ignored"]
 fn functions_match_the_abel_reference() {
     let mut worst: f64 = 0.0;
     let mut failures = Vec::new();
@@ -694,6 +700,7 @@ fn grid_case(
 /// the contact, against the Hankel reference (≥ 20 nodes), at the default step 0.3 (0.2 on the
 /// incompressible layer, as for the cylinder).
 #[test]
+#[ignore = "minutes (adaptive quadrature references): cargo test --test layer_axisymmetric -- --ignored"]
 fn grid_weights_match_the_reference() {
     for (nu, base) in layers() {
         for t in [0.1, 1.0, 10.0, 1000.0] {
@@ -714,6 +721,7 @@ fn grid_weights_match_the_reference() {
 
 /// Convergence in the step of the grid: the error falls as the step shrinks, like `e^{−c/h}`.
 #[test]
+#[ignore = "minutes (adaptive quadrature references): cargo test --test layer_axisymmetric -- --ignored"]
 fn grid_converges_with_the_step() {
     for (nu, base) in [
         (0.3, Base::Bonded),

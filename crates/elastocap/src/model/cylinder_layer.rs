@@ -87,7 +87,7 @@ impl CylinderOnLayer {
     }
 
     /// The gap beyond which the grid is cut: `0.7 reach` decay lengths.
-    fn extent(&self, tension: f64, options: &GridOptions) -> f64 {
+    pub(crate) fn extent(&self, tension: f64, options: &GridOptions) -> f64 {
         0.7 * options.reach / self.decay_rate(tension)
     }
 

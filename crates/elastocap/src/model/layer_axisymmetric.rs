@@ -48,9 +48,9 @@
 //! a product `B D Bᵀ` of an `n × N` table of `J₀` ([`bessel_j0`]). This is what is implemented;
 //! the Abel form (with `ℒ` and no Bessel function) is the independent check of the tests
 //! (`tests/layer_axisymmetric.rs`), together with Hankel quadrature of analytic transforms.
-//! The rule has `N = 24⌈q_max R/(10T)⌉ ≈ 67 R/T` nodes (at least 1344; `R` the largest radius,
+//! The rule has `N = 48⌈q_max R/(30T)⌉ ≈ 45 R/T` nodes (at least 1344; `R` the largest radius,
 //! `q_max` = 28 where `q⁴e^{−2q}` is below 2e-18): the integrand oscillates with frequency
-//! `(r + s)/T`, and 24-point panels take a phase of 20 each. Building the weights costs `n N`
+//! `(r + s)/T`, and 48-point panels take a phase of 60 each. Building the weights costs `n N`
 //! Bessel functions and `n² N/2` multiply-adds (module tests: ~50 ms for `n = 250` on the grid
 //! of a layer, `R/T ≈ 35`).
 //!
@@ -92,15 +92,17 @@ use std::sync::OnceLock;
 pub const Q_MAX: f64 = 28.0;
 
 /// Gauss–Legendre points per panel of the rule in `q`.
-const PANEL_POINTS: usize = 24;
+const PANEL_POINTS: usize = 48;
 
-/// The half phase `(r + s) Δq/(2T)` of the oscillation on one panel of the rule in `q`: 24-point
-/// Gauss–Legendre integrates `cos(ω x)` on `[−1, 1]` to 1e-17 for `ω ≤ 12` (its error is
-/// `~J₄₈(ω)`); 10 leaves a margin for the smooth factor.
-const PANEL_PHASE: f64 = 10.0;
+/// The half phase `(r + s) Δq/(2T)` of the oscillation on one panel of the rule in `q`: 48-point
+/// Gauss–Legendre integrates `cos(ω x)` on `[−1, 1]` with an error `~J₉₆(ω)`, below 1e-26 for
+/// `ω ≤ 40` (Debye: `J_ν(ν sech α) ~ e^{−ν(α − tanh α)}`); 30 leaves a margin for the smooth
+/// factor.
+const PANEL_PHASE: f64 = 30.0;
 
-/// Widest panel of the rule in `q` (the nearest pole of `P` is `0.24 i` at ν = 0.49).
-const PANEL_MAX: f64 = 0.5;
+/// Widest panel of the rule in `q`: the nearest pole of `P` is `0.24 i` at ν = 0.49, and 48
+/// points on a panel of width 1 converge like `1.59^{−96}` ≈ 5e-20 for a pole that near.
+const PANEL_MAX: f64 = 1.0;
 
 /// `Σ (−1)^k (x²/4)^k / (k! (k+n)!) / 2ⁿ = J_n(x)/xⁿ` from the term `skip` on (`|x| ≤ 2`).
 fn bessel_series(n: u32, x: f64, skip: usize) -> f64 {
@@ -226,7 +228,7 @@ pub fn bessel_contact_factors(x: f64) -> [f64; 4] {
     }
 }
 
-/// 24-point Gauss–Legendre nodes and weights on `[−1, 1]`.
+/// The Gauss–Legendre rule of a panel (`PANEL_POINTS` nodes and weights on `[−1, 1]`).
 fn panel_rule() -> &'static [(f64, f64)] {
     static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
     RULE.get_or_init(|| gauss_legendre(PANEL_POINTS))
@@ -848,10 +850,8 @@ mod tests {
                     .map(|i| 1.0 + (reach - 1.0) * (i as f64 / 39.0).powi(2))
                     .collect();
                 let weights = vec![1.0; nodes.len()];
-                let a = layer
-                    .discretise(&nodes, &weights, reach)
-                    .unwrap()
-                    .node_weights();
+                let disc = layer.discretise(&nodes, &weights, reach).unwrap();
+                let a = disc.node_weights();
                 let b = layer
                     .discretise(&nodes, &weights, 1.6 * reach)
                     .unwrap()
@@ -862,17 +862,37 @@ mod tests {
                     .iter()
                     .zip(&b.matrix)
                     .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+                // the incompressible layer's sums have terms up to `|W| ~ (3/2)/q` near q = 0:
+                // their rounding, 2e-14 of the largest entry at T = 0.1 whatever the rule
+                // (measured 4.7e-10, 5.3e-10, 5.6e-10 of 2.6e4 with panels of width ≤ 0.5 or 1
+                // and half phases 15 or 30), is the floor there
+                let tol = if layer.conserves_volume() {
+                    5e-14
+                } else {
+                    1e-14
+                };
                 assert!(
-                    err < 1e-14 * scale,
+                    err < tol * scale,
                     "nu {nu} {base} T {t}: {err:.2e} of {scale:.2e}"
                 );
-                // symmetric kernel: C[j,k]/(w_k s_k) = C[k,j]/(w_j s_j)
+                // symmetric kernel: C[j,k]/(w_k s_k) = C[k,j]/(w_j s_j), less the incompressible
+                // layer's column sums (its kernel J₀(kr)[J₀(ks) − 1] = e_r e_s + e_s)
                 let n = a.n;
+                let column = |k: usize| {
+                    if layer.conserves_volume() {
+                        PI / t.powi(3) * disc.a[k]
+                    } else {
+                        0.0
+                    }
+                };
                 for j in 0..n {
                     for k in 0..n {
-                        let x = a.matrix[j * n + k] / nodes[k];
-                        let y = a.matrix[k * n + j] / nodes[j];
-                        assert!((x - y).abs() <= 1e-15 * scale);
+                        let x = a.matrix[j * n + k] / nodes[k] - column(k);
+                        let y = a.matrix[k * n + j] / nodes[j] - column(j);
+                        assert!(
+                            (x - y).abs() <= 1e-15 * scale,
+                            "nu {nu} {base} T {t}: C[{j},{k}] {x:e} vs {y:e}"
+                        );
                     }
                 }
             }

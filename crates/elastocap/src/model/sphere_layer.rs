@@ -241,8 +241,17 @@ impl Geometry for SphereOnLayer {
         Ok(())
     }
 
+    /// The plane layer's grid ([`Grid::layered`]) with a linear scale 1.5 times larger: at the
+    /// sphere's step 0.2 its nodes are `0.36 T` apart in the uniform part, as the cylinder's at
+    /// 0.3.
     fn grid(&self, tension: f64, options: &GridOptions) -> Grid {
-        self.plane.grid(tension, options)
+        Grid::layered(
+            tension,
+            self.plane.thickness,
+            1.5 * self.plane.linear_scale(),
+            self.plane.extent(tension, options),
+            options,
+        )
     }
 
     /// 0.2, as the sphere on the half-space.
