@@ -680,9 +680,12 @@ impl<G: Geometry> Solution<G> {
         } else {
             (TanhSinh::default_rule(), Some(g.contact_rule_stresses()))
         };
+        // a displacement integrated from the slope does not need the stress inside
+        let needs_stress = g.surface().is_some();
         let (contact_stress, contact_noise): (Vec<_>, Vec<_>) = rule
             .nodes
             .iter()
+            .filter(|_| needs_stress)
             .enumerate()
             .map(|(i, &(t, omt, w))| {
                 let at = Abscissa::Inside { x: t, depth: omt };
