@@ -283,8 +283,8 @@ def contact(
     step : float, optional
         Sinc step h of the solver, in [0.05, 0.6].
     thickness : float, optional
-        An elastic layer of thickness t (m) on a rigid base instead of the half-space (the
-        cylinder only, for now; docs/layers.md). Its Poisson ratio is ``poisson`` (0.5 with
+        An elastic layer of thickness t (m) on a rigid base instead of the half-space (cylinder
+        and sphere; docs/layers.md). Its Poisson ratio is ``poisson`` (0.5 with
         ``shear_modulus``).
     base : {"bonded", "sliding"}, optional
         The layer's interface with its base (default "bonded"); needs ``thickness``.

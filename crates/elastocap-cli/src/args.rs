@@ -198,8 +198,8 @@ pub fn parse_zeta(s: &str) -> Result<f64, String> {
 #[derive(Args, Debug, Clone, Default)]
 pub struct LayerArgs {
     /// Solve on an elastic layer on a rigid base, of thickness number T = t/ℓ (thickness over
-    /// the contact size ℓ), in [0.01, 1e4]; without it, the half-space of the paper. The
-    /// cylinder only, for now.
+    /// the contact size ℓ), in [0.01, 1e4]; without it, the half-space of the paper. Cylinder
+    /// and sphere (docs/layers.md).
     #[arg(long = "layer", value_name = "T", allow_hyphen_values = true)]
     pub layer: Option<f64>,
     /// The layer's interface with its base: bonded (no slip, default) or sliding

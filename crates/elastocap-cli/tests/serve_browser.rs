@@ -413,15 +413,44 @@ fn explorer_and_calculator_in_chromium() {
     );
     assert_eq!(shown(&d, "#out-F"), want["F"].as_f64().unwrap());
 
-    // the sphere on a layer is not solved: the library's message next to the layer's field
-    d.js("const g = document.getElementById('x-substrate'); g.value = 'layer'; g.dispatchEvent(new Event('change')); return true");
+    // the sphere on a layer (T = 1, bonded, nu = 0.5): the CLI's numbers
+    change(&d, "x-substrate", "layer");
+    let want = cli_json(&[
+        "sphere",
+        "-S",
+        &s,
+        "-F",
+        "-0.5",
+        "--layer",
+        "1",
+        "--base",
+        "bonded",
+        "--poisson",
+        "0.5",
+        "--json",
+    ]);
+    assert_eq!(
+        shown(&d, "#out-A"),
+        want["A"].as_f64().unwrap(),
+        "sphere layer A at S = {s}"
+    );
+    assert_eq!(shown(&d, "#out-F"), want["F"].as_f64().unwrap());
+    // a bad thickness: the library's message next to the layer's field
+    d.clear("#x-layer");
+    d.keys("#x-layer", "-1");
     d.wait(
         "the message next to the layer",
         "return document.querySelector('.err[data-for=\"layer\"]').textContent.length > 0 && !window.elastocap.busy()",
     );
     assert_eq!(
         d.text(".err[data-for=\"layer\"]"),
-        cli_error(&["sphere", "-S", &s, "-F", "-0.5", "--layer", "1", "--json"])
+        cli_error(&["sphere", "-S", &s, "-F", "-0.5", "--layer", "-1", "--json"])
+    );
+    d.clear("#x-layer");
+    d.keys("#x-layer", "1");
+    d.wait(
+        "the redraw after the thickness is mended",
+        "return document.querySelector('.err[data-for=\"layer\"]').textContent.length == 0 && !window.elastocap.busy()",
     );
     change(&d, "x-substrate", "half-space");
 

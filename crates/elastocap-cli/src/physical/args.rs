@@ -107,8 +107,8 @@ pub struct PhysicalOptionsArgs {
     #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
           value_parser = parse_step)]
     pub step: Option<f64>,
-    /// An elastic layer of thickness t (m) on a rigid base instead of the half-space (the
-    /// cylinder only, for now; docs/layers.md). Its Poisson ratio is the material's (--poisson
+    /// An elastic layer of thickness t (m) on a rigid base instead of the half-space (cylinder
+    /// and sphere; docs/layers.md). Its Poisson ratio is the material's (--poisson
     /// with --youngs-modulus; 0.5 with --shear-modulus).
     #[arg(long = "thickness", value_name = "T", allow_hyphen_values = true,
           value_parser = parse_positive)]

@@ -2,7 +2,7 @@
 //! layer's correction `Σ_R` to the half-space stress, as a dense operator on the surface
 //! displacement `H(r)` (docs/layers.md; the plane-strain analogue is
 //! [`crate::model::cylinder_layer`]). This module is the building block of the sphere-on-layer
-//! solver; it is not wired into [`crate::Model`] yet.
+//! solver, [`crate::model::sphere_layer`].
 //!
 //! # The operator
 //!

@@ -241,7 +241,7 @@ pub struct Options {
     /// `δ_L = δ̂ℓ²/R + (f/(2πμ)) ln(L/ℓ)`. Needed for displacement control of the cylinder on
     /// the half-space (on a layer the indentation is measured from the undisturbed surface).
     pub reference_length: Option<f64>,
-    /// An elastic layer on a rigid base instead of the half-space (the cylinder only, for now).
+    /// An elastic layer on a rigid base instead of the half-space (cylinder and sphere).
     pub layer: Option<Layer>,
 }
 
