@@ -177,7 +177,12 @@ impl Driver {
         while self.js(script) != json!(true) {
             assert!(
                 t0.elapsed() < Duration::from_secs(30),
-                "timed out waiting for {what}"
+                "timed out waiting for {what}; the page's messages: {}",
+                self.js(
+                    "return JSON.stringify({busy: window.elastocap.busy(), errors: \
+                     Array.from(document.querySelectorAll('.err, .general-error, [id$=-error]')) \
+                     .map((e) => (e.dataset.for || e.id) + ': ' + e.textContent)})"
+                )
             );
             std::thread::sleep(Duration::from_millis(20));
         }
@@ -444,7 +449,20 @@ fn explorer_and_calculator_in_chromium() {
     );
     assert_eq!(
         d.text(".err[data-for=\"layer\"]"),
-        cli_error(&["sphere", "-S", &s, "-F", "-0.5", "--layer", "-1", "--json"])
+        cli_error(&[
+            "sphere",
+            "-S",
+            &s,
+            "-F",
+            "-0.5",
+            "--layer",
+            "-1",
+            "--base",
+            "bonded",
+            "--poisson",
+            "0.5",
+            "--json"
+        ])
     );
     d.clear("#x-layer");
     d.keys("#x-layer", "1");

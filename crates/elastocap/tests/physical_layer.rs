@@ -27,14 +27,16 @@ fn on_layer(thickness: f64, base: Base, poisson: f64) -> Options {
 fn a_contact_on_a_layer_is_the_dimensionless_solution_at_t_over_l() {
     let m = gel();
     let (t, l) = (50e-6, 120e-6);
-    for (base, nu) in [
-        (Base::Bonded, 0.5),
-        (Base::Bonded, 0.3),
-        (Base::Sliding, 0.3),
+    for (indenter, base, nu) in [
+        (Indenter::Cylinder, Base::Bonded, 0.5),
+        (Indenter::Cylinder, Base::Bonded, 0.3),
+        (Indenter::Cylinder, Base::Sliding, 0.3),
+        (Indenter::Sphere, Base::Bonded, 0.5),
+        (Indenter::Sphere, Base::Sliding, 0.3),
     ] {
-        let c = contact_at_size(Indenter::Cylinder, &m, l, &on_layer(t, base, nu)).unwrap();
+        let c = contact_at_size(indenter, &m, l, &on_layer(t, base, nu)).unwrap();
         let model = Model {
-            indenter: Indenter::Cylinder,
+            indenter,
             substrate: Substrate::layer(t / l, base, nu).unwrap(),
         };
         let sol = solve(
@@ -49,7 +51,7 @@ fn a_contact_on_a_layer_is_the_dimensionless_solution_at_t_over_l() {
         .unwrap();
         assert_eq!(c.load_number, sol.load);
         assert_eq!(c.indentation_number, sol.indentation());
-        assert_eq!(c.load, sol.load * m.load_scale(Indenter::Cylinder, l));
+        assert_eq!(c.load, sol.load * m.load_scale(indenter, l));
         // the layer is measured from its undisturbed surface: displacement control is defined
         assert!(c.indentation_slope.is_some());
     }
@@ -123,14 +125,6 @@ fn pull_off_on_a_layer_under_both_controls() {
 #[test]
 fn bad_layers_are_refused() {
     let m = gel();
-    let e = contact_at_size(
-        Indenter::Sphere,
-        &m,
-        1e-4,
-        &on_layer(1e-4, Base::Bonded, 0.5),
-    )
-    .unwrap_err();
-    assert!(e.to_string().contains("sphere on a layer"), "{e}");
     for t in [0.0, -1e-6, f64::NAN, f64::INFINITY] {
         let e = contact_at_size(
             Indenter::Cylinder,

@@ -730,6 +730,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::excessive_precision)] // the mpmath values, quoted to 18 digits as printed
     fn bessel_functions_match_the_integral_representation() {
         let mut worst = [0.0f64; 3];
         let mut x = 0.0;

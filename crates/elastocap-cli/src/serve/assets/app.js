@@ -76,15 +76,21 @@ function clearErrors(form, general) {
 }
 
 /**
- * The flag a message is about: `invalid --radius …`, clap's `… for '--tension <S>'`, the last
- * flag before the first colon (`--layer 1 --poisson 0.7: invalid nu …`), else the first named.
+ * The flag a message is about: `invalid --radius …`, clap's `… for '--tension <S>'`; of the
+ * flags before the first colon (`--layer -1 --poisson 0.5: invalid T … = -1: …`) the one whose
+ * value the message quotes after `= `, else the last; else the first named.
  */
 function flagOf(message) {
   const direct = /invalid --([a-z][a-z-]*)/.exec(message) || /for '--([a-z][a-z-]*)/.exec(message);
   if (direct) return direct[1];
   const head = message.split(': ')[0];
   const before = head.match(/--[a-z][a-z-]*/g);
-  if (before && head !== message) return before[before.length - 1].slice(2);
+  if (before && head !== message) {
+    const quoted = /= (\S+?):/.exec(message.slice(head.length));
+    const pairs = Array.from(head.matchAll(/--([a-z][a-z-]*) (\S+)/g));
+    const named = quoted ? pairs.find((m) => m[2] === quoted[1]) : null;
+    return named ? named[1] : before[before.length - 1].slice(2);
+  }
   const any = /--([a-z][a-z-]*)/.exec(message);
   return any ? any[1] : null;
 }
