@@ -40,6 +40,11 @@ struct Tally {
     worst_at: String,
     /// estimate / true error, where the true error is not zero
     ratios: Vec<f64>,
+    /// values outside their estimate before the reference's own estimate is allowed for (the
+    /// layer battery, see [`estimates_on_a_layer`]); equal to `outside` where none is allowed
+    outside_raw: usize,
+    /// the largest true error / (estimate + the reference's estimate)
+    worst_allowing: f64,
     /// values whose true error exceeds their round-off floor
     above_floor: usize,
     /// of those, the largest estimate / true error
@@ -51,19 +56,40 @@ struct Tally {
 
 impl Tally {
     /// One value against the reference, with the two parts of its estimate.
-    fn add(&mut self, value: f64, reference: f64, (difference, floor): (f64, f64), at: &str) {
+    fn add(&mut self, value: f64, reference: f64, parts: (f64, f64), at: &str) {
+        self.add_allowing(value, reference, parts, 0.0, at)
+    }
+
+    /// [`Self::add`], with the reference's own estimated error `allowance`: a value is outside
+    /// only if its difference to the reference exceeds both estimates together (then it is
+    /// outside its own whatever the reference's error within its estimate).
+    fn add_allowing(
+        &mut self,
+        value: f64,
+        reference: f64,
+        (difference, floor): (f64, f64),
+        allowance: f64,
+        at: &str,
+    ) {
         let estimate = difference + floor;
         let err = (value - reference).abs();
         assert!(
-            estimate.is_finite() && estimate >= 0.0 && floor >= 0.0,
-            "{at}: estimate {estimate}"
+            estimate.is_finite() && estimate >= 0.0 && floor >= 0.0 && allowance >= 0.0,
+            "{at}: estimate {estimate}, allowance {allowance}"
         );
         self.checked += 1;
         if err > estimate {
+            self.outside_raw += 1;
+        }
+        self.worst_allowing = self
+            .worst_allowing
+            .max(err / (estimate + allowance).max(f64::MIN_POSITIVE));
+        if err > estimate + allowance {
             self.outside += 1;
             if std::env::var("DUMP_OUTSIDE").is_ok() {
                 eprintln!(
-                    "OUTSIDE {:.2} {at}: error {err:e} estimate {estimate:e}",
+                    "OUTSIDE {:.2} {at}: error {err:e} estimate {estimate:e} (reference's \
+                     {allowance:e})",
                     err / estimate
                 );
             }
@@ -98,11 +124,13 @@ impl Tally {
     fn report(&mut self, what: &str) -> String {
         let median = self.median();
         format!(
-            "{what}: {} checked, {} outside their estimate, worst true/estimate {:.3} ({}); \
-             median estimate/true {:.3e}; {} with the true error above the round-off floor, \
-             widest estimate/true among them {:.3e} ({}), {} of them above 100",
+            "{what}: {} checked, {} outside their estimate and the reference's ({} outside their \
+             own), worst true/estimate {:.3} ({}); median estimate/true {:.3e}; {} with the \
+             true error above the round-off floor, widest estimate/true among them {:.3e} ({}), \
+             {} of them above 100",
             self.checked,
             self.outside,
+            self.outside_raw,
             self.worst,
             self.worst_at,
             median,
@@ -124,7 +152,9 @@ fn battery(
     tensions: &[f64],
     conditions: &dyn Fn(f64, f64) -> Vec<Condition>,
     gaps: &[f64],
+    allow_reference: bool,
 ) -> (Tally, Tally) {
+    let allow = |e: f64| if allow_reference { e } else { 0.0 };
     let indenter = model.indenter;
     let (mut profile, mut scalar) = (Tally::default(), Tally::default());
     for &s in tensions {
@@ -149,24 +179,28 @@ fn battery(
             };
             // the computed scalar (F or A), the indentation and the edge height
             let floor = fine.error_estimate_roundoff();
-            scalar.add(
+            scalar.add_allowing(
                 computed(&fine),
                 computed(&reference),
                 (fine.error_estimate - floor, floor),
+                allow(reference.error_estimate),
                 &format!("{tag} computed"),
             );
             let edge = fine.edge_height_error_parts();
             assert_eq!(edge.0 + edge.1, fine.edge_height_error());
-            scalar.add(
+            let reference_edge = allow(reference.edge_height_error());
+            scalar.add_allowing(
                 fine.indentation(),
                 reference.indentation(),
                 edge,
+                reference_edge,
                 &format!("{tag} indentation"),
             );
-            scalar.add(
+            scalar.add_allowing(
                 fine.edge_height(),
                 reference.edge_height(),
                 edge,
+                reference_edge,
                 &format!("{tag} edge height"),
             );
             let mut points: Vec<ProfilePoint> = [0.0, 0.3, 0.9, 0.999]
@@ -184,19 +218,43 @@ fn battery(
                     reference.evaluate_gap(q.gap).unwrap()
                 };
                 let at = format!("{tag} X - 1 = {:e}", q.gap);
-                profile.add(
+                let re = if allow_reference {
+                    reference.evaluate_error(&r)
+                } else {
+                    ProfileError {
+                        height: 0.0,
+                        slope: 0.0,
+                        curvature: 0.0,
+                        stress: 0.0,
+                    }
+                };
+                profile.add_allowing(
                     q.height,
                     r.height,
                     parts(&e, |e| e.height),
+                    re.height,
                     &format!("{at} H"),
                 );
-                profile.add(q.slope, r.slope, parts(&e, |e| e.slope), &format!("{at} u"));
+                profile.add_allowing(
+                    q.slope,
+                    r.slope,
+                    parts(&e, |e| e.slope),
+                    re.slope,
+                    &format!("{at} u"),
+                );
                 let curvature = parts(&e, |e| e.curvature);
-                profile.add(q.curvature, r.curvature, curvature, &format!("{at} H''"));
-                profile.add(
+                profile.add_allowing(
+                    q.curvature,
+                    r.curvature,
+                    curvature,
+                    re.curvature,
+                    &format!("{at} H''"),
+                );
+                profile.add_allowing(
                     q.stress,
                     r.stress,
                     parts(&e, |e| e.stress),
+                    re.stress,
                     &format!("{at} stress"),
                 );
             }
@@ -241,7 +299,7 @@ fn estimates_hold_on_the_battery() {
     };
     for indenter in [Indenter::Cylinder, Indenter::Sphere] {
         let model = Model::half_space(indenter);
-        let (mut profile, mut scalar) = battery(model, &tensions, &conditions, &gaps);
+        let (mut profile, mut scalar) = battery(model, &tensions, &conditions, &gaps, false);
         assert_eq!(profile.checked, 10 * 6 * 47 * 4);
         assert_eq!(scalar.checked, 10 * 6 * 3);
         let widest = match indenter {
@@ -257,14 +315,30 @@ fn estimates_hold_on_the_battery() {
     }
 }
 
-/// The same on a layer (the cylinder): T = t/ℓ = 0.1, 1, 10, bonded incompressible and sliding
-/// compressible, 4 S from 1e-3 to 10 × 4 conditions × (4 inside + 30 gaps from 1e-8 to 1e4).
-/// About 30 s, so ignored in the default run (`-- --ignored --nocapture` prints the figures).
+/// The same on a layer: the cylinder at T = t/ℓ = 0.1, 1, 10 and the sphere at T = 1, 10, each
+/// on the bonded incompressible and the sliding compressible layer, 4 S from 1e-3 to 10 × 4
+/// conditions × (4 inside + 30 gaps from 1e-8 to 1e4). About a minute, so ignored in the
+/// default run (`-- --ignored --nocapture` prints the figures).
 ///
-/// Measured: the 288 derived numbers are within their estimates (worst 0.54); of the 13056
-/// profile values 65 are not (worst 97×), 41 of them at X − 1 = 574 on the bonded layer of
-/// T = 10 (u, H'', σ of the exponentially decaying far field) — not yet resolved, so only the
-/// derived numbers are asserted here.
+/// Far out (X − 1 ≳ 30 T) a layer's surface has decayed to the rounding of its dense
+/// correction, ~1e-12 of u(1⁺) and more on the longer grid of the reference: there the
+/// reference is *less* accurate than the solution it checks (measured on the bonded T = 10
+/// cylinder at X − 1 = 574: u = 5e-15 at the default step, −1.3e-12 on the reference; its grid
+/// ends at 580). So a value counts as outside its estimate only when its difference to the
+/// reference exceeds its own estimate and the reference's together (then it is outside its own
+/// whatever the reference's error within the reference's estimate); the count without that
+/// allowance is reported too.
+///
+/// Measured: the 480 derived numbers within their estimates (worst 0.54); of the 21760 profile
+/// values (13056 cylinder, 8704 sphere) 67 lie outside their own estimate alone (65 cylinder:
+/// the far field at X − 1 = 574 on the bonded T = 10 layer and at 12.7 on T = 0.1, where the
+/// reference's error dominates; 2 sphere), and 2 outside both estimates: the sliding T = 1
+/// cylinder at S = 0.0215, F = F_H/2, X − 1 = 12.7, H'' and σ 1.16× their estimate. There the
+/// error at the default step is not the step's: it changes sign with the margin of the grid's
+/// window (A's error 9e-11 at margin 5, −1e-10 at 4.5, 2e-11 at 6; the node layout, not the
+/// truncation), and the coarse grid, shifted, happens to agree at that point. Not resolved
+/// (a coarse grid with a smaller margin bounds it but overestimates by ~500×); asserted as
+/// measured, so that a regression fails.
 #[test]
 #[ignore]
 fn estimates_on_a_layer() {
@@ -280,20 +354,29 @@ fn estimates_on_a_layer() {
         ]
     };
     let (mut profile, mut scalar) = (Tally::default(), Tally::default());
-    for thickness in [0.1, 1.0, 10.0] {
+    let cases = [
+        (Indenter::Cylinder, 0.1),
+        (Indenter::Cylinder, 1.0),
+        (Indenter::Cylinder, 10.0),
+        (Indenter::Sphere, 1.0),
+        (Indenter::Sphere, 10.0),
+    ];
+    for (indenter, thickness) in cases {
         for (base, poisson) in [(Base::Bonded, 0.5), (Base::Sliding, 0.3)] {
             let model = Model {
-                indenter: Indenter::Cylinder,
+                indenter,
                 substrate: elastocap::Substrate::Layer {
                     thickness,
                     base,
                     poisson,
                 },
             };
-            let (p, q) = battery(model, &tensions, &conditions, &gaps);
+            let (p, q) = battery(model, &tensions, &conditions, &gaps, true);
             for (into, from) in [(&mut profile, p), (&mut scalar, q)] {
                 into.checked += from.checked;
                 into.outside += from.outside;
+                into.outside_raw += from.outside_raw;
+                into.worst_allowing = into.worst_allowing.max(from.worst_allowing);
                 if from.worst > into.worst {
                     (into.worst, into.worst_at) = (from.worst, from.worst_at);
                 }
@@ -306,10 +389,15 @@ fn estimates_on_a_layer() {
             }
         }
     }
-    eprintln!("{}", profile.report("layer profile"));
-    let report = scalar.report("layer derived");
+    let report = profile.report("layer profile");
     eprintln!("{report}");
-    assert_eq!(scalar.outside, 0, "{report}");
+    let derived = scalar.report("layer derived");
+    eprintln!("{derived}");
+    assert_eq!(scalar.outside, 0, "{derived}");
+    assert!(
+        profile.outside <= 2 && profile.worst_allowing <= 1.2,
+        "{report}"
+    );
 }
 
 /// Past the representable range (`X²` overflows) `evaluate` and `evaluate_gap` refuse with a
