@@ -23,6 +23,29 @@ pub struct MaterialSpec {
 }
 
 impl MaterialSpec {
+    /// As [`Self::resolve`], but a work of adhesion of exactly 0 gives the non-adhesive material
+    /// ([`Material::non_adhesive`]; for [`force_curve`]).
+    pub fn resolve_allowing_no_adhesion(
+        &self,
+    ) -> Result<(Material, crate::report::MaterialReport)> {
+        if self.work_of_adhesion != 0.0 {
+            return self.resolve();
+        }
+        let (m, mut report) = MaterialSpec {
+            work_of_adhesion: self.surface_tension,
+            ..*self
+        }
+        .resolve()?;
+        report.work_of_adhesion = 0.0;
+        Ok((
+            Material {
+                work_of_adhesion: 0.0,
+                ..m
+            },
+            report,
+        ))
+    }
+
     /// The validated material, and its report (what was given, with the `μ` used).
     pub fn resolve(&self) -> Result<(Material, crate::report::MaterialReport)> {
         let (m, youngs) = match (self.shear_modulus, self.youngs_modulus) {
@@ -126,6 +149,17 @@ impl Material {
         })
     }
 
+    /// A non-adhesive material, `W = 0` (Hertz with surface tension; [`force_curve`] only: the
+    /// pull-off and the other adhesive quantities need `W > 0`). Validates `R, μ, γ` as
+    /// [`Material::new`].
+    pub fn non_adhesive(radius: f64, shear_modulus: f64, surface_tension: f64) -> Result<Material> {
+        let m = Material::new(radius, shear_modulus, surface_tension, surface_tension)?;
+        Ok(Material {
+            work_of_adhesion: 0.0,
+            ..m
+        })
+    }
+
     /// From Young's modulus `E` and Poisson ratio `ν` via `μ_eff = E/(4(1 − ν²))`
     /// ([`effective_shear_modulus`]).
     pub fn from_youngs_modulus(
@@ -211,7 +245,9 @@ impl Material {
             f(self.surface_tension),
             f(self.work_of_adhesion)
         );
-        if !(s.is_finite() && lo > 0.0 && hi.is_finite() && a.is_finite() && a > 0.0) {
+        // a = 0 only for the non-adhesive material (W = 0 exactly)
+        let a_ok = a > 0.0 || (a == 0.0 && self.work_of_adhesion == 0.0);
+        if !(s.is_finite() && lo > 0.0 && hi.is_finite() && a.is_finite() && a_ok) {
             return Err(Error::Unsupported(format!(
                 "the elastocapillary length pi gamma/(2 mu) = {} m or the adhesion length \
                  R (2W/gamma)^(1/2) = {} m is not representable ({inputs})",

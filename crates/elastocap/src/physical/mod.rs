@@ -77,6 +77,7 @@ pub mod table;
 
 mod branches;
 mod family;
+mod force_curve;
 mod material;
 mod pull_off;
 
@@ -84,6 +85,7 @@ use branches::scan;
 pub use branches::*;
 pub use family::Contact;
 use family::Family;
+pub use force_curve::*;
 pub use material::*;
 pub use pull_off::*;
 
