@@ -158,6 +158,17 @@ pub fn parse_positive(s: &str) -> Result<f64, String> {
     )
 }
 
+/// A finite number >= 0.
+pub fn parse_non_negative(s: &str) -> Result<f64, String> {
+    let must = "finite and >= 0";
+    parse_checked(
+        s,
+        must,
+        |v| v >= 0.0,
+        |v| format!("{}: must be {must}", human(v)),
+    )
+}
+
 /// A finite number in `[lo, hi]`.
 fn in_range(s: &str, lo: f64, hi: f64) -> Result<f64, String> {
     let must = format!(

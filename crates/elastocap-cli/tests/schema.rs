@@ -141,6 +141,23 @@ fn physical_commands_validate() {
         "pulloff",
         &cmd("pulloff", &SPHERE, &["--control", "displacement", "--json"]),
     );
+    let doc = check(
+        "force_curve",
+        &cmd(
+            "force-curve",
+            &SPHERE,
+            &[
+                "--indentation-min",
+                "-2e-5",
+                "--indentation-max",
+                "2e-5",
+                "--points",
+                "5",
+                "--json",
+            ],
+        ),
+    );
+    assert!(!doc["points"].as_array().unwrap().is_empty());
     let mut cyl = SPHERE;
     cyl[1] = "cylinder";
     check(

@@ -16,12 +16,13 @@
 //! ```
 
 use crate::plot::{
-    Axis, Chart, LegendPosition, LineStyle, Marker, MarkerShape, Panel, Series, BLACK, BLUE, GREY,
-    RED,
+    Axis, Chart, LegendPosition, LineStyle, Marker, MarkerShape, Panel, Series, BLACK, BLUE, GREEN,
+    GREY, ORANGE, RED,
 };
 use elastocap::fit::{FitData, FitResult};
 use elastocap::physical::{
-    omega, Contact, Control, Indenter, LoadCurve, Material, Options, PullOff,
+    omega, Contact, Control, ForceCurve, ForcePoint, Indenter, LoadCurve, Material, Options,
+    PullOff,
 };
 
 /// The factor (a power of 1000) and SI prefix in which values up to `max_abs` read 1 … 999.
@@ -296,6 +297,157 @@ pub fn curve_chart(ind: Indenter, m: &Material, opts: &Options, c: &LoadCurve) -
         chart = chart.panel(a).panel(b);
     }
     chart
+}
+
+/// `force-curve --plot`: the force against the indentation on every segment, stable under both
+/// controls solid black, stable under displacement control only dashed blue, unstable under
+/// displacement control dashed black; the pull-off points (load control: red circle,
+/// displacement control: blue square) and the jump-in points (displacement control: green
+/// triangle at δ = 0, load control: orange diamond at f = 0) marked, with their forces in the
+/// legend.
+pub fn force_curve_chart(ind: Indenter, m: &Material, opts: &Options, c: &ForceCurve) -> Chart {
+    let (ff, fp) = si_prefix(max_abs(c.points.iter().map(|p| p.force)));
+    let (df, dp) = si_prefix(max_abs(c.points.iter().map(|p| p.indentation)));
+    // the vertices of the lines: the points and the marks on each segment (the pull-off under
+    // displacement control ends one segment and starts the next), by contact size; the
+    // category 0: stable under both controls; 1: under displacement control only; 2: unstable
+    // under displacement control
+    let pull_load = c.mark("pull_off_load").map(|m| m.contact_size);
+    let category = |stable_displacement: bool, load_stable: bool| {
+        if !stable_displacement {
+            2
+        } else if load_stable {
+            0
+        } else {
+            1
+        }
+    };
+    let mut runs: Vec<(usize, Vec<(f64, f64)>)> = Vec::new();
+    for (k, seg) in c.segments.iter().enumerate() {
+        let mut vertices: Vec<(f64, f64, f64, usize)> = c
+            .points
+            .iter()
+            .filter(|p| p.segment == k)
+            .map(|p: &ForcePoint| {
+                let cat = category(p.stable_displacement_control, p.stable_load_control);
+                (p.contact_size, p.indentation, p.force, cat)
+            })
+            .collect();
+        if vertices.is_empty() {
+            continue;
+        }
+        let (lo, hi) = (seg.contact_size_min, seg.contact_size_max);
+        for mk in c
+            .marks
+            .iter()
+            .filter(|m| m.in_range && m.kind != "jump_in_load")
+        {
+            let Some(d) = mk.indentation else { continue };
+            let l = mk.contact_size;
+            if l >= lo * (1.0 - 1e-9) && l <= hi * (1.0 + 1e-9) {
+                let load_stable = pull_load.is_none_or(|pl| l >= pl);
+                let cat = category(seg.stable_displacement_control, load_stable);
+                vertices.push((l, d, mk.force, cat));
+            }
+        }
+        vertices.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // runs of one category, each ending at the first vertex of the next (continuous lines)
+        let mut seg_runs: Vec<(usize, Vec<(f64, f64)>)> = Vec::new();
+        for v in vertices {
+            let xy = (v.1 / df, v.2 / ff);
+            match seg_runs.last_mut() {
+                Some((cat, run)) if *cat == v.3 => run.push(xy),
+                last => {
+                    if let Some((_, run)) = last {
+                        run.push(xy);
+                    }
+                    seg_runs.push((v.3, vec![xy]));
+                }
+            }
+        }
+        runs.extend(seg_runs);
+    }
+    let styles = [
+        LineStyle::solid(BLACK, 2.2),
+        LineStyle::dashed(BLUE, 2.0),
+        LineStyle::dashed(BLACK, 1.8),
+    ];
+    let labels = [
+        "stable under load and displacement control",
+        "stable under displacement control only",
+        "unstable under displacement control",
+    ];
+    let x_label = match (ind, opts.reference_length) {
+        (Indenter::Cylinder, Some(l)) => format!(
+            "indentation $δ$_{{L}} ({dp}m), far-field point at $L$ = {}",
+            quantity(l, "m")
+        ),
+        _ => format!("indentation $δ$ ({dp}m)"),
+    };
+    let mut panel = Panel::new(Axis::linear(x_label), Axis::linear(load_label(ind, fp))).hline(
+        0.0,
+        LineStyle::solid(GREY, 0.8),
+        "",
+    );
+    for k in 0..3 {
+        let mut label = labels[k];
+        for (_, run) in runs.iter().filter(|(cat, _)| *cat == k) {
+            panel = panel.series(Series::line(label, run.clone(), styles[k]));
+            label = "";
+        }
+    }
+    let marks = [
+        (
+            "pull_off_load",
+            Marker::filled(MarkerShape::Circle, RED, 5.5),
+            "pull-off, load control",
+        ),
+        (
+            "pull_off_displacement",
+            Marker::filled(MarkerShape::Square, BLUE, 5.5),
+            "pull-off, displacement control",
+        ),
+        (
+            "jump_in_displacement",
+            Marker::filled(MarkerShape::Triangle, GREEN, 6.0),
+            "jump-in, displacement control",
+        ),
+        (
+            "jump_in_load",
+            Marker::filled(MarkerShape::Diamond, ORANGE, 6.0),
+            "jump-in, load control",
+        ),
+    ];
+    for (kind, marker, name) in marks {
+        let Some(mark) = c.mark(kind) else { continue };
+        let Some(d) = mark.indentation else { continue };
+        if !mark.in_range {
+            continue;
+        }
+        let label = format!("{name}: $f$ = {}", quantity(mark.force, ind.load_unit()));
+        panel = panel.series(Series::scatter(
+            label,
+            vec![(d / df, mark.force / ff)],
+            marker,
+        ));
+    }
+    let material = if m.work_of_adhesion > 0.0 {
+        material_line(ind, m)
+    } else {
+        format!(
+            "$R$ = {}, $μ$ = {}, $γ$ = {}, $W$ = 0",
+            quantity(m.radius, "m"),
+            quantity(m.shear_modulus, "Pa"),
+            quantity(m.surface_tension, "N/m")
+        )
+    };
+    Chart::new()
+        .title(format!(
+            "{} force-indentation curve: {material}",
+            geometry_title(ind)
+        ))
+        .width(900.0)
+        .panel(panel)
 }
 
 /// The pull-off forces of one control along a sweep of ω, the input of [`sweep_chart`].

@@ -11,8 +11,8 @@
 use crate::error::Result;
 use crate::fit::FitResult;
 use crate::physical::{
-    indentation_gauge, omega, stability_name, wetting_angle, Contact, Indenter, LoadSolutions,
-    Material, Options, PullOff,
+    indentation_gauge, omega, stability_name, wetting_angle, Contact, ForceCurve, ForcePoint,
+    Indenter, LoadSolutions, Mark, Material, Options, PullOff, Segment,
 };
 use crate::problem::{Condition, Geometry};
 use crate::solve::Solution;
@@ -51,6 +51,7 @@ pub fn schemas() -> Vec<(&'static str, String)> {
         ("contact", schema::<ContactReport>()),
         ("pulloff", schema::<PullOffReport>()),
         ("fit", schema::<FitReport>()),
+        ("force_curve", schema::<ForceCurveReport>()),
         ("similarity", schema::<SimilarityReport>()),
         ("collapse", schema::<CollapseReport>()),
     ]
@@ -442,6 +443,106 @@ impl PullOffReport {
             material: *material,
             reference_length: options.reference_length,
             substrate: options.substrate(),
+            version: VERSION,
+        }
+    }
+}
+
+/// The units of a force–indentation curve.
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct ForceCurveUnits {
+    /// `m`.
+    pub indentation: &'static str,
+    /// `N` or `N/m`.
+    pub force: &'static str,
+    /// `m`.
+    pub contact_size: &'static str,
+    /// `N/m` or `N/m^2` (the stiffness `df/dδ`).
+    pub stiffness: &'static str,
+    /// The definition of `F` ([`Indenter::load_number_definition`]).
+    pub F: &'static str,
+}
+
+/// A force–indentation curve (`elastocap force-curve --json`, Python `force_curve(...)`;
+/// [`crate::physical::force_curve`]).
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct ForceCurveReport {
+    /// `"cylinder"` or `"sphere"`.
+    pub geometry: &'static str,
+    /// The points, ordered by contact size (along the family).
+    pub points: Vec<ForcePoint>,
+    /// The segments of monotone `δ(ℓ)`, smallest contacts first.
+    pub segments: Vec<Segment>,
+    /// The pull-off and jump-in points.
+    pub marks: Vec<Mark>,
+    /// The requested indentations (m), equally spaced.
+    pub indentations: Vec<f64>,
+    /// What was not computed, in words.
+    pub notes: Vec<String>,
+    /// The elastocapillary number ω (`null` without adhesion, W = 0).
+    #[schemars(with = "Option<f64>")]
+    pub omega: f64,
+    /// `(W/γ)^{1/2}`, which the small-slope theory assumes small.
+    pub slope_parameter: f64,
+    /// The largest `ℓ/R` of the points, which the small-slope theory assumes small.
+    pub contact_size_ratio: f64,
+    /// Every validity warning (`(W/γ)^{1/2}` or the largest `ℓ/R` not small).
+    pub validity_warnings: Vec<String>,
+    /// How the indentation is referenced.
+    pub indentation_gauge: String,
+    /// The material.
+    pub material: MaterialReport,
+    /// Cylinder: the far-field reference length `L` (m).
+    pub reference_length: Option<f64>,
+    /// The substrate (as in [`ContactReport::substrate`]).
+    pub substrate: crate::model::Substrate,
+    /// Units.
+    pub units: ForceCurveUnits,
+    /// The plot files, with `--plot` (else `null`).
+    pub plot: Option<PlotFiles>,
+    /// The library version.
+    pub version: &'static str,
+}
+
+impl ForceCurveReport {
+    /// The report of a force–indentation curve.
+    pub fn new(
+        indenter: Indenter,
+        material: &MaterialReport,
+        m: &Material,
+        options: &Options,
+        c: &ForceCurve,
+    ) -> ForceCurveReport {
+        let largest = c.points.iter().map(|p| p.contact_size).fold(0.0, f64::max);
+        ForceCurveReport {
+            geometry: indenter.name(),
+            points: c.points.clone(),
+            segments: c.segments.clone(),
+            marks: c.marks.clone(),
+            indentations: c.indentations.clone(),
+            notes: c.notes.clone(),
+            omega: omega(indenter, m),
+            slope_parameter: m.slope_parameter(),
+            contact_size_ratio: largest / m.radius,
+            validity_warnings: m.validity_warnings(largest),
+            indentation_gauge: indentation_gauge(indenter, options),
+            material: *material,
+            reference_length: options.reference_length,
+            substrate: options.substrate(),
+            units: ForceCurveUnits {
+                indentation: "m",
+                force: indenter.load_unit(),
+                contact_size: "m",
+                stiffness: match indenter {
+                    Indenter::Sphere => "N/m",
+                    Indenter::Cylinder => "N/m^2",
+                },
+                F: indenter.load_number_definition(),
+            },
+            plot: None,
             version: VERSION,
         }
     }

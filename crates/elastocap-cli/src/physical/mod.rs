@@ -1,10 +1,12 @@
-//! The commands in physical (SI) units: `contact`, `curve`, `pulloff`, `pulloff-sweep`, `fit`
+//! The commands in physical (SI) units: `contact`, `curve`, `pulloff`, `pulloff-sweep`, `fit`,
+//! `force-curve`
 //! (library: `elastocap::physical`, `elastocap::fit`; theory: docs/physical-units.md).
 
 mod args;
 mod contact;
 mod curve;
 mod fit;
+mod force_curve;
 mod pulloff;
 
 use anyhow::Result;
@@ -13,6 +15,7 @@ use clap::Subcommand;
 use contact::ContactArgs;
 use curve::CurveArgs;
 use fit::FitArgs;
+use force_curve::ForceCurveArgs;
 use pulloff::{PulloffArgs, SweepArgs};
 
 /// The commands in SI units (flattened into the top-level command list).
@@ -31,6 +34,10 @@ pub enum PhysicalCommand {
     PulloffSweep(SweepArgs),
     /// Least-squares fit of measured (load, contact size[, indentation]) for mu, W (and gamma).
     Fit(FitArgs),
+    /// The force against the indentation (as an AFM or a nanoindenter measures it) on every
+    /// branch, with the stability under load and displacement control, the pull-off and
+    /// jump-in points and an error estimate per value, as CSV (--json, --plot).
+    ForceCurve(ForceCurveArgs),
 }
 
 /// Runs one physical command.
@@ -41,5 +48,6 @@ pub fn run(cmd: PhysicalCommand) -> Result<()> {
         PhysicalCommand::Pulloff(a) => pulloff::pulloff(a),
         PhysicalCommand::PulloffSweep(a) => pulloff::sweep(a),
         PhysicalCommand::Fit(a) => fit::fit_command(a),
+        PhysicalCommand::ForceCurve(a) => force_curve::force_curve_command(a),
     }
 }

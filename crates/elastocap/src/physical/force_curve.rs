@@ -308,10 +308,7 @@ fn check_options(curve: &ForceCurveOptions) -> Result<()> {
         return Err(Error::InvalidParameter {
             name: "delta_max (largest indentation, m)",
             value: hi,
-            range: format!(
-                "finite and above the smallest indentation delta_min = {}",
-                crate::format::number(lo)
-            ),
+            range: format!("finite and above delta_min = {}", crate::format::number(lo)),
         });
     }
     if curve.points < 2 || curve.points > FORCE_CURVE_POINTS_MAX {
@@ -324,7 +321,7 @@ fn check_options(curve: &ForceCurveOptions) -> Result<()> {
     Ok(())
 }
 
-/// The equally spaced indentations `δ_j = δ_min + j (δ_max − δ_min)/(N − 1)`, `j = 0 … N − 1`.
+/// The equally spaced indentations `δ_j = (δ_min (N − 1 − j) + δ_max j)/(N − 1)`, `j = 0 … N − 1`.
 pub fn indentation_grid(curve: &ForceCurveOptions) -> Vec<f64> {
     let (lo, hi, n) = (curve.indentation_min, curve.indentation_max, curve.points);
     (0..n)
@@ -332,7 +329,7 @@ pub fn indentation_grid(curve: &ForceCurveOptions) -> Vec<f64> {
             if j + 1 == n {
                 hi
             } else {
-                lo + (hi - lo) * j as f64 / (n - 1) as f64
+                (lo * (n - 1 - j) as f64 + hi * j as f64) / (n - 1) as f64
             }
         })
         .collect()
@@ -530,16 +527,13 @@ pub fn force_curve(
     // the ends of the solver's range: indentations that the first or last segment would carry
     // beyond it
     if let (Some(first), Some(last)) = (segments.first(), segments.last()) {
+        // towards vanishing contacts δ → 0 (JKR: δ ≈ −(πWℓ/(2μ))^{1/2}; liquid-like:
+        // δ ≈ −ℓ(2W/γ)^{1/2} ln S): the indentations between δ(ℓ_min) and 0
+        let d_end = first.indentation_at_min;
         let small: Vec<f64> = grid
             .iter()
             .copied()
-            .filter(|&d| {
-                if first.stable_displacement_control {
-                    d < first.indentation_at_min
-                } else {
-                    d > first.indentation_at_min
-                }
-            })
+            .filter(|&d| d > d_end.min(0.0) && d < d_end.max(0.0))
             .collect();
         if options.layer.is_none() && !small.is_empty() && first.contact_size_min <= lo {
             notes.push(format!(
