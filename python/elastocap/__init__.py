@@ -12,8 +12,9 @@ Hertz load:
 * :func:`sweep` solves over log-spaced S and returns a :class:`Sweep` of NumPy arrays;
 * :func:`similarity` evaluates the universal edge function 𝓗(ζ) (paper eqs. 12–14);
 * in SI units, :func:`contact` (given the load or the contact size), :func:`pulloff` (the
-  pull-off force under load or displacement control) and :func:`fit` (μ, W and γ from measured
-  loads and contact sizes).
+  pull-off force under load or displacement control), :func:`fit` (μ, W and γ from measured
+  loads and contact sizes) and :func:`force_curve` (the force against the indentation on
+  every branch, as an AFM or a nanoindenter measures it).
 
 Bad input raises ``ValueError`` with the message of the ``elastocap`` command line (it names
 the parameter and its valid range). The solves release the GIL.
@@ -39,7 +40,18 @@ from ._elastocap import (
     sphere,
     sweep,
 )
-from ._physical import Branch, Contact, ElastocapWarning, Fit, PullOff, contact, fit, pulloff
+from ._physical import (
+    Branch,
+    Contact,
+    ElastocapWarning,
+    Fit,
+    ForceCurve,
+    PullOff,
+    contact,
+    fit,
+    force_curve,
+    pulloff,
+)
 
 __all__ = [
     "ADHESION_RANGE",
@@ -50,6 +62,7 @@ __all__ = [
     "Contact",
     "ElastocapWarning",
     "Fit",
+    "ForceCurve",
     "Profile",
     "PullOff",
     "Similarity",
@@ -59,6 +72,7 @@ __all__ = [
     "contact",
     "cylinder",
     "fit",
+    "force_curve",
     "pulloff",
     "similarity",
     "sphere",

@@ -233,6 +233,22 @@ def _fit(
     scatter: Optional[str] = None,
     covariance: Optional[str] = None,
 ) -> Dict[str, Any]: ...
+def _force_curve(
+    geometry: str,
+    radius: float,
+    surface_tension: float,
+    work_of_adhesion: float,
+    indentation_min: float,
+    indentation_max: float,
+    points: int = 101,
+    shear_modulus: Optional[float] = None,
+    youngs_modulus: Optional[float] = None,
+    poisson: Optional[float] = None,
+    reference_length: Optional[float] = None,
+    step: Optional[float] = None,
+    thickness: Optional[float] = None,
+    base: Optional[str] = None,
+) -> Tuple[Dict[str, Any], List[str]]: ...
 def _model_curve(
     geometry: str,
     radius: float,

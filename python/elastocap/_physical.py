@@ -1,4 +1,4 @@
-"""Physical (SI) units: :func:`contact`, :func:`pulloff` and :func:`fit`.
+"""Physical (SI) units: :func:`contact`, :func:`pulloff`, :func:`fit` and :func:`force_curve`.
 
 Thin wrappers of ``elastocap.physical`` and ``elastocap.fit`` (the Rust library): the results
 carry the keys of the CLI's ``contact --json``, ``pulloff --json`` and ``fit --json`` as
@@ -17,7 +17,18 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _elastocap as _core
 
-__all__ = ["Branch", "Contact", "ElastocapWarning", "Fit", "PullOff", "contact", "fit", "pulloff"]
+__all__ = [
+    "Branch",
+    "Contact",
+    "ElastocapWarning",
+    "Fit",
+    "ForceCurve",
+    "PullOff",
+    "contact",
+    "fit",
+    "force_curve",
+    "pulloff",
+]
 
 
 class ElastocapWarning(UserWarning):
@@ -32,7 +43,7 @@ def _warn(messages: Iterable[str]) -> None:
 
 def _plain(value: Any) -> Any:
     """JSON-like value: tuples and arrays to lists, records to dicts."""
-    if isinstance(value, (Branch, PullOff, Fit)):
+    if isinstance(value, (Branch, PullOff, Fit, ForceCurve)):
         return value.as_dict()
     if isinstance(value, np.ndarray):
         return value.tolist()
@@ -406,3 +417,130 @@ def fit(
                 "strong_correlations"]:
         doc[key] = tuple(doc[key])
     return Fit(**doc, _step=step)
+
+
+# the per-point keys of ``force-curve --json`` and their NumPy dtypes
+_POINT_FLOATS = (
+    "indentation", "force", "force_error", "load_error", "indentation_error", "contact_size",
+    "contact_size_error", "stiffness", "load_slope", "indentation_slope", "S", "A", "F",
+)
+_POINT_BOOLS = ("stable_load_control", "stable_displacement_control")
+
+
+@dataclass(frozen=True, eq=False)
+class ForceCurve:
+    """The result of :func:`force_curve`: the points of the CLI's ``force-curve --json`` as
+    NumPy arrays (one entry per point, ordered by contact size; on a segment where δ decreases
+    with ℓ the indentations decrease), the segments, the marked points and the notes."""
+
+    indentation: NDArray[np.float64]
+    """The imposed indentations δ (m)."""
+    force: NDArray[np.float64]
+    """The force f(δ) (N, or N/m)."""
+    force_error: NDArray[np.float64]
+    """Estimated absolute error of the force at the indentation: σ_f + |df/dδ| σ_δ + the
+    linearisation of the root (docs/physical-units.md)."""
+    load_error: NDArray[np.float64]
+    indentation_error: NDArray[np.float64]
+    contact_size: NDArray[np.float64]
+    contact_size_error: NDArray[np.float64]
+    stiffness: NDArray[np.float64]
+    """df/dδ (N/m, or N/m²)."""
+    load_slope: NDArray[np.float64]
+    indentation_slope: NDArray[np.float64]
+    S: NDArray[np.float64]
+    A: NDArray[np.float64]
+    F: NDArray[np.float64]
+    stable_load_control: NDArray[np.bool_]
+    stable_displacement_control: NDArray[np.bool_]
+    segment: NDArray[np.int64]
+    """The segment of monotone δ(ℓ) of each point (0: the smallest contacts)."""
+    regime: Tuple[str, ...]
+    segments: Tuple[Dict[str, Any], ...]
+    marks: Dict[str, Dict[str, Any]]
+    """The pull-off and jump-in points by kind: "pull_off_load", "pull_off_displacement",
+    "jump_in_load", "jump_in_displacement" (those that exist)."""
+    indentations: NDArray[np.float64]
+    """The requested indentations (the grid)."""
+    notes: Tuple[str, ...]
+    geometry: str
+    omega: Optional[float]
+    slope_parameter: float
+    contact_size_ratio: float
+    validity_warnings: Tuple[str, ...]
+    indentation_gauge: str
+    material: Dict[str, Optional[float]]
+    reference_length: Optional[float]
+    substrate: Dict[str, Any]
+    units: Dict[str, str]
+    _doc: Dict[str, Any]
+
+    def as_dict(self) -> Dict[str, Any]:
+        """The keys and values of the CLI's ``--json`` output (without ``version`` and
+        ``plot``)."""
+        return _plain(self._doc)
+
+    @classmethod
+    def _from_json(cls, doc: Dict[str, Any]) -> "ForceCurve":
+        pts = doc["points"]
+        arrays: Dict[str, Any] = {
+            k: np.array([p[k] for p in pts], dtype=np.float64) for k in _POINT_FLOATS
+        }
+        arrays.update({k: np.array([p[k] for p in pts], dtype=bool) for k in _POINT_BOOLS})
+        arrays["segment"] = np.array([p["segment"] for p in pts], dtype=np.int64)
+        arrays["regime"] = tuple(p["regime"] for p in pts)
+        return cls(
+            **arrays,
+            segments=tuple(dict(s) for s in doc["segments"]),
+            marks={m["kind"]: dict(m) for m in doc["marks"]},
+            indentations=np.array(doc["indentations"], dtype=np.float64),
+            notes=tuple(doc["notes"]),
+            geometry=doc["geometry"],
+            omega=doc["omega"],
+            slope_parameter=doc["slope_parameter"],
+            contact_size_ratio=doc["contact_size_ratio"],
+            validity_warnings=tuple(doc["validity_warnings"]),
+            indentation_gauge=doc["indentation_gauge"],
+            material=dict(doc["material"]),
+            reference_length=doc["reference_length"],
+            substrate=dict(doc["substrate"]),
+            units=dict(doc["units"]),
+            _doc=doc,
+        )
+
+
+def force_curve(
+    geometry: str,
+    *,
+    radius: float,
+    surface_tension: float,
+    work_of_adhesion: float,
+    indentation_min: float,
+    indentation_max: float,
+    points: int = 101,
+    shear_modulus: Optional[float] = None,
+    youngs_modulus: Optional[float] = None,
+    poisson: Optional[float] = None,
+    reference_length: Optional[float] = None,
+    step: Optional[float] = None,
+    thickness: Optional[float] = None,
+    base: Optional[str] = None,
+) -> ForceCurve:
+    """The force against the indentation (the CLI's ``force-curve``) at ``points`` equally
+    spaced indentations in [``indentation_min``, ``indentation_max``] (m) on every branch,
+    with the stability under load and displacement control, the pull-off and jump-in points
+    (``marks``) and an error estimate per value. ``work_of_adhesion`` may be 0 (Hertz with
+    surface tension); the cylinder needs ``reference_length`` or ``thickness``. Material and
+    solver arguments as for :func:`contact`.
+
+    Raises
+    ------
+    ValueError
+        Bad input (the library's message, naming the parameter and its valid range).
+    """
+    doc, warns = _core._force_curve(
+        geometry, radius, surface_tension, work_of_adhesion, indentation_min, indentation_max,
+        points, shear_modulus, youngs_modulus, poisson, reference_length, step, thickness, base,
+    )
+    _warn(warns)
+    return ForceCurve._from_json(dict(doc))

@@ -1,5 +1,5 @@
 //! The physical-units layer (`elastocap::physical`, `elastocap::fit`): `_contact`, `_pulloff`,
-//! `_fit`, `_model_curve`. Each returns a dict with the keys and values of the CLI's `--json`
+//! `_fit`, `_model_curve`, `_force_curve`. Each returns a dict with the keys and values of the CLI's `--json`
 //! output (without `version`) and the warnings the CLI prints on stderr; the Python package
 //! (`python/elastocap/_physical.py`) wraps them in typed result classes.
 
@@ -8,8 +8,13 @@ use crate::report::to_py_dict;
 use elastocap::fit::{
     fit_with, model_curve, Covariance, FitData, FitErrorBars, FitOptions, Scatter, Uncertainty,
 };
-use elastocap::physical::{contacts, pull_off, Control, Given, Material, MaterialSpec, Options};
-use elastocap::report::{ContactReport, FitReport, MaterialReport, PullOffReport};
+use elastocap::physical::{
+    contacts, force_curve, pull_off, Control, ForceCurveOptions, Given, Material, MaterialSpec,
+    Options,
+};
+use elastocap::report::{
+    ContactReport, FitReport, ForceCurveReport, MaterialReport, PullOffReport,
+};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -58,6 +63,51 @@ fn material(
         work_of_adhesion,
     };
     let (m, report) = spec.resolve().map_err(value_error)?;
+    warnings.extend(m.small_slope_warning());
+    Ok((m, report))
+}
+
+/// As [`material`], with `W = 0` admitted (the non-adhesive material of `force_curve`).
+#[allow(clippy::too_many_arguments)]
+fn material_allowing_no_adhesion(
+    radius: f64,
+    surface_tension: f64,
+    work_of_adhesion: f64,
+    shear_modulus: Option<f64>,
+    youngs_modulus: Option<f64>,
+    poisson: Option<f64>,
+    warnings: &mut Vec<String>,
+) -> PyResult<(Material, MaterialReport)> {
+    if work_of_adhesion != 0.0 {
+        return material(
+            radius,
+            surface_tension,
+            work_of_adhesion,
+            shear_modulus,
+            youngs_modulus,
+            poisson,
+            warnings,
+        );
+    }
+    // the modulus checks of `material`, then the library's non-adhesive resolution
+    material(
+        radius,
+        surface_tension,
+        surface_tension,
+        shear_modulus,
+        youngs_modulus,
+        poisson,
+        &mut Vec::new(),
+    )?;
+    let spec = MaterialSpec {
+        radius,
+        shear_modulus,
+        youngs_modulus,
+        poisson,
+        surface_tension,
+        work_of_adhesion,
+    };
+    let (m, report) = spec.resolve_allowing_no_adhesion().map_err(value_error)?;
     warnings.extend(m.small_slope_warning());
     Ok((m, report))
 }
@@ -293,4 +343,59 @@ pub fn _model_curve(
     let load = rows.iter().map(|r| r.0).collect();
     let ind = indentation.then(|| rows.iter().map(|r| r.1.unwrap_or(f64::NAN)).collect());
     Ok((load, ind))
+}
+
+/// `(json, warnings)`: the CLI's `force-curve --json` (without `version` and `plot`) and its
+/// stderr warnings and notes.
+#[pyfunction]
+#[pyo3(signature = (geometry, radius, surface_tension, work_of_adhesion, indentation_min,
+                    indentation_max, points=101, shear_modulus=None, youngs_modulus=None,
+                    poisson=None, reference_length=None, step=None, thickness=None, base=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn _force_curve<'py>(
+    py: Python<'py>,
+    geometry: &str,
+    radius: f64,
+    surface_tension: f64,
+    work_of_adhesion: f64,
+    indentation_min: f64,
+    indentation_max: f64,
+    points: usize,
+    shear_modulus: Option<f64>,
+    youngs_modulus: Option<f64>,
+    poisson: Option<f64>,
+    reference_length: Option<f64>,
+    step: Option<f64>,
+    thickness: Option<f64>,
+    base: Option<&str>,
+) -> PyResult<(Bound<'py, PyDict>, Vec<String>)> {
+    let ind = indenter(geometry)?;
+    let mut warnings = Vec::new();
+    let (m, input) = material_allowing_no_adhesion(
+        radius,
+        surface_tension,
+        work_of_adhesion,
+        shear_modulus,
+        youngs_modulus,
+        poisson,
+        &mut warnings,
+    )?;
+    let opts = Options {
+        step,
+        reference_length,
+        layer: layer(thickness, base, poisson)?,
+    };
+    let curve = ForceCurveOptions {
+        indentation_min,
+        indentation_max,
+        points,
+    };
+    let c = py
+        .detach(|| force_curve(ind, &m, &curve, &opts))
+        .map_err(value_error)?;
+    let largest = c.points.iter().map(|p| p.contact_size).fold(0.0, f64::max);
+    warnings.extend(c.notes.iter().cloned());
+    warnings.extend(m.contact_size_warning(largest));
+    let report = ForceCurveReport::new(ind, &input, &m, &opts, &c);
+    Ok((to_py_dict(py, &report, &["version", "plot"])?, warnings))
 }

@@ -4,13 +4,14 @@
 //! Material R = 1 mm (and 10 µm), μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m², both geometries:
 //! `contact` (`contact_at_load` at zero load), `pulloff` (load and displacement control),
 //! `curve` (`load_curve`, 200 points), `fit` (9 synthetic points, γ free) and `pulloff-sweep`
-//! (`pull_off_against_omega` over 50 ω in [1e-4, 1e4], per control).
+//! (`pull_off_against_omega` over 50 ω in [1e-4, 1e4], per control) and `force-curve`
+//! (`force_curve`, 200 indentations).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use elastocap::fit::{fit, model_curve, FitData, FitOptions};
 use elastocap::physical::{
-    contact_at_load, load_curve, pull_off, pull_off_against_omega, Control, CurveOptions, Indenter,
-    Material, Options,
+    contact_at_load, force_curve, load_curve, pull_off, pull_off_against_omega, Control,
+    CurveOptions, ForceCurveOptions, Indenter, Material, Options,
 };
 use std::hint::black_box;
 use std::time::Duration;
@@ -119,5 +120,33 @@ fn sweeps(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, commands, fits, sweeps);
+/// `force-curve`: 200 indentations from 1.2 × the minimum of δ to 4 × its magnitude (both
+/// segments), sphere R = 1 mm, μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m², and the cylinder with
+/// L = 100 ℓ_*.
+fn force_curves(c: &mut Criterion) {
+    let mut group = c.benchmark_group("physical_force_curve");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(10));
+    let (_, m) = materials()[0];
+    for indenter in [Indenter::Cylinder, Indenter::Sphere] {
+        let o = options(indenter, &m);
+        let d0 = pull_off(indenter, &m, Control::Displacement, &o)
+            .unwrap()
+            .indentation
+            .unwrap();
+        let curve = ForceCurveOptions {
+            indentation_min: d0 - 0.2 * d0.abs(),
+            indentation_max: 4.0 * d0.abs(),
+            points: 200,
+        };
+        group.bench_function(format!("force_curve_200/{}", indenter.name()), |b| {
+            b.iter(|| force_curve(indenter, black_box(&m), &curve, &o).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, commands, fits, sweeps, force_curves);
 criterion_main!(benches);
