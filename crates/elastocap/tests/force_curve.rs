@@ -340,3 +340,43 @@ fn bad_input_names_the_parameter_and_its_range() {
         "{e}"
     );
 }
+
+/// On an elastic layer (a film, the usual sample): every point is the contact of its size, with
+/// the indentation at the target to within its error estimate, and a thin layer is stiffer than
+/// the half-space (a larger contact stiffness df/dδ at the same indentation).
+#[test]
+fn on_a_layer_the_points_are_contacts_and_a_thin_layer_is_stiffer() {
+    use elastocap::model::layer::Base;
+    let m = Material::new(1e-3, 1e3, 0.02, 0.002).unwrap();
+    let layer = Options {
+        layer: Some(elastocap::physical::Layer {
+            thickness: 50e-6,
+            base: Base::Sliding,
+            poisson: 0.5,
+        }),
+        ..Options::default()
+    };
+    let t = std::time::Instant::now();
+    let c = force_curve(Indenter::Sphere, &m, &opts(2e-6, 1e-5, 3), &layer).unwrap();
+    println!("sphere on a layer, 3 points: {:?}", t.elapsed());
+    let half = sphere(&m, 2e-6, 1e-5, 3);
+    assert_eq!(c.points.len(), 3, "{:?}", c.notes);
+    for (p, h) in c.points.iter().zip(&half.points) {
+        let again =
+            elastocap::physical::contact_at_size(Indenter::Sphere, &m, p.contact_size, &layer)
+                .unwrap();
+        let miss = (again.indentation - p.indentation).abs();
+        assert!(
+            miss <= again.indentation_error + 1e-12 * p.indentation,
+            "{miss:e}"
+        );
+        assert!((again.load - p.force).abs() <= p.force_error, "{p:?}");
+        assert_eq!(p.indentation, h.indentation);
+        assert!(
+            p.stiffness > 1.2 * h.stiffness,
+            "layer {} vs half-space {}",
+            p.stiffness,
+            h.stiffness
+        );
+    }
+}
