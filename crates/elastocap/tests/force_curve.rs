@@ -380,3 +380,61 @@ fn on_a_layer_the_points_are_contacts_and_a_thin_layer_is_stiffer() {
         );
     }
 }
+
+/// γ → 0, W > 0, cylinder with a reference length `L`: JKR, parametric in the half-width ℓ:
+/// `F = 1 − (8WR²/(πμℓ³))^{1/2}`, `f = F πμℓ²/R`, `δ_L = (ℓ²/R)(1/4 + (F/2) ln(2L/ℓ))`
+/// (Hertz plus a flat punch; docs/physical-units.md). The deviations at the contact sizes of
+/// the curve, in units of `|f_c| = 3(πμW²R/4)^{1/3}` and of the indentation at pull-off, are the
+/// elastocapillary correction: the same multiple of `ω ln(1/ω)` at two ω (measured 4.1 and 4.4
+/// for the force, 5.8 and 6.2 for the indentation: within 10 %).
+#[test]
+fn jkr_limit_of_the_cylinder() {
+    let (r, w, gamma) = (1e-3, 1e-3, 5e-4);
+    let mut coefficients = Vec::new();
+    for mu in [1e6, 1e7] {
+        let m = Material::new(r, mu, gamma, w).unwrap();
+        let omega = elastocap::physical::omega(Indenter::Cylinder, &m);
+        let big_l = 1e3 * m.reference_size(Indenter::Cylinder);
+        let o = Options {
+            reference_length: Some(big_l),
+            ..Options::default()
+        };
+        let pd = elastocap::physical::pull_off(
+            Indenter::Cylinder,
+            &m,
+            elastocap::physical::Control::Displacement,
+            &o,
+        )
+        .unwrap();
+        let d0 = pd.indentation.unwrap();
+        let c = force_curve(Indenter::Cylinder, &m, &opts(0.9 * d0, -3.0 * d0, 21), &o).unwrap();
+        assert!(c.points.len() >= 21, "{:?}", c.notes);
+        let fc = 3.0 * (PI * mu * w * w * r / 4.0).cbrt();
+        let (mut df, mut dd) = (0.0f64, 0.0f64);
+        for p in &c.points {
+            let l = p.contact_size;
+            let big_f = 1.0 - (8.0 * w * r * r / (PI * mu * l.powi(3))).sqrt();
+            let f = big_f * PI * mu * l * l / r;
+            let d = (l * l / r) * (0.25 + 0.5 * big_f * (2.0 * big_l / l).ln());
+            df = df.max((p.force - f).abs() / fc);
+            dd = dd.max((p.indentation - d).abs() / d0.abs());
+        }
+        let scale = omega * (1.0 / omega).ln();
+        println!(
+            "JKR (cylinder), omega = {omega:.3e}: force {df:.3e} ({:.3} omega ln(1/omega)), \
+             indentation {dd:.3e} ({:.3})",
+            df / scale,
+            dd / scale
+        );
+        assert!(
+            df < 10.0 * scale && dd < 10.0 * scale,
+            "{df:e} {dd:e} at {omega:e}"
+        );
+        coefficients.push((df / scale, dd / scale));
+    }
+    let (a, b) = (coefficients[0], coefficients[1]);
+    assert!(
+        (a.0 / b.0 - 1.0).abs() < 0.1 && (a.1 / b.1 - 1.0).abs() < 0.1,
+        "{coefficients:?}"
+    );
+}
