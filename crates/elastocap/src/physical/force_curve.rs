@@ -535,14 +535,19 @@ pub fn force_curve(
             .copied()
             .filter(|&d| d > d_end.min(0.0) && d < d_end.max(0.0))
             .collect();
-        if options.layer.is_none() && !small.is_empty() && first.contact_size_min <= lo {
+        if !small.is_empty() && first.contact_size_min <= lo {
             notes.push(format!(
                 "{} indentations of the grid (from {} to {} m) may be carried by contacts below \
-                 {} m (S > 1e6 or A > 1e9, outside the solver's range): not computed",
+                 {} m ({}, outside the solver's range): not computed",
                 small.len(),
                 crate::format::number(small[0]),
                 crate::format::number(small[small.len() - 1]),
-                crate::format::number(lo)
+                crate::format::number(lo),
+                if options.layer.is_some() {
+                    "S > 1e6, A > 1e9 or t/l > 1e4"
+                } else {
+                    "S > 1e6 or A > 1e9"
+                }
             ));
         }
         let large = grid
