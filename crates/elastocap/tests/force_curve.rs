@@ -438,3 +438,57 @@ fn jkr_limit_of_the_cylinder() {
         "{coefficients:?}"
     );
 }
+
+/// The error estimates hold: against a finer discretisation (step 0.15 instead of the sphere's
+/// 0.2, 0.2 instead of the cylinder's 0.3) every force lies within its `force_error`, and the
+/// estimate is not loose by more than a factor 1e4 at the largest difference.
+#[test]
+fn force_errors_hold_against_a_finer_grid() {
+    let m = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+    for (indenter, fine_step, reference) in [
+        (Indenter::Sphere, 0.15, None),
+        (Indenter::Cylinder, 0.2, Some(0.05)),
+    ] {
+        let base = Options {
+            reference_length: reference,
+            ..Options::default()
+        };
+        let finer = Options {
+            step: Some(fine_step),
+            ..base
+        };
+        let d0 = elastocap::physical::pull_off(
+            indenter,
+            &m,
+            elastocap::physical::Control::Displacement,
+            &base,
+        )
+        .unwrap()
+        .indentation
+        .unwrap();
+        let o = opts(0.9 * d0, -3.0 * d0, 9);
+        let (a, b) = (
+            force_curve(indenter, &m, &o, &base).unwrap(),
+            force_curve(indenter, &m, &o, &finer).unwrap(),
+        );
+        assert_eq!(a.points.len(), b.points.len());
+        let (mut worst, mut at_largest) = (0.0f64, (0.0f64, 1.0f64));
+        for (p, q) in a.points.iter().zip(&b.points) {
+            assert_eq!((p.indentation, p.segment), (q.indentation, q.segment));
+            let diff = (p.force - q.force).abs();
+            worst = worst.max(diff / p.force_error);
+            if diff > at_largest.0 {
+                at_largest = (diff, p.force_error);
+            }
+        }
+        println!(
+            "{}: largest |f - f_finer| / force_error = {worst:.3}; at the largest difference \
+             {:.2e} the estimate is {:.2e}",
+            indenter.name(),
+            at_largest.0,
+            at_largest.1
+        );
+        assert!(worst <= 1.0, "{worst}");
+        assert!(at_largest.1 < 1e4 * at_largest.0, "{at_largest:?}");
+    }
+}
