@@ -4,6 +4,33 @@
 use faer::linalg::solvers::Solve;
 use faer::Mat;
 
+/// Clears the upper halves of the AVX registers after faer's kernels (`vzeroupper`).
+///
+/// faer dispatches to AVX2/AVX-512 kernels at run time while the rest of the crate is compiled
+/// for the baseline (SSE2, non-VEX encoded). Measured on this machine (Xeon with AVX-512), in the
+/// sphere-on-layer timing test (`tests/sphere_layer.rs`, `timing`): after a faer product the
+/// scalar code that followed in the same thread (the Bessel table of the layer) ran 4× slower,
+/// 138 ms instead of 31 ms, and the cached layered response 21 ms instead of 4.8 ms — the
+/// penalty of legacy SSE instructions with a dirty upper register state. Clearing it where faer
+/// returns restores the speed, as building with `-C target-cpu=native` (all VEX-encoded) does.
+/// The CLI's commands and the criterion solves did not show the penalty (within their noise of
+/// ±10–20 %). Changes no value: the upper halves hold nothing live between these calls.
+#[inline]
+fn clear_upper_state() {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx")]
+        unsafe fn zero_upper() {
+            // only reached when the CPU has AVX (checked below)
+            std::arch::x86_64::_mm256_zeroupper()
+        }
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: AVX is available
+            unsafe { zero_upper() }
+        }
+    }
+}
+
 /// An LU factorisation with partial pivoting, `P A = L U`.
 pub struct Lu {
     lu: faer::linalg::solvers::PartialPivLu<f64>,
@@ -15,10 +42,9 @@ impl Lu {
     pub fn factor(n: usize, row_major: &[f64]) -> Lu {
         assert_eq!(row_major.len(), n * n);
         let a = Mat::<f64>::from_fn(n, n, |i, j| row_major[i * n + j]);
-        Lu {
-            lu: a.partial_piv_lu(),
-            n,
-        }
+        let lu = a.partial_piv_lu();
+        clear_upper_state();
+        Lu { lu, n }
     }
 
     /// Solves `A x = b` for each column `b` of `rhs` (given as a list of columns), in place.
@@ -26,6 +52,7 @@ impl Lu {
         let m = rhs.len();
         let b = Mat::<f64>::from_fn(self.n, m, |i, j| rhs[j][i]);
         let x = self.lu.solve(&b);
+        clear_upper_state();
         for (j, col) in rhs.iter_mut().enumerate() {
             for (i, v) in col.iter_mut().enumerate() {
                 *v = x[(i, j)];
@@ -43,6 +70,7 @@ pub fn matmul_add(n: usize, c: &mut [f64], a: &[f64], b: &[f64]) {
     let bt = faer::MatRef::from_column_major_slice(b, n, n);
     let ct = faer::MatMut::from_column_major_slice_mut(c, n, n);
     faer::linalg::matmul::matmul(ct, faer::Accum::Add, bt, at, 1.0, faer::Par::Seq);
+    clear_upper_state();
 }
 
 /// `C += A Bᵀ` for row-major `A` (`m × k`), `B` (`n × k`) and `C` (`m × n`): the product of two
@@ -62,6 +90,7 @@ pub fn matmul_transpose_add(m: usize, n: usize, k: usize, c: &mut [f64], a: &[f6
         1.0,
         faer::Par::Seq,
     );
+    clear_upper_state();
 }
 
 #[cfg(test)]
