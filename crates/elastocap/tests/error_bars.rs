@@ -55,12 +55,8 @@ struct Tally {
 }
 
 impl Tally {
-    /// One value against the reference, with the two parts of its estimate.
-    fn add(&mut self, value: f64, reference: f64, parts: (f64, f64), at: &str) {
-        self.add_allowing(value, reference, parts, 0.0, at)
-    }
-
-    /// [`Self::add`], with the reference's own estimated error `allowance`: a value is outside
+    /// One value against the reference, with the two parts of its estimate and the reference's
+    /// own estimated error `allowance` (zero but on a layer): a value is outside
     /// only if its difference to the reference exceeds both estimates together (then it is
     /// outside its own whatever the reference's error within its estimate).
     fn add_allowing(
