@@ -327,6 +327,21 @@ pub fn load_curve(
     curve: &CurveOptions,
     options: &Options,
 ) -> Result<LoadCurve> {
+    load_curve_threaded(indenter, material, curve, options, 1, &|_, _| {})
+}
+
+/// [`load_curve`] with its contacts (independent solves, one per contact size) computed on
+/// `threads` threads, the results in the order of the sizes: the curve is bit-identical for
+/// every number of threads (1: the serial computation). `progress(done, total)` is called
+/// after each contact of the curve.
+pub fn load_curve_threaded(
+    indenter: Indenter,
+    material: &Material,
+    curve: &CurveOptions,
+    options: &Options,
+    threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<LoadCurve> {
     let family = Family::new(indenter, material, options)?;
     let (lo, hi) = family.size_range();
     if curve.points < 2 || curve.points > 100_000 {
@@ -381,10 +396,17 @@ pub fn load_curve(
     }
     sizes.sort_by(f64::total_cmp);
     sizes.dedup();
-    let mut points = sizes
-        .iter()
-        .map(|&l| family.contact_with(l, false))
-        .collect::<Result<Vec<_>>>()?;
+    // every contact is independent: in the order of the sizes for any number of threads (the
+    // first error in that order, as the serial loop)
+    let total = sizes.len();
+    let mut points = crate::numerics::parallel::map_in_order(
+        &sizes,
+        threads,
+        |&l| family.contact_with(l, false),
+        &|done| progress(done, total),
+    )
+    .into_iter()
+    .collect::<Result<Vec<_>>>()?;
     // slopes from the neighbours (central inside, one-sided at the ends)
     let n = points.len();
     let slopes: Vec<(f64, Option<f64>)> = (0..n)

@@ -243,7 +243,9 @@ fn tail(c: &[f64]) -> f64 {
 
 impl Panel {
     /// The panels of `f`, `δ` on `[a, b]`: widths ≤ [`PANEL_WIDTH`], halved until resolved.
-    fn build(family: &Family, a: f64, b: f64) -> Result<Vec<Panel>> {
+    /// The nodes of each panel are independent solves, on `threads` threads (the same values
+    /// for any number).
+    fn build(family: &Family, a: f64, b: f64, threads: usize) -> Result<Vec<Panel>> {
         let pieces = (((b - a) / PANEL_WIDTH).ceil() as usize).max(1);
         let mut out = Vec::new();
         for k in 0..pieces {
@@ -255,27 +257,39 @@ impl Panel {
                     a + (b - a) * (k + 1) as f64 / pieces as f64
                 },
             );
-            Panel::resolve(family, pa, pb, &mut out)?;
+            Panel::resolve(family, pa, pb, threads, &mut out)?;
         }
         Ok(out)
     }
 
-    fn resolve(family: &Family, a: f64, b: f64, out: &mut Vec<Panel>) -> Result<()> {
+    fn resolve(
+        family: &Family,
+        a: f64,
+        b: f64,
+        threads: usize,
+        out: &mut Vec<Panel>,
+    ) -> Result<()> {
         use std::f64::consts::PI;
         let n = PANEL_NODES;
-        let values = (0..n)
-            .map(|i| {
+        let nodes: Vec<usize> = (0..n).collect();
+        let values = crate::numerics::parallel::map_in_order(
+            &nodes,
+            threads,
+            |&i| {
                 let x = (PI * (i as f64 + 0.5) / n as f64).cos();
                 family.load_and_indentation((0.5 * (a + b) + 0.5 * (b - a) * x).exp())
-            })
-            .collect::<Result<Vec<_>>>()?;
+            },
+            &|_| {},
+        )
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?;
         let load = chebyshev_coefficients(&values.iter().map(|v| v.0).collect::<Vec<_>>());
         let indentation = chebyshev_coefficients(&values.iter().map(|v| v.1).collect::<Vec<_>>());
         if (tail(&load) > PANEL_TAIL || tail(&indentation) > PANEL_TAIL) && b - a > PANEL_MIN_WIDTH
         {
             let m = 0.5 * (a + b);
-            Panel::resolve(family, a, m, out)?;
-            return Panel::resolve(family, m, b, out);
+            Panel::resolve(family, a, m, threads, out)?;
+            return Panel::resolve(family, m, b, threads, out);
         }
         out.push(Panel {
             a,
@@ -346,6 +360,22 @@ pub fn force_curve(
     material: &Material,
     curve: &ForceCurveOptions,
     options: &Options,
+) -> Result<ForceCurve> {
+    force_curve_threaded(indenter, material, curve, options, 1, &|_, _| {})
+}
+
+/// [`force_curve`] with its independent solves (the contact at each indentation of a segment,
+/// the nodes of each interpolation panel) computed on `threads` threads, the results in their
+/// serial order: the curve is bit-identical for every number of threads (1: the serial
+/// computation). `progress(done, total)` is called after each point (an indentation on a
+/// segment, the jump-in's included).
+pub fn force_curve_threaded(
+    indenter: Indenter,
+    material: &Material,
+    curve: &ForceCurveOptions,
+    options: &Options,
+    threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<ForceCurve> {
     check_options(curve)?;
     let family = Family::new(indenter, material, options)?;
@@ -454,22 +484,32 @@ pub fn force_curve(
     } else {
         None
     };
+    // the indentations of each segment: the grid's in its range, and δ = 0 for the jump-in
+    let segment_targets: Vec<Vec<f64>> = segments
+        .iter()
+        .enumerate()
+        .map(|(k, seg)| {
+            let (dlo, dhi) = (
+                seg.indentation_at_min.min(seg.indentation_at_max),
+                seg.indentation_at_min.max(seg.indentation_at_max),
+            );
+            let mut targets: Vec<f64> = grid
+                .iter()
+                .copied()
+                .filter(|&d| d >= dlo && d <= dhi)
+                .collect();
+            if jump_segment == Some(k) && !targets.contains(&0.0) {
+                targets.push(0.0);
+            }
+            targets
+        })
+        .collect();
+    let total: usize = segment_targets.iter().map(Vec::len).sum();
+    let done = std::sync::atomic::AtomicUsize::new(0);
     let mut points = Vec::new();
-    for (k, seg) in segments.iter().enumerate() {
+    for ((k, seg), targets) in segments.iter().enumerate().zip(segment_targets) {
         let (ta, tb) = (seg.contact_size_min.ln(), seg.contact_size_max.ln());
-        let (dlo, dhi) = (
-            seg.indentation_at_min.min(seg.indentation_at_max),
-            seg.indentation_at_min.max(seg.indentation_at_max),
-        );
-        let mut targets: Vec<f64> = grid
-            .iter()
-            .copied()
-            .filter(|&d| d >= dlo && d <= dhi)
-            .collect();
         let jump = jump_segment == Some(k);
-        if jump && !targets.contains(&0.0) {
-            targets.push(0.0);
-        }
         if targets.is_empty() {
             continue;
         }
@@ -495,10 +535,21 @@ pub fn force_curve(
             .unwrap_or(knots.len() - 2);
         let pa = knots[first.saturating_sub(1)].0;
         let pb = knots[(last + 2).min(knots.len() - 1)].0;
-        let panels = Panel::build(&family, pa, pb)?;
+        let panels = Panel::build(&family, pa, pb, threads)?;
         let increasing = seg.stable_displacement_control;
-        for &target in &targets {
-            let Some(p) = solve_target(&family, &panels, target, increasing, k, (lo, hi))? else {
+        // the contacts at the indentations are independent: in the order of the targets for
+        // any number of threads (the first error in that order, as the serial loop)
+        let solved = crate::numerics::parallel::map_in_order(
+            &targets,
+            threads,
+            |&target| solve_target(&family, &panels, target, increasing, k, (lo, hi)),
+            &|_| {
+                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                progress(n, total);
+            },
+        );
+        for (&target, p) in targets.iter().zip(solved) {
+            let Some(p) = p? else {
                 notes.push(format!(
                     "the indentation {} m on segment {k} was not located (no panel brackets it)",
                     crate::format::number(target)
