@@ -435,6 +435,50 @@ pub fn progress_bar(len: usize, what: &str) -> Option<indicatif::ProgressBar> {
     Some(b)
 }
 
+/// A bar whose length the computation reports with its progress, `(done, total)` (a curve
+/// knows its number of points only once it has located its branches): [`progress_bar`]'s
+/// conditions, and the same style.
+pub fn progress_reporter(what: &str) -> Option<indicatif::ProgressBar> {
+    progress_bar(0, what)
+}
+
+/// Moves a [`progress_reporter`] bar to `done` of `total`.
+pub fn report_progress(bar: &Option<indicatif::ProgressBar>, done: usize, total: usize) {
+    if let Some(b) = bar {
+        b.set_length(total as u64);
+        b.set_position(done as u64);
+    }
+}
+
+/// A spinner on standard error while one long computation runs (not a set of points): only on
+/// a terminal and not under [`capture`] (`elastocap serve`); cleared when dropped, an error's
+/// early return included.
+pub struct Spinner(Option<indicatif::ProgressBar>);
+
+impl Drop for Spinner {
+    fn drop(&mut self) {
+        if let Some(s) = &self.0 {
+            s.finish_and_clear();
+        }
+    }
+}
+
+/// Starts a [`Spinner`] showing `message` and the elapsed time.
+pub fn spinner(message: &str) -> Spinner {
+    use std::io::IsTerminal;
+    if capturing() || !std::io::stderr().is_terminal() {
+        return Spinner(None);
+    }
+    let s = indicatif::ProgressBar::new_spinner();
+    s.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} {msg}  {elapsed}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
+    );
+    s.set_message(message.to_string());
+    s.enable_steady_tick(std::time::Duration::from_millis(100));
+    Spinner(Some(s))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -30,7 +30,11 @@ pub fn contact(args: ContactArgs) -> Result<()> {
         (Some(p), None) => Given::Load(p),
         (None, None) => unreachable!("clap requires --load or --contact-size"),
     };
-    let solutions = contacts(ind, &m, given, &opts)?;
+    // one long computation (seconds on a layer): a spinner on a terminal
+    let spinner = crate::output::spinner("contact");
+    let solutions = contacts(ind, &m, given, &opts);
+    drop(spinner);
+    let solutions = solutions?;
     let selected = solutions.selected.unwrap_or_else(|| {
         crate::output::errln!(
             "warning: no stable branch carries this load under load control; reporting the \

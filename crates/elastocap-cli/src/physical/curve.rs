@@ -3,11 +3,12 @@
 use super::args::{MaterialArgs, PhysicalOptionsArgs};
 use crate::args::parse_positive;
 use crate::output::{
-    csv_document, num, plot_contents, plot_files, write_stdout, Outputs, PlotTarget,
+    csv_document, num, plot_contents, plot_files, progress_reporter, report_progress, write_stdout,
+    Outputs, PlotTarget,
 };
 use anyhow::Result;
 use clap::Args;
-use elastocap::physical::{load_curve, CurveOptions};
+use elastocap::physical::{load_curve_threaded, CurveOptions};
 use elastocap_figures::physical::curve_chart;
 use std::path::PathBuf;
 
@@ -39,6 +40,10 @@ pub struct CurveArgs {
     /// unstable dashed, pull-off points marked) to FILE.svg and FILE.png (1920 px) beside it.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
+    /// Worker threads (results do not depend on it).
+    #[arg(long, value_name = "N", default_value_t = 1, allow_hyphen_values = true,
+          value_parser = clap::value_parser!(u32).range(1..=256))]
+    threads: u32,
 }
 
 /// `curve`.
@@ -50,7 +55,9 @@ pub fn curve(args: CurveArgs) -> Result<()> {
     let (m, _) = args.material.material()?;
     let ind = args.material.indenter();
     let opts = args.options.options(args.material.poisson);
-    let c = load_curve(
+    // the contacts of the curve are independent: on --threads, with a bar on a terminal
+    let bar = progress_reporter("points");
+    let c = load_curve_threaded(
         ind,
         &m,
         &CurveOptions {
@@ -59,7 +66,13 @@ pub fn curve(args: CurveArgs) -> Result<()> {
             points: args.points as usize,
         },
         &opts,
-    )?;
+        args.threads as usize,
+        &|done, total| report_progress(&bar, done, total),
+    );
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let c = c?;
     let largest = c.points.iter().map(|p| p.contact_size).fold(0.0, f64::max);
     if let Some(w) = m.contact_size_warning(largest) {
         crate::output::errln!("warning: at the largest contact of the curve, {w}");

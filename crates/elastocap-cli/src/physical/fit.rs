@@ -164,6 +164,8 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
         scatter: args.scatter.map(ScatterArg::scatter),
         covariance: args.covariance.map(CovarianceArg::covariance),
     };
+    // one long computation: a spinner on a terminal
+    let spinner = crate::output::spinner("fitting");
     let r = fit_with(
         ind,
         args.radius,
@@ -173,7 +175,9 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
             surface_tension: args.surface_tension,
             step: args.step,
         },
-    )?;
+    );
+    drop(spinner);
+    let r = r?;
     for w in &r.warnings {
         crate::output::errln!("warning: {w}");
     }

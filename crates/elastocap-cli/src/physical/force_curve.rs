@@ -4,11 +4,14 @@
 use super::args::{ModulusArgs, PhysicalOptionsArgs};
 use crate::args::{human, indenter_parser, parse_finite, parse_non_negative, parse_positive};
 use crate::output::{
-    csv_document, num, outln, plot_contents, plot_files, write_stdout, Outputs, PlotTarget,
+    csv_document, num, outln, plot_contents, plot_files, progress_reporter, report_progress,
+    write_stdout, Outputs, PlotTarget,
 };
 use anyhow::Result;
 use clap::Args;
-use elastocap::physical::{force_curve, stability_name, ForceCurveOptions, Indenter, MaterialSpec};
+use elastocap::physical::{
+    force_curve_threaded, stability_name, ForceCurveOptions, Indenter, MaterialSpec,
+};
 use elastocap::report::{self, ForceCurveReport, PlotFiles};
 use elastocap_figures::physical::force_curve_chart;
 use std::path::PathBuf;
@@ -64,6 +67,10 @@ pub struct ForceCurveArgs {
     /// output.
     #[arg(long)]
     json: bool,
+    /// Worker threads (results do not depend on it).
+    #[arg(long, value_name = "N", default_value_t = 1, allow_hyphen_values = true,
+          value_parser = clap::value_parser!(u32).range(1..=256))]
+    threads: u32,
 }
 
 /// The CSV header of `force-curve`.
@@ -121,7 +128,9 @@ pub fn force_curve_command(args: ForceCurveArgs) -> Result<()> {
              largest contact"
         );
     }
-    let c = force_curve(
+    // the contacts at the indentations are independent: on --threads, with a bar on a terminal
+    let bar = progress_reporter("points");
+    let c = force_curve_threaded(
         ind,
         &m,
         &ForceCurveOptions {
@@ -130,8 +139,13 @@ pub fn force_curve_command(args: ForceCurveArgs) -> Result<()> {
             points: args.points as usize,
         },
         &opts,
-    )
-    .map_err(|e| anyhow::anyhow!(flag_names(&e.to_string())))?;
+        args.threads as usize,
+        &|done, total| report_progress(&bar, done, total),
+    );
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let c = c.map_err(|e| anyhow::anyhow!(flag_names(&e.to_string())))?;
     for n in &c.notes {
         crate::output::errln!("note: {n}");
     }

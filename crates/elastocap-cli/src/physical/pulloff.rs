@@ -88,7 +88,11 @@ pub fn pulloff(args: PulloffArgs) -> Result<()> {
     let (m, material) = args.material.material()?;
     let ind = args.material.indenter();
     let opts = args.options.options(args.material.poisson);
-    let p = pull_off(ind, &m, args.control.control(), &opts)?;
+    // one long computation (seconds on a layer): a spinner on a terminal
+    let spinner = crate::output::spinner("pull-off");
+    let p = pull_off(ind, &m, args.control.control(), &opts);
+    drop(spinner);
+    let p = p?;
     if let Some(w) = m.contact_size_warning(p.contact_size) {
         crate::output::errln!("warning: {w}");
     }
