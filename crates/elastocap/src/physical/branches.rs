@@ -91,15 +91,22 @@ pub(super) fn scan(
     per_unit: f64,
     g: &mut dyn FnMut(f64) -> Result<f64>,
 ) -> Result<Vec<(f64, f64)>> {
+    scan_points(t_lo, t_hi, per_unit)
+        .into_iter()
+        .map(|t| Ok((t, g(t)?)))
+        .collect()
+}
+
+/// The points `t` of [`scan`]: `per_unit` per unit of `t` (at least 3), both ends included.
+pub(super) fn scan_points(t_lo: f64, t_hi: f64, per_unit: f64) -> Vec<f64> {
     let n = (((t_hi - t_lo) * per_unit).ceil() as usize).max(2);
     (0..=n)
         .map(|i| {
-            let t = if i == n {
+            if i == n {
                 t_hi
             } else {
                 t_lo + (t_hi - t_lo) * i as f64 / n as f64
-            };
-            Ok((t, g(t)?))
+            }
         })
         .collect()
 }
@@ -351,14 +358,24 @@ pub fn load_curve_threaded(
             range: "in [2, 100000]".into(),
         });
     }
-    let pull_load = pull_off(indenter, material, Control::Load, options)
-        .ok()
-        .filter(|p| !p.liquid_asymptote && p.contact_size >= lo);
-    let pull_disp = if family.fixed_reference() {
-        pull_off(indenter, material, Control::Displacement, options).ok()
+    // the two pull-offs are independent (on two of the threads)
+    let controls: &[Control] = if family.fixed_reference() {
+        &[Control::Load, Control::Displacement]
     } else {
-        None
+        &[Control::Load]
     };
+    let mut pulls = crate::numerics::parallel::map_in_order(
+        controls,
+        threads,
+        |&c| pull_off(indenter, material, c, options).ok(),
+        &|_| {},
+    )
+    .into_iter();
+    let pull_load = pulls
+        .next()
+        .flatten()
+        .filter(|p| !p.liquid_asymptote && p.contact_size >= lo);
+    let pull_disp = pulls.next().flatten();
     let l_min = match curve.size_min {
         Some(l) => family.check_size(l)?,
         None => pull_load

@@ -413,11 +413,19 @@ pub fn force_curve_threaded(
     let fine_delta = |t: f64| family.load_and_indentation(clamp(t)).map(|v| v.1);
     // the scan (signs and brackets only) on the cheaper scan grid
     let scanner = family.scan_family();
-    let mut scan_delta = |t: f64| match &scanner {
+    let scan_delta = |t: f64| match &scanner {
         Some(s) => s.load_and_indentation(clamp(t)).map(|v| v.1),
         None => fine_delta(t),
     };
-    let samples = scan(t_lo, t_hi, 2.0, &mut scan_delta)?;
+    // the scan's points are independent: `scan`'s points and values on the threads
+    let samples = crate::numerics::parallel::map_in_order(
+        &super::branches::scan_points(t_lo, t_hi, 2.0),
+        threads,
+        |&t| Ok((t, scan_delta(t)?)),
+        &|_| {},
+    )
+    .into_iter()
+    .collect::<Result<Vec<(f64, f64)>>>()?;
     // the extrema of δ: Brent's minimiser on every local extremum of the scan (solver's grid)
     let mut cuts = vec![t_lo];
     for w in samples.windows(3) {
@@ -438,8 +446,16 @@ pub fn force_curve_threaded(
     let mut notes = Vec::new();
     let in_range = |d: Option<f64>| d.is_some_and(|d| d >= grid[0] && d <= grid[grid.len() - 1]);
     if adhesive {
-        for control in [Control::Load, Control::Displacement] {
-            match pull_off(indenter, material, control, options) {
+        // the two pull-offs are independent (on two of the threads)
+        let controls = [Control::Load, Control::Displacement];
+        let pulls = crate::numerics::parallel::map_in_order(
+            &controls,
+            threads,
+            |&c| pull_off(indenter, material, c, options),
+            &|_| {},
+        );
+        for (control, pull) in controls.into_iter().zip(pulls) {
+            match pull {
                 Ok(p) => marks.push(Mark {
                     kind: match control {
                         Control::Load => "pull_off_load",
