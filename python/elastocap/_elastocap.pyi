@@ -248,6 +248,7 @@ def _force_curve(
     step: Optional[float] = None,
     thickness: Optional[float] = None,
     base: Optional[str] = None,
+    threads: int = 1,
 ) -> Tuple[Dict[str, Any], List[str]]: ...
 def _model_curve(
     geometry: str,

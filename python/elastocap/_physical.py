@@ -525,13 +525,15 @@ def force_curve(
     step: Optional[float] = None,
     thickness: Optional[float] = None,
     base: Optional[str] = None,
+    threads: int = 1,
 ) -> ForceCurve:
     """The force against the indentation (the CLI's ``force-curve``) at ``points`` equally
     spaced indentations in [``indentation_min``, ``indentation_max``] (m) on every branch,
     with the stability under load and displacement control, the pull-off and jump-in points
     (``marks``) and an error estimate per value. ``work_of_adhesion`` may be 0 (Hertz with
     surface tension); the cylinder needs ``reference_length`` or ``thickness``. Material and
-    solver arguments as for :func:`contact`.
+    solver arguments as for :func:`contact`. ``threads`` (in [1, 256]) computes the independent
+    points on that many threads (the GIL is released; the result does not depend on it).
 
     Raises
     ------
@@ -541,6 +543,7 @@ def force_curve(
     doc, warns = _core._force_curve(
         geometry, radius, surface_tension, work_of_adhesion, indentation_min, indentation_max,
         points, shear_modulus, youngs_modulus, poisson, reference_length, step, thickness, base,
+        threads,
     )
     _warn(warns)
     return ForceCurve._from_json(dict(doc))

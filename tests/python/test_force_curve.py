@@ -64,6 +64,19 @@ def test_force_curve_matches_cli_json(cli, geometry, kw):
         assert c.marks == {} and c.omega is None
 
 
+def test_threads_give_the_same_curve():
+    kw = dict(GEL, indentation_min=-2e-5, indentation_max=4e-5, points=9)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", elastocap.ElastocapWarning)
+        one = elastocap.force_curve("sphere", **kw).as_dict()
+        assert elastocap.force_curve("sphere", threads=3, **kw).as_dict() == one
+        for bad in (0, 257):
+            with pytest.raises(ValueError) as e:
+                elastocap.force_curve("sphere", threads=bad, **kw)
+            assert str(e.value) == (
+                f"invalid threads (worker threads) = {bad}: must be an integer in [1, 256]")
+
+
 def test_hertz_without_surface_tension_effects():
     # W = 0 and gamma/mu tiny: Hertz, f = (16/3) mu R^(1/2) delta^(3/2), to O(S) ~ 1e-6
     c = elastocap.force_curve("sphere", radius=1e-3, shear_modulus=1e3, surface_tension=6e-8,

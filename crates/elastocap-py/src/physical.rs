@@ -9,8 +9,8 @@ use elastocap::fit::{
     fit_with, model_curve, Covariance, FitData, FitErrorBars, FitOptions, Scatter, Uncertainty,
 };
 use elastocap::physical::{
-    contacts, force_curve, pull_off, Control, ForceCurveOptions, Given, Material, MaterialSpec,
-    Options,
+    contacts, force_curve_threaded, pull_off, Control, ForceCurveOptions, Given, Material,
+    MaterialSpec, Options,
 };
 use elastocap::report::{
     ContactReport, FitReport, ForceCurveReport, MaterialReport, PullOffReport,
@@ -350,7 +350,8 @@ pub fn _model_curve(
 #[pyfunction]
 #[pyo3(signature = (geometry, radius, surface_tension, work_of_adhesion, indentation_min,
                     indentation_max, points=101, shear_modulus=None, youngs_modulus=None,
-                    poisson=None, reference_length=None, step=None, thickness=None, base=None))]
+                    poisson=None, reference_length=None, step=None, thickness=None, base=None,
+                    threads=1))]
 #[allow(clippy::too_many_arguments)]
 pub fn _force_curve<'py>(
     py: Python<'py>,
@@ -368,8 +369,11 @@ pub fn _force_curve<'py>(
     step: Option<f64>,
     thickness: Option<f64>,
     base: Option<&str>,
+    threads: i64,
 ) -> PyResult<(Bound<'py, PyDict>, Vec<String>)> {
     let ind = indenter(geometry)?;
+    let threads =
+        crate::args::check_count("threads (worker threads)", threads, crate::args::THREADS)?;
     let mut warnings = Vec::new();
     let (m, input) = material_allowing_no_adhesion(
         radius,
@@ -391,7 +395,7 @@ pub fn _force_curve<'py>(
         points,
     };
     let c = py
-        .detach(|| force_curve(ind, &m, &curve, &opts))
+        .detach(|| force_curve_threaded(ind, &m, &curve, &opts, threads, &|_, _| {}))
         .map_err(value_error)?;
     let largest = c.points.iter().map(|p| p.contact_size).fold(0.0, f64::max);
     warnings.extend(c.notes.iter().cloned());
