@@ -152,3 +152,17 @@ fn bad_thread_counts_name_the_flag_and_its_range() {
         fails_with(&with(base, &["--threads", "257"]), "1..=256");
     }
 }
+
+/// `contact` and `pulloff` show a spinner only on a terminal: on a pipe standard error stays
+/// empty (and standard output is the command's alone).
+#[test]
+fn spinners_are_silent_without_a_terminal() {
+    for args in [
+        with(&["contact"], &with(SPHERE, &["--load", "0", "--json"])),
+        with(&["pulloff"], &with(SPHERE, &["--json"])),
+    ] {
+        let out = stdout_with_threads(&args, None);
+        assert!(out.starts_with(b"{"), "{args:?}");
+        assert!(!out.contains(&b'\r') && !out.contains(&0x1b), "{args:?}");
+    }
+}
