@@ -91,15 +91,22 @@ pub(super) fn scan(
     per_unit: f64,
     g: &mut dyn FnMut(f64) -> Result<f64>,
 ) -> Result<Vec<(f64, f64)>> {
+    scan_points(t_lo, t_hi, per_unit)
+        .into_iter()
+        .map(|t| Ok((t, g(t)?)))
+        .collect()
+}
+
+/// The points `t` of [`scan`]: `per_unit` per unit of `t` (at least 3), both ends included.
+pub(super) fn scan_points(t_lo: f64, t_hi: f64, per_unit: f64) -> Vec<f64> {
     let n = (((t_hi - t_lo) * per_unit).ceil() as usize).max(2);
     (0..=n)
         .map(|i| {
-            let t = if i == n {
+            if i == n {
                 t_hi
             } else {
                 t_lo + (t_hi - t_lo) * i as f64 / n as f64
-            };
-            Ok((t, g(t)?))
+            }
         })
         .collect()
 }
@@ -327,6 +334,21 @@ pub fn load_curve(
     curve: &CurveOptions,
     options: &Options,
 ) -> Result<LoadCurve> {
+    load_curve_threaded(indenter, material, curve, options, 1, &|_, _| {})
+}
+
+/// [`load_curve`] with its contacts (independent solves, one per contact size) computed on
+/// `threads` threads, the results in the order of the sizes: the curve is bit-identical for
+/// every number of threads (1: the serial computation). `progress(done, total)` is called
+/// after each contact of the curve.
+pub fn load_curve_threaded(
+    indenter: Indenter,
+    material: &Material,
+    curve: &CurveOptions,
+    options: &Options,
+    threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<LoadCurve> {
     let family = Family::new(indenter, material, options)?;
     let (lo, hi) = family.size_range();
     if curve.points < 2 || curve.points > 100_000 {
@@ -336,14 +358,24 @@ pub fn load_curve(
             range: "in [2, 100000]".into(),
         });
     }
-    let pull_load = pull_off(indenter, material, Control::Load, options)
-        .ok()
-        .filter(|p| !p.liquid_asymptote && p.contact_size >= lo);
-    let pull_disp = if family.fixed_reference() {
-        pull_off(indenter, material, Control::Displacement, options).ok()
+    // the two pull-offs are independent (on two of the threads)
+    let controls: &[Control] = if family.fixed_reference() {
+        &[Control::Load, Control::Displacement]
     } else {
-        None
+        &[Control::Load]
     };
+    let mut pulls = crate::numerics::parallel::map_in_order(
+        controls,
+        threads,
+        |&c| pull_off(indenter, material, c, options).ok(),
+        &|_| {},
+    )
+    .into_iter();
+    let pull_load = pulls
+        .next()
+        .flatten()
+        .filter(|p| !p.liquid_asymptote && p.contact_size >= lo);
+    let pull_disp = pulls.next().flatten();
     let l_min = match curve.size_min {
         Some(l) => family.check_size(l)?,
         None => pull_load
@@ -381,10 +413,17 @@ pub fn load_curve(
     }
     sizes.sort_by(f64::total_cmp);
     sizes.dedup();
-    let mut points = sizes
-        .iter()
-        .map(|&l| family.contact_with(l, false))
-        .collect::<Result<Vec<_>>>()?;
+    // every contact is independent: in the order of the sizes for any number of threads (the
+    // first error in that order, as the serial loop)
+    let total = sizes.len();
+    let mut points = crate::numerics::parallel::map_in_order(
+        &sizes,
+        threads,
+        |&l| family.contact_with(l, false),
+        &|done| progress(done, total),
+    )
+    .into_iter()
+    .collect::<Result<Vec<_>>>()?;
     // slopes from the neighbours (central inside, one-sided at the ends)
     let n = points.len();
     let slopes: Vec<(f64, Option<f64>)> = (0..n)
