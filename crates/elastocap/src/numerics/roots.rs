@@ -174,39 +174,80 @@ impl Chebyshev {
                 g(0.5 * (a + b) + 0.5 * (b - a) * x)
             })
             .collect::<Result<Vec<_>>>()?;
-        let coefficients = (0..n)
-            .map(|m| {
-                let sum: f64 = (0..n)
-                    .map(|i| values[i] * (PI * m as f64 * (i as f64 + 0.5) / n as f64).cos())
-                    .sum();
-                sum * if m == 0 { 1.0 } else { 2.0 } / n as f64
-            })
-            .collect();
+        let coefficients = chebyshev_coefficients(&values);
         Ok(Chebyshev { a, b, coefficients })
     }
 
     /// The size of the last two coefficients relative to the largest non-constant one (a
     /// measure of the interpolation error of the variation of `g`).
     pub(crate) fn tail(&self) -> f64 {
-        let c = &self.coefficients;
-        let n = c.len();
-        let scale = c[1..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        if scale == 0.0 {
-            return 0.0;
-        }
-        (c[n - 1].abs() + c[n - 2].abs()) / scale
+        chebyshev_tail(&self.coefficients)
     }
 
     /// The interpolant at `t` (Clenshaw).
     pub(crate) fn eval(&self, t: f64) -> f64 {
-        let c = &self.coefficients;
-        let x = (2.0 * t - self.a - self.b) / (self.b - self.a);
-        let (mut b1, mut b2) = (0.0, 0.0);
-        for &ck in c.iter().skip(1).rev() {
-            let b0 = 2.0 * x * b1 - b2 + ck;
-            b2 = b1;
-            b1 = b0;
-        }
-        x * b1 - b2 + c[0]
+        clenshaw(&self.coefficients, chebyshev_x(self.a, self.b, t))
     }
+}
+
+/// The coefficients `c_m` of the Chebyshev series through `values` at the Chebyshev points of
+/// the first kind `x_i = cos(π(i + 1/2)/n)`: `c_m = (2 − δ_{m0})/n Σ_i f_i cos(π m (i + 1/2)/n)`.
+pub(crate) fn chebyshev_coefficients(values: &[f64]) -> Vec<f64> {
+    use std::f64::consts::PI;
+    let n = values.len();
+    (0..n)
+        .map(|m| {
+            let sum: f64 = (0..n)
+                .map(|i| values[i] * (PI * m as f64 * (i as f64 + 0.5) / n as f64).cos())
+                .sum();
+            sum * if m == 0 { 1.0 } else { 2.0 } / n as f64
+        })
+        .collect()
+}
+
+/// The size of the last two coefficients relative to the largest non-constant one (a measure
+/// of the interpolation error of the variation).
+pub(crate) fn chebyshev_tail(c: &[f64]) -> f64 {
+    let n = c.len();
+    let scale = c[1..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if scale == 0.0 {
+        return 0.0;
+    }
+    (c[n - 1].abs() + c[n - 2].abs()) / scale
+}
+
+/// `t ∈ [a, b]` mapped to `x ∈ [−1, 1]`.
+fn chebyshev_x(a: f64, b: f64, t: f64) -> f64 {
+    (2.0 * t - a - b) / (b - a)
+}
+
+/// `Σ_m c_m T_m(x)` (Clenshaw).
+fn clenshaw(c: &[f64], x: f64) -> f64 {
+    let (mut b1, mut b2) = (0.0, 0.0);
+    for &ck in c.iter().skip(1).rev() {
+        let b0 = 2.0 * x * b1 - b2 + ck;
+        b2 = b1;
+        b1 = b0;
+    }
+    x * b1 - b2 + c[0]
+}
+
+/// Value and `d/dt` of the Chebyshev series `c` on `[a, b]` at `t` (Clenshaw on the series and
+/// on its derivative series, `c'_{k−1} = c'_{k+1} + 2k c_k`).
+pub(crate) fn chebyshev_value_and_slope(c: &[f64], a: f64, b: f64, t: f64) -> (f64, f64) {
+    let x = chebyshev_x(a, b, t);
+    let value = clenshaw(c, x);
+    let n = c.len();
+    let mut d = vec![0.0; n + 1];
+    for k in (1..n).rev() {
+        d[k - 1] = d[k + 1] + 2.0 * k as f64 * c[k];
+    }
+    let (mut b1, mut b2) = (0.0, 0.0);
+    for &dk in d[..n.saturating_sub(1)].iter().skip(1).rev() {
+        let b0 = 2.0 * x * b1 - b2 + dk;
+        b2 = b1;
+        b1 = b0;
+    }
+    let dvalue = x * b1 - b2 + 0.5 * d[0];
+    (value, dvalue * 2.0 / (b - a))
 }

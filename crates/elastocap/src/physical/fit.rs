@@ -94,30 +94,12 @@ struct Panel {
 impl Panel {
     /// Value and `d/dλ` of function `j` at `λ`.
     fn eval(&self, j: usize, lam: f64) -> (f64, f64) {
-        let c = &self.coefficients[j];
-        let x = (2.0 * lam - self.a - self.b) / (self.b - self.a);
-        // Clenshaw for the value
-        let (mut b1, mut b2) = (0.0, 0.0);
-        for &ck in c.iter().skip(1).rev() {
-            let b0 = 2.0 * x * b1 - b2 + ck;
-            b2 = b1;
-            b1 = b0;
-        }
-        let value = x * b1 - b2 + c[0];
-        // derivative series: c'_{k-1} = c'_{k+1} + 2k c_k
-        let n = c.len();
-        let mut d = vec![0.0; n + 1];
-        for k in (1..n).rev() {
-            d[k - 1] = d[k + 1] + 2.0 * k as f64 * c[k];
-        }
-        let (mut b1, mut b2) = (0.0, 0.0);
-        for &dk in d[..n.saturating_sub(1)].iter().skip(1).rev() {
-            let b0 = 2.0 * x * b1 - b2 + dk;
-            b2 = b1;
-            b1 = b0;
-        }
-        let dvalue = x * b1 - b2 + 0.5 * d[0];
-        (value, dvalue * 2.0 / (self.b - self.a))
+        crate::numerics::roots::chebyshev_value_and_slope(
+            &self.coefficients[j],
+            self.a,
+            self.b,
+            lam,
+        )
     }
 }
 
@@ -198,16 +180,7 @@ impl ResponseTable {
                 .collect();
             let coefficients = values
                 .iter()
-                .map(|f| {
-                    (0..n)
-                        .map(|m| {
-                            let sum: f64 = (0..n)
-                                .map(|i| f[i] * (PI * m as f64 * (i as f64 + 0.5) / n as f64).cos())
-                                .sum();
-                            sum * if m == 0 { 1.0 } else { 2.0 } / n as f64
-                        })
-                        .collect()
-                })
+                .map(|f| crate::numerics::roots::chebyshev_coefficients(f))
                 .collect();
             self.panels.insert(k, Panel { a, b, coefficients });
         }

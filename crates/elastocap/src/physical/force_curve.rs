@@ -50,7 +50,9 @@
 
 use super::family::Family;
 use super::*;
-use crate::numerics::roots::{brent_min, brent_root};
+use crate::numerics::roots::{
+    brent_min, brent_root, chebyshev_coefficients, chebyshev_tail, chebyshev_value_and_slope,
+};
 
 /// Chebyshev nodes per panel of the interpolants of `f` and `δ` in `ln ℓ`.
 const PANEL_NODES: usize = 12;
@@ -192,55 +194,6 @@ struct Panel {
     indentation: Vec<f64>,
 }
 
-fn chebyshev_coefficients(values: &[f64]) -> Vec<f64> {
-    use std::f64::consts::PI;
-    let n = values.len();
-    (0..n)
-        .map(|m| {
-            let sum: f64 = (0..n)
-                .map(|i| values[i] * (PI * m as f64 * (i as f64 + 0.5) / n as f64).cos())
-                .sum();
-            sum * if m == 0 { 1.0 } else { 2.0 } / n as f64
-        })
-        .collect()
-}
-
-/// Value and `d/dt` of a Chebyshev series on `[a, b]` at `t`.
-fn chebyshev_eval(c: &[f64], a: f64, b: f64, t: f64) -> (f64, f64) {
-    let x = (2.0 * t - a - b) / (b - a);
-    let (mut b1, mut b2) = (0.0, 0.0);
-    for &ck in c.iter().skip(1).rev() {
-        let b0 = 2.0 * x * b1 - b2 + ck;
-        b2 = b1;
-        b1 = b0;
-    }
-    let value = x * b1 - b2 + c[0];
-    // the derivative series: c'_{k-1} = c'_{k+1} + 2k c_k
-    let n = c.len();
-    let mut d = vec![0.0; n + 1];
-    for k in (1..n).rev() {
-        d[k - 1] = d[k + 1] + 2.0 * k as f64 * c[k];
-    }
-    let (mut b1, mut b2) = (0.0, 0.0);
-    for &dk in d[..n.saturating_sub(1)].iter().skip(1).rev() {
-        let b0 = 2.0 * x * b1 - b2 + dk;
-        b2 = b1;
-        b1 = b0;
-    }
-    let dvalue = x * b1 - b2 + 0.5 * d[0];
-    (value, dvalue * 2.0 / (b - a))
-}
-
-fn tail(c: &[f64]) -> f64 {
-    let n = c.len();
-    let scale = c[1..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    if scale == 0.0 {
-        0.0
-    } else {
-        (c[n - 1].abs() + c[n - 2].abs()) / scale
-    }
-}
-
 impl Panel {
     /// The panels of `f`, `δ` on `[a, b]`: widths ≤ [`PANEL_WIDTH`], halved until resolved.
     /// The nodes of each panel are independent solves, on `threads` threads (the same values
@@ -285,7 +238,8 @@ impl Panel {
         .collect::<Result<Vec<_>>>()?;
         let load = chebyshev_coefficients(&values.iter().map(|v| v.0).collect::<Vec<_>>());
         let indentation = chebyshev_coefficients(&values.iter().map(|v| v.1).collect::<Vec<_>>());
-        if (tail(&load) > PANEL_TAIL || tail(&indentation) > PANEL_TAIL) && b - a > PANEL_MIN_WIDTH
+        if (chebyshev_tail(&load) > PANEL_TAIL || chebyshev_tail(&indentation) > PANEL_TAIL)
+            && b - a > PANEL_MIN_WIDTH
         {
             let m = 0.5 * (a + b);
             Panel::resolve(family, a, m, threads, out)?;
@@ -301,11 +255,11 @@ impl Panel {
     }
 
     fn load(&self, t: f64) -> (f64, f64) {
-        chebyshev_eval(&self.load, self.a, self.b, t)
+        chebyshev_value_and_slope(&self.load, self.a, self.b, t)
     }
 
     fn indentation(&self, t: f64) -> (f64, f64) {
-        chebyshev_eval(&self.indentation, self.a, self.b, t)
+        chebyshev_value_and_slope(&self.indentation, self.a, self.b, t)
     }
 }
 
