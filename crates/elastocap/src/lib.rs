@@ -41,6 +41,7 @@ pub mod numerics;
 pub mod physical;
 pub mod report;
 pub mod solve;
+pub mod universal;
 
 // The modules by their earlier, flat paths (`elastocap::mesh`, `elastocap::sphere`, …): kept so
 // that code written against them still compiles.

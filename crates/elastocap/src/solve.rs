@@ -547,6 +547,51 @@ pub(crate) fn solve_fine_at_adhesion<G: Geometry>(
     Ok(solution)
 }
 
+/// The universal functions of one geometry at one `S` on one grid, for the precomputed tables
+/// of [`crate::universal`]: `[F_p, F_h, δ_p, δ_h]` (`F = F_p + A F_h`, `δ̂ = δ_p + A δ_h`) and
+/// the round-off magnitudes `[m_F(0), m_F'(A), m_δ(0), m_δ(1)]`: the load's
+/// (`Σ|terms|` of `F_p` and of `F_h`, [`Response::roundoff`]) and those of `H(0)` at `A = 0`
+/// and `A = 1` (as [`Solution::evaluate_error_parts`] takes them). With `estimate_grid` the
+/// grid is the coarse grid of [`solve`]'s error estimate (step × 4/3, tails 4/5 as far, the
+/// coarser contact rule for `H`), otherwise the solver's own grid of `options`.
+pub(crate) fn universal_sample<G: Geometry>(
+    geometry: G,
+    tension: f64,
+    options: &SolverOptions,
+    estimate_grid: bool,
+) -> Result<[f64; 8]> {
+    let grid = if estimate_grid {
+        options.coarse()
+    } else {
+        options.grid
+    };
+    let response = Response::new(geometry, tension, &grid)?;
+    let (fp, fh) = (response.load_particular, response.load_homogeneous);
+    let (mp, mh) = response.load_magnitude;
+    let at_centre = |a: f64| {
+        let sol = Solution::assemble(
+            response.clone(),
+            Condition::Adhesion(a),
+            a,
+            response.load(a),
+            0.0,
+            estimate_grid,
+        );
+        let (_, magnitude) = sol.evaluate_parts(&Abscissa::inside(0.0));
+        (sol.indentation(), magnitude.height)
+    };
+    let (d0, m0) = at_centre(0.0);
+    let (d1, m1) = at_centre(1.0);
+    let values = [fp, fh, d0, d1 - d0, mp, mh, m0, m1];
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(values)
+    } else {
+        Err(Error::Numerical(format!(
+            "non-finite universal functions at S = {tension}"
+        )))
+    }
+}
+
 /// Solves the cylinder problem at surface tension number `tension` with default options.
 pub fn solve_cylinder(
     tension: f64,

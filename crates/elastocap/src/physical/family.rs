@@ -76,6 +76,38 @@ pub(super) struct Family {
     pub(super) indenter: Indenter,
     pub(super) material: Material,
     pub(super) options: Options,
+    /// Where the values come from.
+    source: Source,
+}
+
+/// Where a family's values come from.
+#[derive(Clone, Copy, Debug)]
+enum Source {
+    /// The solver, at every contact size.
+    Solver,
+    /// The precomputed universal functions of the half-space ([`crate::universal`]), on the
+    /// solver's grid or (`coarse`) on the coarse grid of its error estimate: the half-space at
+    /// the default step (no `step` given).
+    Table {
+        table: crate::universal::Table,
+        coarse: bool,
+    },
+}
+
+impl Source {
+    fn of(indenter: Indenter, options: &Options) -> Source {
+        match (options.layer, options.step) {
+            (None, None) => {
+                crate::universal::half_space(indenter).map_or(Source::Solver, |table| {
+                    Source::Table {
+                        table,
+                        coarse: false,
+                    }
+                })
+            }
+            _ => Source::Solver,
+        }
+    }
 }
 
 /// A load number with its error bound and whether the liquid asymptote gave it.
@@ -98,6 +130,7 @@ impl Family {
             indenter,
             material: *material,
             options: *options,
+            source: Source::of(indenter, options),
         };
         if let Some(layer) = options.layer {
             // S/T = πγ/(2μt) is a constant of the material: so is the layer's grid
@@ -165,13 +198,54 @@ impl Family {
     }
 
     pub(super) fn with_options(&self, options: Options) -> Family {
-        Family { options, ..*self }
+        Family {
+            options,
+            source: Source::of(self.indenter, &options),
+            ..*self
+        }
+    }
+
+    /// The same family on the coarse grid of the error estimate: from the table, its coarse
+    /// series (the coarse grid of [`crate::solve::solve`]: step × 4/3, shorter tails, the
+    /// coarser contact rule); from the solver, step × 4/3.
+    pub(super) fn coarse(&self) -> Family {
+        match self.source {
+            Source::Table { table, .. } => Family {
+                source: Source::Table {
+                    table,
+                    coarse: true,
+                },
+                ..*self
+            },
+            Source::Solver => self.with_options(self.options.coarse(self.indenter)),
+        }
+    }
+
+    /// The tabulated functions at `ℓ` (with `(S, A)`), where the family is tabulated.
+    fn tabulated(&self, l: f64) -> Result<Option<(crate::universal::Values, bool, f64, f64)>> {
+        match self.source {
+            Source::Solver => Ok(None),
+            Source::Table { table, coarse } => {
+                let (s, a) = self.numbers(l);
+                Ok(Some((table.at(s)?, coarse, s, a)))
+            }
+        }
+    }
+
+    /// The number of unknowns of the solver's grid at `S` (what a solve would use).
+    fn unknowns_at(&self, l: f64, s: f64) -> usize {
+        let grid = self.options.solver(self.indenter).grid;
+        self.model_at(l).grid(s, &grid).len()
     }
 
     /// The family on the scan grid (step × [`SCAN_STEP_RATIO`]), whose values (relative error
     /// ~1e-7 at the default step, about 4× cheaper) only decide signs and brackets of scans;
-    /// `None` with a step coarser than the default.
+    /// `None` with a step coarser than the default, and for a tabulated family (whose values
+    /// cost less than any scan grid's).
     pub(super) fn scan_family(&self) -> Option<Family> {
+        if matches!(self.source, Source::Table { .. }) {
+            return None;
+        }
         let step = self.options.solver(self.indenter).grid.step;
         (step <= self.model().default_step()).then(|| {
             self.with_options(Options {
@@ -230,6 +304,13 @@ impl Family {
             });
         }
         self.check_size(l)?;
+        if let Some((v, coarse, _, a)) = self.tabulated(l)? {
+            return Ok(LoadValue {
+                load: if coarse { v.coarse_load(a) } else { v.load(a) },
+                bound: v.load_bound(a),
+                liquid: false,
+            });
+        }
         let (s, a) = self.numbers(l);
         let grid = self.options.solver(self.indenter).grid;
         let r = Response::new(self.model_at(l), s, &grid)?;
@@ -248,7 +329,31 @@ impl Family {
 
     /// The full solution at `ℓ` (fine grid, with its coarse-grid error estimate).
     pub(super) fn point(&self, l: f64) -> Result<Point> {
+        self.point_with(l, true)
+    }
+
+    /// [`Self::point`]; a tabulated point counts its unknowns only when asked (0 otherwise).
+    fn point_with(&self, l: f64, count: bool) -> Result<Point> {
         self.check_size(l)?;
+        if let Some((v, coarse, s, a)) = self.tabulated(l)? {
+            Problem::new(self.model_at(l), s, Condition::Adhesion(a))?;
+            // on the coarse series the estimates are those of the fine one's difference (the
+            // coarse grid's own estimate would need a third grid; only its values are used)
+            let (f, d) = if coarse {
+                (v.coarse_load(a), v.coarse_indentation(a))
+            } else {
+                (v.load(a), v.indentation(a))
+            };
+            return Ok(Point {
+                tension: s,
+                adhesion: a,
+                load_number: f,
+                load_number_error: v.load_error(a),
+                indentation_number: d,
+                indentation_number_error: v.indentation_error(a),
+                unknowns: if count { self.unknowns_at(l, s) } else { 0 },
+            });
+        }
         let (s, a) = self.numbers(l);
         let opts = self.options.solver(self.indenter);
         let sol = solve(
@@ -319,6 +424,11 @@ impl Family {
         // the value only: the fine solution of `point` (the same numbers) without its coarse
         // error estimate
         self.check_size(l)?;
+        if self.tabulated(l)?.is_some() {
+            let p = self.point_with(l, false)?;
+            let load = p.load_number * self.material.load_scale(self.indenter, l);
+            return Ok((load, self.indentation(l, &p).0));
+        }
         let (s, a) = self.numbers(l);
         Problem::new(self.model_at(l), s, Condition::Adhesion(a))?;
         let opts = self.options.solver(self.indenter);

@@ -84,7 +84,7 @@ pub fn pull_off(
         ));
     }
     let fine = search(&family, control, None)?;
-    let coarse_family = family.with_options(options.coarse(indenter));
+    let coarse_family = family.coarse();
     let hint = (fine.contact_size > 0.0).then(|| fine.contact_size.ln());
     // the coarse repeat from the fine minimum; where that local search fails, the whole search
     // (scan, bracket, minimisation) on the coarse grid; without it there is no error estimate
