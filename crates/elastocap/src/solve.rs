@@ -549,9 +549,10 @@ pub(crate) fn solve_fine_at_adhesion<G: Geometry>(
 
 /// The universal functions of one geometry at one `S` on one grid, for the precomputed tables
 /// of [`crate::universal`]: `[F_p, F_h, δ_p, δ_h]` (`F = F_p + A F_h`, `δ̂ = δ_p + A δ_h`) and
-/// the round-off magnitudes `[m_F(0), m_F'(A), m_δ(0), m_δ(1)]`: the load's
-/// (`Σ|terms|` of `F_p` and of `F_h`, [`Response::roundoff`]) and those of `H(0)` at `A = 0`
-/// and `A = 1` (as [`Solution::evaluate_error_parts`] takes them). With `estimate_grid` the
+/// the round-off magnitudes `[m_p, m_h, n_p, n_h]`: the load's (`Σ|terms|` of `F_p` and of
+/// `F_h`, [`Response::roundoff`]) and those of `H(0)` (as [`Solution::evaluate_error_parts`]
+/// takes them) of the particular and (an upper bound) of the homogeneous part, so that the
+/// magnitude at `A` is at most `n_p + A n_h`. With `estimate_grid` the
 /// grid is the coarse grid of [`solve`]'s error estimate (step × 4/3, tails 4/5 as far, the
 /// coarser contact rule for `H`), otherwise the solver's own grid of `options`.
 pub(crate) fn universal_sample<G: Geometry>(
@@ -581,8 +582,12 @@ pub(crate) fn universal_sample<G: Geometry>(
         (sol.indentation(), magnitude.height)
     };
     let (d0, m0) = at_centre(0.0);
-    let (d1, m1) = at_centre(1.0);
-    let values = [fp, fh, d0, d1 - d0, mp, mh, m0, m1];
+    let (d1, _) = at_centre(1.0);
+    // the homogeneous part's magnitude: m(A) ≤ m(0) + A m_h termwise, and
+    // m_h ≤ (m(A) + m(0))/A at any A (taken large, so that the bound is tight)
+    let big = 2f64.powi(30);
+    let m_h = (at_centre(big).1 + m0) / big;
+    let values = [fp, fh, d0, d1 - d0, mp, mh, m0, m_h];
     if values.iter().all(|v| v.is_finite()) {
         Ok(values)
     } else {

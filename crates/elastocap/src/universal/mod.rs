@@ -60,7 +60,8 @@ pub struct Panel {
     /// The bounds `I` of `|table − solver|` of the eight series on this panel (module docs).
     pub interpolation: [f64; 8],
     /// The largest round-off magnitudes on the panel (either grid): `Σ|terms|` of `F_p` and of
-    /// `F_h`, and of `H(0)` at `A = 0` and `A = 1`.
+    /// `F_h`, and of `H(0)`'s particular and homogeneous parts (the magnitude at `A` is at most
+    /// the first plus `A` times the second).
     pub magnitude: [f64; 4],
 }
 
@@ -151,11 +152,10 @@ impl Values {
         ROUNDOFF * (self.magnitude[0] + a.abs() * self.magnitude[1])
     }
 
-    /// The round-off floor of `δ̂` at `A`, on both grids (`|t_h| ≤ |t_p + t_h| + |t_p|`
-    /// termwise bounds the homogeneous part's magnitude by the two tabulated ones).
+    /// The round-off floor of `δ̂` at `A`, on both grids (each at most the panel's largest
+    /// magnitude `n_p + A n_h`).
     pub fn indentation_roundoff(&self, a: f64) -> f64 {
-        let (m0, m1) = (self.magnitude[2], self.magnitude[3]);
-        2.0 * ROUNDOFF * (m0 + a.abs() * (m0 + m1))
+        2.0 * ROUNDOFF * (self.magnitude[2] + a.abs() * self.magnitude[3])
     }
 
     /// What bounds `|F^table − F^solver|` plus the round-off: the `bound` of a value whose
