@@ -102,10 +102,22 @@ fn contact_at_size_matches_the_dimensionless_solver() {
                 (sol.load, sol.indentation())
             }
         };
-        assert_eq!(c.load_number, sol.0);
-        assert!((c.load - sol.0 * m.load_scale(ind, l)).abs() <= 1e-15 * c.load.abs());
-        assert!((c.indentation - sol.1 * l * l / m.radius).abs() <= 1e-15 * c.indentation.abs());
+        // with the step given the family is the solver's, bit for bit
+        let step = elastocap::universal::solver_options(ind).grid.step;
+        let solved = Options {
+            step: Some(step),
+            ..Options::default()
+        };
+        let d = contact_at_size(ind, &m, l, &solved).unwrap();
+        assert_eq!(d.load_number, sol.0);
+        assert!((d.load - sol.0 * m.load_scale(ind, l)).abs() <= 1e-15 * d.load.abs());
+        assert!((d.indentation - sol.1 * l * l / m.radius).abs() <= 1e-15 * d.indentation.abs());
+        // by default it is the precomputed table of the same solver (src/universal), within its
+        // interpolation error (~1e-14 relative here)
+        assert!((c.load_number - sol.0).abs() <= 1e-13 * sol.0.abs());
+        assert!((c.indentation_number - sol.1).abs() <= 1e-13 * sol.1.abs());
         assert!(c.load_error < 1e-9 * c.load.abs());
+        assert!(d.load_error < 1e-9 * d.load.abs());
         // the slope agrees with a wider difference
         let f = |x: f64| {
             contact_at_size(ind, &m, x, &Options::default())

@@ -10,9 +10,11 @@
 //! (and indentation). With both kinds, each kind is weighted by the inverse of its own residual
 //! variance (two passes: equal relative weights, then reweighted).
 //!
-//! **Numerics.** `F_p, F_h` (and `δ_p, δ_h`) are universal functions of `S`: they are
+//! **Numerics.** `F_p, F_h` (and `δ_p, δ_h`) are universal functions of `S`: at the default
+//! step they are the precomputed tables of [`crate::universal`] (half-decade Chebyshev panels
+//! in `ln S`, within ~1e-13 relative of the solver, tested); with another step they are
 //! interpolated in `ln S` by Chebyshev series on one-decade panels (16 nodes, built lazily from
-//! the solver, relative accuracy ~1e-11 — tested), so each model evaluation is cheap and the
+//! the solver, relative accuracy ~1e-11 — tested). So each model evaluation is cheap and the
 //! Jacobian is analytic. The minimisation is the Levenberg–Marquardt implementation of the
 //! `levenberg-marquardt` crate (MINPACK's algorithm) in the parameters `ln μ, ln W, ln γ`,
 //! started from the JKR linear fit (`P = μ·16ℓ³/(3R) − (μW)^{1/2}·4(2π)^{1/2}ℓ^{3/2}` for the
@@ -111,6 +113,8 @@ pub struct ResponseTable {
     indentation: bool,
     options: SolverOptions,
     panels: HashMap<i32, Panel>,
+    /// At the default step: the precomputed tables of [`crate::universal`] (no panel is built).
+    universal: Option<crate::universal::Table>,
 }
 
 impl ResponseTable {
@@ -125,6 +129,10 @@ impl ResponseTable {
             indentation,
             options,
             panels: HashMap::new(),
+            universal: step
+                .is_none()
+                .then(|| crate::universal::half_space(indenter))
+                .flatten(),
         }
     }
 
@@ -196,9 +204,13 @@ impl ResponseTable {
                 range: "finite and in [1e-6, 1e6]".into(),
             });
         }
+        let nf = self.functions();
+        if let Some(table) = &self.universal {
+            let v = table.at(s)?;
+            return Ok((0..nf).map(|j| (v.fine[j], v.fine_slope[j])).collect());
+        }
         let lam = s.ln();
         let k = ((lam / std::f64::consts::LN_10).floor() as i32).clamp(-6, 5);
-        let nf = self.functions();
         let p = self.panel(k)?;
         Ok((0..nf).map(|j| p.eval(j, lam)).collect())
     }
