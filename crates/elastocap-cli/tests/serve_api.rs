@@ -556,7 +556,8 @@ fn time_limit_slots_and_hosts() {
     // a solve longer than the time limit: 422 with the message; the server goes on answering
     let server = Server::start(&["--time-limit", "0.2", "--jobs", "1"]);
     let mut c = Client::connect(&server.addr);
-    let slow = "/api/v1/curve?geometry=sphere&radius=1e-3&shear-modulus=1000&surface-tension=0.02&work-of-adhesion=0.001&points=1001";
+    // (an explicit step: solved directly, not from the precomputed tables, so that it is slow)
+    let slow = "/api/v1/curve?geometry=sphere&radius=1e-3&shear-modulus=1000&surface-tension=0.02&work-of-adhesion=0.001&points=1001&step=0.15";
     let t = Instant::now();
     let r = c.get(slow);
     assert_eq!(r.status, 422, "{}", r.text());
