@@ -8,6 +8,7 @@ use elastocap::physical::{
 };
 use elastocap::solve::solve;
 use elastocap::universal::{generate, half_space, sample, solver_options, NODES};
+use elastocap::{log_space, sweep};
 use elastocap::{Condition, Model, Problem};
 
 const INDENTERS: [Indenter; 2] = [Indenter::Cylinder, Indenter::Sphere];
@@ -255,6 +256,71 @@ fn physical_results_agree_with_the_solver() {
                     y.indentation,
                     y.indentation_error,
                 );
+            }
+        }
+    }
+}
+
+/// The tabulated sweep equals the solver's within the interpolation error (and its estimates are
+/// the solver's to within a factor set by the panel-wide bounds), for both conditions.
+#[test]
+fn tabulated_sweep_matches_the_solver() {
+    let tensions = log_space(1e-6, 1e6, 37);
+    for indenter in INDENTERS {
+        let table = half_space(indenter).unwrap();
+        let model = Model::half_space(indenter);
+        let options = solver_options(indenter);
+        for condition in [
+            Condition::Adhesion(0.7),
+            Condition::Load(0.0),
+            Condition::Load(-0.5),
+        ] {
+            let a = elastocap::universal::sweep(&table, &tensions, condition);
+            let b = sweep(model, &tensions, condition, &options, 1, &|_| {});
+            let (a, b) = match (a, b) {
+                (Ok(a), Ok(b)) => (a, b),
+                (Err(x), Err(y)) => {
+                    assert_eq!(x.to_string(), y.to_string());
+                    continue;
+                }
+                (x, y) => panic!("{x:?} vs {y:?}"),
+            };
+            for (p, q) in a.iter().zip(&b) {
+                let what =
+                    |x: &str| format!("{} {condition:?} S = {:e}: {x}", indenter.name(), p.tension);
+                let (va, vb) = match condition {
+                    Condition::Adhesion(_) => (p.load, q.load),
+                    Condition::Load(_) => (p.adhesion, q.adhesion),
+                };
+                let scale = vb.abs().max(1.0);
+                assert!(
+                    (va - vb).abs() <= 1e-11 * scale,
+                    "{}",
+                    what(&format!("{va} vs {vb}"))
+                );
+                // δ̂ at a given F carries the cancellation of δ_p + A δ_h: within the estimates
+                assert!(
+                    (p.indentation - q.indentation).abs()
+                        <= p.indentation_error + q.indentation_error,
+                    "{}",
+                    what(&format!(
+                        "indentation {} ± {:e} vs {} ± {:e}",
+                        p.indentation, p.indentation_error, q.indentation, q.indentation_error
+                    ))
+                );
+                assert_eq!(p.unknowns, q.unknowns, "{}", what("unknowns"));
+                // the estimates: at least the solver's less the interpolation error, and not
+                // more than 10 times the solver's plus the panel's bounds
+                for (x, y) in [
+                    (p.error_estimate, q.error_estimate),
+                    (p.indentation_error, q.indentation_error),
+                ] {
+                    assert!(
+                        x >= 0.5 * y && x <= 10.0 * y + 1e-12 * scale,
+                        "{}",
+                        what(&format!("estimate {x:e} vs the solver's {y:e}"))
+                    );
+                }
             }
         }
     }

@@ -103,7 +103,9 @@ pub struct PhysicalOptionsArgs {
     #[arg(long = "reference-length", value_name = "L", allow_hyphen_values = true,
           value_parser = parse_positive)]
     pub reference_length: Option<f64>,
-    /// Sinc step h of the solver (default: 0.3 cylinder, 0.2 sphere).
+    /// Sinc step h of the solver (default: 0.3 cylinder, 0.2 sphere). Without it the half-space
+    /// is read from the precomputed tables of the solver at the default step; given (even the
+    /// default value), every contact is solved directly.
     #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
           value_parser = parse_step)]
     pub step: Option<f64>,

@@ -84,7 +84,8 @@ pub struct FitArgs {
     /// Overwrite existing output files.
     #[arg(long)]
     force: bool,
-    /// Sinc step h of the solver.
+    /// Sinc step h of the solver (default: 0.3 cylinder, 0.2 sphere, read from the precomputed
+    /// tables of the solver; given, even the default value, every contact is solved directly).
     #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
           value_parser = parse_step)]
     step: Option<f64>,

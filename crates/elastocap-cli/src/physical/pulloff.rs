@@ -52,7 +52,8 @@ pub struct SweepArgs {
     #[arg(long = "reference-ratio", value_name = "L/l*", allow_hyphen_values = true,
           value_parser = parse_positive)]
     reference_ratio: Option<f64>,
-    /// Sinc step h of the solver.
+    /// Sinc step h of the solver (default: 0.3 cylinder, 0.2 sphere, read from the precomputed
+    /// tables of the solver; given, even the default value, every contact is solved directly).
     #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
           value_parser = parse_step)]
     step: Option<f64>,

@@ -237,7 +237,10 @@ impl Layer {
 /// Options of the physical computations.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Options {
-    /// Sinc step of the solver (default: the geometry's, 0.3 cylinder, 0.2 sphere).
+    /// Sinc step of the solver (default: the geometry's, 0.3 cylinder, 0.2 sphere). `None` on
+    /// the half-space: the family is read from the precomputed tables of the solver at the
+    /// default step ([`crate::universal`], with the same error estimates); given (even the
+    /// default value), every contact is solved directly.
     pub step: Option<f64>,
     /// Cylinder only: the distance `L` (m) of the far-field reference point of the indentation,
     /// `δ_L = δ̂ℓ²/R + (f/(2πμ)) ln(L/ℓ)`. Needed for displacement control of the cylinder on

@@ -383,3 +383,70 @@ pub fn render(cylinder: &[Panel], sphere: &[Panel]) -> String {
     out.push_str(&format!("const _: () = assert!(NODES == {NODES});\n"));
     out
 }
+
+impl Values {
+    /// The estimated absolute error of `δ̂` when `F` is given: the fine grid's `δ̂` at its `A`
+    /// against the coarse grid's at its own `A` (so that the error of `A` propagates, as in
+    /// [`crate::solve::solve`]), plus the interpolation and round-off bounds.
+    pub fn indentation_error_between(&self, a: f64, a_coarse: f64) -> f64 {
+        (self.indentation(a) - self.coarse_indentation(a_coarse)).abs()
+            + self.interpolation_bound(2, a)
+            + self.indentation_roundoff(a)
+    }
+}
+
+/// [`crate::solve::sweep`] of the half-space at the default step, read from the table: the same
+/// rows (`A` or `F`, its estimate, `δ̂` and its estimate, the unknowns a solve would use), within
+/// the table's interpolation error of the solver's (`tests/universal.rs`).
+pub fn sweep(
+    table: &Table,
+    tensions: &[f64],
+    condition: crate::problem::Condition,
+) -> Result<Vec<crate::solve::SweepRow>> {
+    use crate::problem::{Condition, Problem};
+    let model = Model::half_space(table.indenter);
+    let grid = solver_options(table.indenter).grid;
+    tensions
+        .iter()
+        .map(|&s| {
+            Problem::new(model, s, condition)?;
+            let v = table.at(s)?;
+            let unknowns = model.grid(s, &grid).len();
+            let row = match condition {
+                Condition::Adhesion(a) => crate::solve::SweepRow {
+                    tension: s,
+                    adhesion: a,
+                    load: v.load(a),
+                    error_estimate: v.load_error(a),
+                    indentation: v.indentation(a),
+                    indentation_error: v.indentation_error(a),
+                    unknowns,
+                },
+                Condition::Load(f) => {
+                    let a = (f - v.fine[0]) / v.fine[1];
+                    if a < 0.0 {
+                        return Err(crate::problem::load_above_nonadhesive(f, v.fine[0], s));
+                    }
+                    let a_coarse = (f - v.coarse[0]) / v.coarse[1];
+                    crate::solve::SweepRow {
+                        tension: s,
+                        adhesion: a,
+                        load: f,
+                        error_estimate: (a - a_coarse).abs() + v.load_bound(a) / v.fine[1].abs(),
+                        indentation: v.indentation(a),
+                        indentation_error: v.indentation_error_between(a, a_coarse),
+                        unknowns,
+                    }
+                }
+            };
+            if [row.adhesion, row.error_estimate, row.indentation_error]
+                .iter()
+                .all(|x| x.is_finite())
+            {
+                Ok(row)
+            } else {
+                Err(Error::Numerical(format!("non-finite result at S = {s}")))
+            }
+        })
+        .collect()
+}
