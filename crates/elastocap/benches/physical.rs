@@ -2,7 +2,7 @@
 //! `cargo bench -p elastocap --features bench --bench physical`.
 //!
 //! Material R = 1 mm (and 10 µm), μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m², both geometries:
-//! `contact` (`contact_at_load` at zero load), `pulloff` (load and displacement control),
+//! `contact` (`contact_at_load` at zero load and at 30 times the JKR pull-off force), `pulloff` (load and displacement control),
 //! `curve` (`load_curve`, 200 points), `fit` (9 synthetic points, γ free) and `pulloff-sweep`
 //! (`pull_off_against_omega` over 50 ω in [1e-4, 1e4], per control) and `force-curve`
 //! (`force_curve`, 200 indentations).
@@ -46,6 +46,11 @@ fn commands(c: &mut Criterion) {
             let id = |what: &str| format!("{what}/{}/{name}", indenter.name());
             group.bench_function(id("contact_zero_load"), |b| {
                 b.iter(|| contact_at_load(indenter, black_box(&m), 0.0, &o).unwrap())
+            });
+            // a large compressive load: 30 times the JKR pull-off force's magnitude
+            let large = -30.0 * m.jkr_pull_off_force(indenter);
+            group.bench_function(id("contact_large_load"), |b| {
+                b.iter(|| contact_at_load(indenter, black_box(&m), large, &o).unwrap())
             });
             for control in [Control::Load, Control::Displacement] {
                 group.bench_function(id(&format!("pulloff_{}", control.name())), |b| {

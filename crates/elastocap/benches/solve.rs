@@ -87,5 +87,45 @@ fn sweep_1000(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, single_solve, sphere_solve, layer_solve, sweep_1000);
+/// `sweep sphere` (100 values of S at zero load) as the CLI runs it: from the precomputed table
+/// (`elastocap::universal::sweep`) and, for comparison, solved.
+fn sphere_sweep_100(c: &mut Criterion) {
+    let tensions = elastocap::log_space(1e-6, 1e6, 100);
+    let table = elastocap::universal::half_space(elastocap::Indenter::Sphere).unwrap();
+    let mut group = c.benchmark_group("sphere_sweep_100");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(10));
+    group.bench_function("table", |b| {
+        b.iter(|| {
+            elastocap::universal::sweep(&table, black_box(&tensions), Condition::Load(0.0))
+                .unwrap()
+                .len()
+        })
+    });
+    group.bench_function("solved", |b| {
+        b.iter(|| {
+            sweep(
+                Sphere,
+                black_box(&tensions),
+                Condition::Load(0.0),
+                &SolverOptions::for_geometry(&Sphere),
+                1,
+                &|_| {},
+            )
+            .unwrap()
+            .len()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    single_solve,
+    sphere_solve,
+    layer_solve,
+    sweep_1000,
+    sphere_sweep_100
+);
 criterion_main!(benches);
