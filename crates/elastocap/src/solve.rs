@@ -173,16 +173,29 @@ impl<G: Geometry> Response<G> {
             any_slope |= kappa != 0.0;
         }
         if any_slope {
-            // row by row, skipping the zero coefficients (the far tails): measured faster here
-            // than a dense faer product, whose blocked kernel multiplies the tails' subnormal
-            // entries too (and bit-identical to the per-row fold)
-            for (row, slope_row) in matrix.chunks_exact_mut(n).zip(slope.chunks_exact(n)) {
-                for (&c, irow) in slope_row.iter().zip(integration.chunks_exact(n)) {
-                    if c != 0.0 {
-                        row.iter_mut().zip(irow).for_each(|(m, i)| *m += c * i);
-                    }
-                }
-            }
+            // a dense product (faer). The far tails' entries are subnormal (below 2.2e-308),
+            // which slows a blocked kernel down by orders of magnitude: both operands are scaled
+            // by powers of two (exact) so that their largest entries are ~2^500, the product is
+            // formed in the normal range and scaled back once
+            let scaled = |v: &[f64]| -> (Vec<f64>, i32) {
+                let max = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                let e = if max > 0.0 {
+                    500 - max.log2().ceil() as i32
+                } else {
+                    0
+                };
+                let f = 2f64.powi(e);
+                (v.iter().map(|x| x * f).collect(), e)
+            };
+            let ((a, ea), (b, eb)) = (scaled(&slope), scaled(&integration));
+            let mut product = vec![0.0; n * n];
+            crate::linalg::matmul_add(n, &mut product, &a, &b);
+            // 2^-(ea+eb) in two factors (each representable)
+            let (fa, fb) = (2f64.powi(-ea), 2f64.powi(-eb));
+            matrix
+                .iter_mut()
+                .zip(&product)
+                .for_each(|(m, p)| *m += (p * fa) * fb);
         }
         let (contact_stresses, functional) = geometry.node_contact_terms(tension, &grid);
         let mut rhs = vec![vec![0.0; n], vec![0.0; n]];

@@ -38,6 +38,7 @@ use crate::problem::{Geometry, TENSION_RANGE};
 use crate::solve::{universal_sample, SolverOptions};
 use std::f64::consts::PI;
 
+#[rustfmt::skip]
 mod data;
 
 /// Chebyshev nodes per panel.
