@@ -186,29 +186,12 @@ def test_sweep_matches_cli_csv(cli, geometry, given, value, smin, smax, points):
 
 
 def test_sweep_rows_equal_single_solves():
-    # with the step given, every row is the single solve, bit for bit
-    sw = elastocap.sweep("sphere", 0.01, 1.0, 3, A=1.0, step=0.2)
+    sw = elastocap.sweep("sphere", 0.01, 1.0, 3, A=1.0)
     for i, S in enumerate(sw.S):
-        sol = elastocap.sphere(float(S), A=1.0, step=0.2)
+        sol = elastocap.sphere(float(S), A=1.0)
         assert (sw.F[i], sw.error_estimate[i], sw.indentation[i], sw.unknowns[i]) == (
             sol.F, sol.error_estimate, sol.indentation, sol.unknowns)
         assert sw.indentation_error[i] == sol.indentation_error > 0
-
-
-def test_tabulated_sweep_agrees_with_single_solves():
-    # by default the half-space sweep reads the precomputed tables of the solver at the default
-    # step (as the CLI's sweep): the same values to the table's interpolation error (~1e-14),
-    # estimates of the same size
-    for geometry, solve in (("sphere", elastocap.sphere), ("cylinder", elastocap.cylinder)):
-        sw = elastocap.sweep(geometry, 1e-5, 1e5, 7, A=1.0)
-        for i, S in enumerate(sw.S):
-            sol = solve(float(S), A=1.0)
-            assert abs(sw.F[i] - sol.F) <= 1e-12 * abs(sol.F)
-            assert abs(sw.indentation[i] - sol.indentation) <= 1e-12 * abs(sol.indentation)
-            assert sw.unknowns[i] == sol.unknowns
-            assert 0.5 * sol.error_estimate <= sw.error_estimate[i] <= 10 * sol.error_estimate
-            assert 0.5 * sol.indentation_error <= sw.indentation_error[i] \
-                <= 10 * sol.indentation_error
 
 
 # ------------------------------------------------------------------------------------------

@@ -35,8 +35,7 @@ impl GivenArgs {
 #[derive(Args, Debug, Clone, Copy)]
 pub struct ResolutionArgs {
     /// Sinc step h of the solver (smaller = more accurate; the error falls like exp(−c/h)).
-    /// Default: 0.3 for the cylinder, 0.2 for the sphere (`sweep` on the half-space then reads
-    /// the precomputed tables of the solver at that step; given, even the default, it solves).
+    /// Default: 0.3 for the cylinder, 0.2 for the sphere.
     #[arg(long = "step", value_name = "H", allow_hyphen_values = true, value_parser = parse_step)]
     pub step: Option<f64>,
 }

@@ -217,23 +217,14 @@ pub fn sweep(indenter: Indenter, args: SweepArgs) -> Result<()> {
             b.set_position(n as u64);
         }
     };
-    // the half-space at the default step: the precomputed tables of the solver
-    // (elastocap::universal, the same estimates); otherwise solved
-    let table = match (geometry.substrate, args.resolution.step) {
-        (elastocap::Substrate::HalfSpace, None) => elastocap::universal::half_space(indenter),
-        _ => None,
-    };
-    let rows = match table {
-        Some(t) => elastocap::universal::sweep(&t, &tensions, args.given.condition())?,
-        None => elastocap::sweep(
-            geometry,
-            &tensions,
-            args.given.condition(),
-            &options(&geometry, &args.resolution),
-            args.threads as usize,
-            &progress,
-        )?,
-    };
+    let rows = elastocap::sweep(
+        geometry,
+        &tensions,
+        args.given.condition(),
+        &options(&geometry, &args.resolution),
+        args.threads as usize,
+        &progress,
+    )?;
     if let Some(b) = &bar {
         b.finish_and_clear();
     }

@@ -14,7 +14,6 @@ fn run<G: Geometry>(
     condition: Condition,
     threads: usize,
     step: Option<f64>,
-    table: Option<elastocap::universal::Table>,
 ) -> PyResult<(Vec<SweepRow>, f64)> {
     // the end points first, so that a bad one is reported as such (as the CLI does)
     for s in [range.0, range.1] {
@@ -29,12 +28,7 @@ fn run<G: Geometry>(
     let options = args::options(&geometry, step)?;
     let tensions = elastocap::log_space(range.0, range.1, points);
     let rows = py
-        .detach(|| match table {
-            // the half-space at the default step: the precomputed tables of the solver, as the
-            // CLI's sweep (elastocap::universal, the same estimates)
-            Some(t) => elastocap::universal::sweep(&t, &tensions, condition),
-            None => elastocap::sweep(geometry, &tensions, condition, &options, threads, &|_| {}),
-        })
+        .detach(|| elastocap::sweep(geometry, &tensions, condition, &options, threads, &|_| {}))
         .map_err(value_error)?;
     Ok((rows, options.grid.step))
 }
@@ -55,10 +49,7 @@ fn run<G: Geometry>(
 /// threads : int, optional
 ///     Worker threads, in [1, 256] (the results do not depend on it). The GIL is released.
 /// step : float, optional
-///     Sinc step h, in [0.05, 0.6] (default: 0.3 for the cylinder, 0.2 for the sphere). Without
-///     it the half-space is read from the precomputed tables of the solver at the default step
-///     (the same values to ~1e-14 and the same estimates, as the CLI's ``sweep``); given, even
-///     the default value, every S is solved.
+///     Sinc step h, in [0.05, 0.6] (default: 0.3 for the cylinder, 0.2 for the sphere).
 ///
 /// Returns
 /// -------
@@ -105,10 +96,6 @@ pub fn sweep(
         condition,
         threads,
         step,
-        match (substrate, step) {
-            (elastocap::Substrate::HalfSpace, None) => elastocap::universal::half_space(indenter),
-            _ => None,
-        },
     )?;
     let col = |f: fn(&SweepRow) -> f64| PyArray1::from_vec(py, rows.iter().map(f).collect());
     Ok(PySweep {
