@@ -79,14 +79,12 @@ fn interpolation_bounds_hold_at_random_points() {
                 let lam = p.lo + (p.hi - p.lo) * rng.uniform();
                 let (v, _) = sample(indenter, lam).unwrap();
                 let d = p.deviation(lam, &v);
-                for j in 0..8 {
-                    worst = worst.max(d[j] / p.interpolation[j]);
+                for (j, (dj, bound)) in d.iter().zip(&p.interpolation).enumerate() {
+                    worst = worst.max(dj / bound);
                     assert!(
-                        d[j] <= p.interpolation[j],
-                        "{} ln S = {lam}: series {j} off by {} > bound {}",
+                        dj <= bound,
+                        "{} ln S = {lam}: series {j} off by {dj} > bound {bound}",
                         indenter.name(),
-                        d[j],
-                        p.interpolation[j]
                     );
                 }
             }
@@ -222,7 +220,6 @@ fn physical_results_agree_with_the_solver() {
                 points: 12,
                 size_min: Some(0.2 * l_star),
                 size_max: Some(2.0 * l_star),
-                ..CurveOptions::default()
             };
             let (p, q) = (
                 load_curve(indenter, m, &curve, &tabulated).unwrap(),

@@ -303,9 +303,7 @@ pub fn generate(indenter: Indenter) -> Result<Vec<Panel>> {
                 s.copy_from_slice(&crate::numerics::roots::chebyshev_coefficients(&values));
             }
             for (_, m) in &samples {
-                for j in 0..4 {
-                    magnitude[j] = magnitude[j].max(m[j]);
-                }
+                max_into(&mut magnitude, m);
             }
             let mut panel = Panel {
                 lo,
@@ -317,24 +315,24 @@ pub fn generate(indenter: Indenter) -> Result<Vec<Panel>> {
             let mut worst = [0.0f64; 8];
             for lam in midpoints(lo, hi) {
                 let (v, m) = sample(indenter, lam)?;
-                let d = panel.deviation(lam, &v);
-                for j in 0..8 {
-                    worst[j] = worst[j].max(d[j]);
-                }
-                for j in 0..4 {
-                    magnitude[j] = magnitude[j].max(m[j]);
-                }
+                max_into(&mut worst, &panel.deviation(lam, &v));
+                max_into(&mut magnitude, &m);
             }
-            for j in 0..8 {
+            for ((bound, series), w) in panel.interpolation.iter_mut().zip(&panel.series).zip(worst)
+            {
                 // a floor of the series' rounding (the sum of its coefficients' magnitudes)
-                let rounding =
-                    16.0 * f64::EPSILON * panel.series[j].iter().map(|c| c.abs()).sum::<f64>();
-                panel.interpolation[j] = INTERPOLATION_SAFETY * worst[j] + rounding;
+                let rounding = 16.0 * f64::EPSILON * series.iter().map(|c| c.abs()).sum::<f64>();
+                *bound = INTERPOLATION_SAFETY * w + rounding;
             }
             panel.magnitude = magnitude;
             Ok(panel)
         })
         .collect()
+}
+
+/// `acc[j] = max(acc[j], v[j])`.
+fn max_into(acc: &mut [f64], v: &[f64]) {
+    acc.iter_mut().zip(v).for_each(|(a, x)| *a = a.max(*x));
 }
 
 impl Panel {
