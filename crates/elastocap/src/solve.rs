@@ -173,16 +173,29 @@ impl<G: Geometry> Response<G> {
             any_slope |= kappa != 0.0;
         }
         if any_slope {
-            // row by row, skipping the zero coefficients (the far tails): measured faster here
-            // than a dense faer product, whose blocked kernel multiplies the tails' subnormal
-            // entries too (and bit-identical to the per-row fold)
-            for (row, slope_row) in matrix.chunks_exact_mut(n).zip(slope.chunks_exact(n)) {
-                for (&c, irow) in slope_row.iter().zip(integration.chunks_exact(n)) {
-                    if c != 0.0 {
-                        row.iter_mut().zip(irow).for_each(|(m, i)| *m += c * i);
-                    }
-                }
-            }
+            // a dense product (faer). The far tails' entries are subnormal (below 2.2e-308),
+            // which slows a blocked kernel down by orders of magnitude: both operands are scaled
+            // by powers of two (exact) so that their largest entries are ~2^500, the product is
+            // formed in the normal range and scaled back once
+            let scaled = |v: &[f64]| -> (Vec<f64>, i32) {
+                let max = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                let e = if max > 0.0 {
+                    500 - max.log2().ceil() as i32
+                } else {
+                    0
+                };
+                let f = 2f64.powi(e);
+                (v.iter().map(|x| x * f).collect(), e)
+            };
+            let ((a, ea), (b, eb)) = (scaled(&slope), scaled(&integration));
+            let mut product = vec![0.0; n * n];
+            crate::linalg::matmul_add(n, &mut product, &a, &b);
+            // 2^-(ea+eb) in two factors (each representable)
+            let (fa, fb) = (2f64.powi(-ea), 2f64.powi(-eb));
+            matrix
+                .iter_mut()
+                .zip(&product)
+                .for_each(|(m, p)| *m += (p * fa) * fb);
         }
         let (contact_stresses, functional) = geometry.node_contact_terms(tension, &grid);
         let mut rhs = vec![vec![0.0; n], vec![0.0; n]];
@@ -545,6 +558,56 @@ pub(crate) fn solve_fine_at_adhesion<G: Geometry>(
     );
     solution.roundoff_floor = floor;
     Ok(solution)
+}
+
+/// The universal functions of one geometry at one `S` on one grid, for the precomputed tables
+/// of [`crate::universal`]: `[F_p, F_h, δ_p, δ_h]` (`F = F_p + A F_h`, `δ̂ = δ_p + A δ_h`) and
+/// the round-off magnitudes `[m_p, m_h, n_p, n_h]`: the load's (`Σ|terms|` of `F_p` and of
+/// `F_h`, [`Response::roundoff`]) and those of `H(0)` (as [`Solution::evaluate_error_parts`]
+/// takes them) of the particular and (an upper bound) of the homogeneous part, so that the
+/// magnitude at `A` is at most `n_p + A n_h`. With `estimate_grid` the
+/// grid is the coarse grid of [`solve`]'s error estimate (step × 4/3, tails 4/5 as far, the
+/// coarser contact rule for `H`), otherwise the solver's own grid of `options`.
+pub(crate) fn universal_sample<G: Geometry>(
+    geometry: G,
+    tension: f64,
+    options: &SolverOptions,
+    estimate_grid: bool,
+) -> Result<[f64; 8]> {
+    let grid = if estimate_grid {
+        options.coarse()
+    } else {
+        options.grid
+    };
+    let response = Response::new(geometry, tension, &grid)?;
+    let (fp, fh) = (response.load_particular, response.load_homogeneous);
+    let (mp, mh) = response.load_magnitude;
+    let at_centre = |a: f64| {
+        let sol = Solution::assemble(
+            response.clone(),
+            Condition::Adhesion(a),
+            a,
+            response.load(a),
+            0.0,
+            estimate_grid,
+        );
+        let (_, magnitude) = sol.evaluate_parts(&Abscissa::inside(0.0));
+        (sol.indentation(), magnitude.height)
+    };
+    let (d0, m0) = at_centre(0.0);
+    let (d1, _) = at_centre(1.0);
+    // the homogeneous part's magnitude: m(A) ≤ m(0) + A m_h termwise, and
+    // m_h ≤ (m(A) + m(0))/A at any A (taken large, so that the bound is tight)
+    let big = 2f64.powi(30);
+    let m_h = (at_centre(big).1 + m0) / big;
+    let values = [fp, fh, d0, d1 - d0, mp, mh, m0, m_h];
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(values)
+    } else {
+        Err(Error::Numerical(format!(
+            "non-finite universal functions at S = {tension}"
+        )))
+    }
 }
 
 /// Solves the cylinder problem at surface tension number `tension` with default options.
