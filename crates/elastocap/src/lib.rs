@@ -48,6 +48,7 @@ pub use asymptotics::{collapse, edge, similarity};
 pub use model::{problem, sphere};
 pub use numerics::{elliptic, kernel, linalg, mesh, special};
 pub use physical::fit;
+pub use physical::fit_force;
 
 pub use collapse::{CollapseData, CollapseOptions, OuterSolution};
 pub use edge::EdgeLayer;

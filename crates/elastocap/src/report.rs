@@ -52,6 +52,7 @@ pub fn schemas() -> Vec<(&'static str, String)> {
         ("pulloff", schema::<PullOffReport>()),
         ("fit", schema::<FitReport>()),
         ("force_curve", schema::<ForceCurveReport>()),
+        ("fit_force", schema::<FitForceReport>()),
         ("similarity", schema::<SimilarityReport>()),
         ("collapse", schema::<CollapseReport>()),
     ]
@@ -717,6 +718,195 @@ impl FitReport {
                 .collect(),
             heteroscedasticity_p_value: r.heteroscedasticity_p_value,
             reweightings: r.reweightings,
+            plot: None,
+            version: VERSION,
+        }
+    }
+}
+
+/// One fit of a force–indentation curve (the `elastocapillary`, `hertz` and `jkr` objects of
+/// `elastocap fit-force --json`).
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct ForceFitReport {
+    /// `"elastocapillary"`, `"hertz"` (`γ = W = 0`) or `"jkr"` (`γ = 0`).
+    pub model: &'static str,
+    /// Fitted `μ` (Pa).
+    pub shear_modulus: f64,
+    /// Its standard error.
+    pub shear_modulus_error: Option<f64>,
+    /// `E = 4(1 − ν²)μ` (Pa) with the report's `poisson`.
+    pub youngs_modulus: f64,
+    /// Its standard error.
+    pub youngs_modulus_error: Option<f64>,
+    /// `γ` (N/m): fitted, fixed, or 0 (Hertz, JKR).
+    pub surface_tension: f64,
+    /// Its standard error (`null` unless fitted).
+    pub surface_tension_error: Option<f64>,
+    /// Whether `γ` was fixed (`false` for Hertz and JKR, where it is 0 by the model).
+    pub surface_tension_fixed: bool,
+    /// `W` (J/m²): fitted, fixed, or 0 (Hertz).
+    pub work_of_adhesion: f64,
+    /// Its standard error (`null` unless fitted).
+    pub work_of_adhesion_error: Option<f64>,
+    /// Whether `W` was fixed.
+    pub work_of_adhesion_fixed: bool,
+    /// The contact point `δ₀` (m, in the data's indentation; the model indentation is
+    /// `δ − δ₀`).
+    pub contact_point: f64,
+    /// Its standard error (m).
+    pub contact_point_error: Option<f64>,
+    /// The fitted parameters, in the order of `correlation`.
+    pub parameters: Vec<&'static str>,
+    /// Correlation matrix of the parameters.
+    pub correlation: Vec<Vec<f64>>,
+    /// Model forces at the data (N).
+    pub model_force: Vec<f64>,
+    /// Residuals `f_i − P_i` (N).
+    pub residuals: Vec<f64>,
+    /// Contact radius of each point (m; 0 off contact).
+    pub contact_size: Vec<f64>,
+    /// Number of points in contact.
+    pub in_contact: usize,
+    /// RMS residual (N).
+    pub rms: f64,
+    /// Estimated force scatter `(Σ r²/(m − p))^{1/2}` (N).
+    pub force_scatter: f64,
+    /// `Σ r²` (N²).
+    pub residual_sum_of_squares: f64,
+    /// Degrees of freedom `m − p`.
+    pub dof: usize,
+    /// Akaike's criterion `m ln(Σ r²/m) + 2p` (lower is better; compare the models).
+    pub aic: f64,
+    /// Residual evaluations of the optimiser.
+    pub evaluations: usize,
+    /// Parameters the data do not determine (relative standard error above 100 %; the contact
+    /// point relative to the indentation span); each also has a warning.
+    pub undetermined_parameters: Vec<&'static str>,
+    /// Pairs of parameters correlated above 0.99 in magnitude; each also has a warning.
+    pub strong_correlations: Vec<CorrelationReport>,
+    /// Warnings.
+    pub warnings: Vec<String>,
+}
+
+impl ForceFitReport {
+    /// The report of one fit, Young's modulus with Poisson ratio `poisson`.
+    pub fn new(f: &crate::fit_force::ForceFit, poisson: f64) -> ForceFitReport {
+        let est = |name: &str| f.estimate(name).map(|e| e.standard_error);
+        let e_of = |mu: f64| crate::fit_force::youngs_modulus(mu, poisson);
+        let v = &f.values;
+        ForceFitReport {
+            model: f.model.name(),
+            shear_modulus: v.shear_modulus,
+            shear_modulus_error: est("shear_modulus"),
+            youngs_modulus: e_of(v.shear_modulus),
+            youngs_modulus_error: est("shear_modulus").map(e_of),
+            surface_tension: v.surface_tension,
+            surface_tension_error: est("surface_tension"),
+            surface_tension_fixed: f.fixed.contains(&"surface_tension"),
+            work_of_adhesion: v.work_of_adhesion,
+            work_of_adhesion_error: est("work_of_adhesion"),
+            work_of_adhesion_fixed: f.fixed.contains(&"work_of_adhesion"),
+            contact_point: v.contact_point,
+            contact_point_error: est("contact_point"),
+            parameters: f.parameters.iter().map(|e| e.name).collect(),
+            correlation: f.correlation.clone(),
+            model_force: f.model_force.clone(),
+            residuals: f.residuals.clone(),
+            contact_size: f.contact_size.clone(),
+            in_contact: f.in_contact,
+            rms: f.rms,
+            force_scatter: f.force_scatter,
+            residual_sum_of_squares: f.residual_sum_of_squares,
+            dof: f.dof,
+            aic: f.aic,
+            evaluations: f.evaluations,
+            undetermined_parameters: f.undetermined.clone(),
+            strong_correlations: f
+                .strong_correlations
+                .iter()
+                .map(|&(a, b, correlation)| CorrelationReport {
+                    parameters: [a, b],
+                    correlation,
+                })
+                .collect(),
+            warnings: f.warnings.clone(),
+        }
+    }
+}
+
+/// A fit of a force–indentation curve (`elastocap fit-force --json`, Python `fit_force(...)`):
+/// the elastocapillary fit and the Hertz and JKR fits of the same data beside it.
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct FitForceReport {
+    /// `"sphere"`.
+    pub geometry: &'static str,
+    /// Indenter radius `R` (m).
+    pub radius: f64,
+    /// The segment fitted: `"approach"` or `"retract"`.
+    pub segment: &'static str,
+    /// Number of data points (of the segment).
+    pub points: usize,
+    /// The Poisson ratio of the reported Young's moduli.
+    pub poisson: f64,
+    /// The data's indentations (m).
+    pub indentation: Vec<f64>,
+    /// The data's forces (N).
+    pub force: Vec<f64>,
+    /// The elastocapillary fit.
+    pub elastocapillary: ForceFitReport,
+    /// The Hertz fit (`γ = W = 0`), `null` if it failed (see `notes`).
+    pub hertz: Option<ForceFitReport>,
+    /// The JKR fit (`γ = 0`), `null` if it failed or is the Hertz fit (`W = 0` fixed).
+    pub jkr: Option<ForceFitReport>,
+    /// `μ_Hertz/μ − 1` and `μ_JKR/μ − 1`: the bias of the modulus when surface tension is
+    /// ignored (`null` without that fit).
+    pub shear_modulus_bias: ModelBias,
+    /// What was not computed, in words.
+    pub notes: Vec<String>,
+    /// The plot files, if written.
+    pub plot: Option<PlotFiles>,
+    /// The library version.
+    pub version: &'static str,
+}
+
+/// The relative bias of a parameter of the Hertz and JKR fits against the elastocapillary fit.
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct ModelBias {
+    /// Hertz over elastocapillary, minus 1.
+    pub hertz: Option<f64>,
+    /// JKR over elastocapillary, minus 1.
+    pub jkr: Option<f64>,
+}
+
+impl FitForceReport {
+    /// The report of a fit of `data`.
+    pub fn new(
+        data: &crate::fit_force::ForceData,
+        r: &crate::fit_force::FitForceResult,
+    ) -> FitForceReport {
+        let mu = r.elastocapillary.values.shear_modulus;
+        let bias = |f: &Option<crate::fit_force::ForceFit>| {
+            f.as_ref().map(|f| f.values.shear_modulus / mu - 1.0)
+        };
+        FitForceReport {
+            geometry: Indenter::Sphere.name(),
+            radius: r.radius,
+            segment: r.segment.name(),
+            points: data.force.len(),
+            poisson: r.poisson,
+            indentation: data.indentation.clone(),
+            force: data.force.clone(),
+            elastocapillary: ForceFitReport::new(&r.elastocapillary, r.poisson),
+            hertz: r.hertz.as_ref().map(|f| ForceFitReport::new(f, r.poisson)),
+            jkr: r.jkr.as_ref().map(|f| ForceFitReport::new(f, r.poisson)),
+            shear_modulus_bias: ModelBias {
+                hertz: bias(&r.hertz),
+                jkr: bias(&r.jkr),
+            },
+            notes: r.notes.clone(),
             plot: None,
             version: VERSION,
         }

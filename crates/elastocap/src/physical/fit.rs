@@ -77,7 +77,7 @@ use nalgebra::{DMatrix, DVector, Dyn};
 use std::collections::HashMap;
 use std::f64::consts::PI;
 
-mod statistics;
+pub(crate) mod statistics;
 
 /// Chebyshev nodes per one-decade panel of the interpolation table.
 const PANEL_NODES: usize = 16;
@@ -657,19 +657,25 @@ fn uniform(n: usize, wl: f64, wd: f64) -> Whitening {
     vec![[wl, 0.0, wd]; n]
 }
 
-/// Model values and their derivatives with respect to `(ln μ, ln W, ln γ)` at one size.
-struct ModelPoint {
-    load: f64,
-    load_grad: [f64; 3],
+/// Model values and their derivatives with respect to `(ln μ, ln W, ln γ)` at one size (also
+/// the force–indentation fit's, [`crate::physical::fit_force`]).
+pub(crate) struct ModelPoint {
+    /// `f(ℓ)`
+    pub(crate) load: f64,
+    /// `∂f/∂(ln μ, ln W, ln γ)` at fixed `ℓ`
+    pub(crate) load_grad: [f64; 3],
     /// `df/dℓ`
-    load_slope: f64,
-    indentation: f64,
-    indentation_grad: [f64; 3],
+    pub(crate) load_slope: f64,
+    /// `δ(ℓ)` (sphere, with the indentation functions; else 0)
+    pub(crate) indentation: f64,
+    /// `∂δ/∂(ln μ, ln W, ln γ)` at fixed `ℓ`
+    pub(crate) indentation_grad: [f64; 3],
     /// `dδ/dℓ`
-    indentation_slope: f64,
+    pub(crate) indentation_slope: f64,
 }
 
-fn model_point(
+/// [`ModelPoint`] of material `(μ, W, γ)` at contact size `l`, from the table.
+pub(crate) fn model_point(
     table: &mut ResponseTable,
     indenter: Indenter,
     radius: f64,
@@ -837,21 +843,13 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem3<'_> {
     }
 }
 
-/// Whether the least-squares gradient `Jᵀr` vanishes at the current point: `|Jᵀr|_k ≤ 1e-8
-/// |J_k| |r|` for every parameter `k` (the cosine between the residual and each column of the
-/// Jacobian is below 1e-8), or the residual is zero.
+/// Whether the least-squares gradient vanishes at the current point
+/// ([`statistics::stationary`]).
 fn stationary(problem: &Problem3<'_>) -> bool {
-    let (Some(r), Some(j)) = (problem.residuals.as_ref(), problem.jacobian.as_ref()) else {
-        return false;
-    };
-    let rn = r.norm();
-    if rn == 0.0 {
-        return true;
+    match (problem.residuals.as_ref(), problem.jacobian.as_ref()) {
+        (Some(r), Some(j)) => statistics::stationary(r, j),
+        _ => false,
     }
-    (0..j.ncols()).all(|k| {
-        let col = j.column(k);
-        col.dot(r).abs() <= 1e-8 * col.norm() * rn
-    })
 }
 
 /// The JKR linear fit for a start: sphere `P = μ·16ℓ³/(3R) − (μW)^{1/2}·4(2π)^{1/2}ℓ^{3/2}`
@@ -1341,57 +1339,30 @@ pub fn fit_in(
         )));
     }
     // what the data do not determine
-    let mut undetermined = Vec::new();
-    let mut strong_correlations = Vec::new();
-    for (k, e) in parameters.iter().enumerate() {
-        let variance = cov[(k, k)];
-        let relative = if variance >= 0.0 {
-            variance.sqrt()
-        } else {
-            f64::NAN
-        };
-        if relative.is_nan() || relative > UNDETERMINED_RELATIVE_ERROR {
-            undetermined.push(e.name);
-            warnings.push(format!(
-                "{} is not determined by these data (standard error {:.2e} of {:.2e}, {} %)",
-                e.name,
-                e.standard_error,
-                e.value,
-                crate::format::significant(100.0 * relative, 3)
-            ));
-        } else if e.standard_error > 0.5 * e.value {
-            warnings.push(format!(
-                "{} is poorly determined by these data (standard error {:.2e} of {:.2e})",
-                e.name, e.standard_error, e.value
-            ));
-        }
-    }
-    for a in 0..np {
-        for b in a + 1..np {
-            let rho = correlation[a][b];
-            if rho.is_nan() || rho.abs() > UNDETERMINED_CORRELATION {
-                strong_correlations.push((names[a], names[b], rho));
-                let relative =
-                    |k: usize| crate::format::significant(100.0 * cov[(k, k)].max(0.0).sqrt(), 3);
-                warnings.push(format!(
-                    "{} and {} are strongly correlated ({:.4}): the data determine mainly a \
-                     combination of them; their standard errors ({} %, {} %) are the \
-                     marginal ones{}",
-                    names[a],
-                    names[b],
-                    rho,
-                    relative(a),
-                    relative(b),
-                    if np == 3 {
-                        ", and a fixed surface tension (--surface-tension) would determine the \
-                         others better"
-                    } else {
-                        ""
-                    }
-                ));
+    let relative: Vec<f64> = (0..np)
+        .map(|k| {
+            let variance = cov[(k, k)];
+            if variance >= 0.0 {
+                variance.sqrt()
+            } else {
+                f64::NAN
             }
-        }
-    }
+        })
+        .collect();
+    let identifiability = statistics::identifiability(
+        &parameters,
+        &values[..np],
+        &relative,
+        &correlation,
+        if np == 3 {
+            ", and a fixed surface tension (--surface-tension) would determine the others better"
+        } else {
+            ""
+        },
+    );
+    warnings.extend(identifiability.warnings);
+    let undetermined = identifiability.undetermined;
+    let strong_correlations = identifiability.strong_correlations;
     // the scatter: χ² with error bars, the scale s without
     let residual_scale = |e: &[f64], shape: &[f64]| {
         let ss: f64 = e.iter().zip(shape).map(|(e, s)| (e / s).powi(2)).sum();

@@ -73,6 +73,7 @@ pub const LIQUID_TENSION_LIMIT: f64 = 10.0;
 pub use crate::model::Indenter;
 
 pub mod fit;
+pub mod fit_force;
 pub mod table;
 
 mod branches;

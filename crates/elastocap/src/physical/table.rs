@@ -386,6 +386,15 @@ impl DataTable {
         Ok(out)
     }
 
+    /// The text of column `column` (0-based) in every data row, trimmed (`""` where a row is
+    /// too short): for a column of names, e.g. a `segment` column of `approach`/`retract`.
+    pub fn cells(&self, column: usize) -> Vec<&str> {
+        self.rows
+            .iter()
+            .map(|(_, r)| r.get(column).unwrap_or(""))
+            .collect()
+    }
+
     /// An [`Error::InvalidData`] of this table at `line` and, if given, the column of index
     /// `column` (0-based, named from the header). For checks by the caller of values that
     /// [`DataTable::columns`] returned (row `r` is at line `self.lines()[r]`).

@@ -5,14 +5,14 @@
 use nalgebra::{DMatrix, DVector};
 
 /// `(JᵀJ)⁻¹` of a whitened Jacobian, or `None` if `JᵀJ` is singular (or not finite).
-pub(super) fn bread(j: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+pub(crate) fn bread(j: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let jtj = j.transpose() * j;
     let inverse = jtj.try_inverse()?;
     inverse.iter().all(|v| v.is_finite()).then_some(inverse)
 }
 
 /// The classical covariance `s² (JᵀJ)⁻¹`, `s² = |r|²/(m − p)`.
-pub(super) fn classical(bread: &DMatrix<f64>, r: &DVector<f64>) -> DMatrix<f64> {
+pub(crate) fn classical(bread: &DMatrix<f64>, r: &DVector<f64>) -> DMatrix<f64> {
     let dof = (r.len() - bread.nrows()) as f64;
     bread.scale(r.norm_squared() / dof)
 }
@@ -20,7 +20,7 @@ pub(super) fn classical(bread: &DMatrix<f64>, r: &DVector<f64>) -> DMatrix<f64> 
 /// The HC3 sandwich `B (Σ_k J_kᵀ J_k r_k²/(1 − h_k)²) B` with `B = (JᵀJ)⁻¹` and the leverages
 /// `h_k = J_k B J_kᵀ` (MacKinnon & White 1985; Long & Ervin 2000). A row of leverage 1 (a
 /// parameter fixed by one point alone) has no HC3 estimate: `None`.
-pub(super) fn hc3(
+pub(crate) fn hc3(
     bread: &DMatrix<f64>,
     j: &DMatrix<f64>,
     r: &DVector<f64>,
@@ -41,6 +41,88 @@ pub(super) fn hc3(
         meat += row.transpose() * row * w;
     }
     Some(bread * meat * bread)
+}
+
+/// Whether the least-squares gradient `Jᵀr` vanishes: `|Jᵀr|_k ≤ 1e-8 |J_k| |r|` for every
+/// parameter `k` (the cosine between the residual and each column of the Jacobian is below
+/// 1e-8), or the residual is zero. The standard errors are only computed where this holds.
+pub(crate) fn stationary(r: &DVector<f64>, j: &DMatrix<f64>) -> bool {
+    let rn = r.norm();
+    if rn == 0.0 {
+        return true;
+    }
+    (0..j.ncols()).all(|k| {
+        let col = j.column(k);
+        col.dot(r).abs() <= 1e-8 * col.norm() * rn
+    })
+}
+
+/// What the data do not determine: the parameters whose relative standard error exceeds
+/// [`super::UNDETERMINED_RELATIVE_ERROR`] (each with a warning; above 0.5, a warning that it is
+/// poorly determined) and the pairs whose correlation exceeds
+/// [`super::UNDETERMINED_CORRELATION`] in magnitude (each with a warning ending in `hint`).
+/// `relative[k]` is the standard error of parameter `k` relative to `reference[k]` (its value,
+/// or a scale for a parameter near zero such as a contact point; NaN if the variance is
+/// negative).
+pub(crate) struct Identifiability {
+    /// The undetermined parameters.
+    pub(crate) undetermined: Vec<&'static str>,
+    /// The strongly correlated pairs, with their correlation.
+    pub(crate) strong_correlations: Vec<(&'static str, &'static str, f64)>,
+    /// The warnings, in the order: parameters, then pairs.
+    pub(crate) warnings: Vec<String>,
+}
+
+/// [`Identifiability`] of the estimates (module docs of [`super`]).
+pub(crate) fn identifiability(
+    estimates: &[super::Estimate],
+    reference: &[f64],
+    relative: &[f64],
+    correlation: &[Vec<f64>],
+    hint: &str,
+) -> Identifiability {
+    let mut out = Identifiability {
+        undetermined: Vec::new(),
+        strong_correlations: Vec::new(),
+        warnings: Vec::new(),
+    };
+    for (k, e) in estimates.iter().enumerate() {
+        let relative = relative[k];
+        if relative.is_nan() || relative > super::UNDETERMINED_RELATIVE_ERROR {
+            out.undetermined.push(e.name);
+            out.warnings.push(format!(
+                "{} is not determined by these data (standard error {:.2e} of {:.2e}, {} %)",
+                e.name,
+                e.standard_error,
+                reference[k],
+                crate::format::significant(100.0 * relative, 3)
+            ));
+        } else if e.standard_error > 0.5 * reference[k].abs() {
+            out.warnings.push(format!(
+                "{} is poorly determined by these data (standard error {:.2e} of {:.2e})",
+                e.name, e.standard_error, reference[k]
+            ));
+        }
+    }
+    let np = estimates.len();
+    for a in 0..np {
+        for b in a + 1..np {
+            let rho = correlation[a][b];
+            if rho.is_nan() || rho.abs() > super::UNDETERMINED_CORRELATION {
+                let (na, nb) = (estimates[a].name, estimates[b].name);
+                out.strong_correlations.push((na, nb, rho));
+                let pct = |k: usize| crate::format::significant(100.0 * relative[k].max(0.0), 3);
+                out.warnings.push(format!(
+                    "{na} and {nb} are strongly correlated ({rho:.4}): the data determine mainly \
+                     a combination of them; their standard errors ({} %, {} %) are the \
+                     marginal ones{hint}",
+                    pct(a),
+                    pct(b),
+                ));
+            }
+        }
+    }
+    out
 }
 
 /// `ln Γ(x)` for `x > 0` (Lanczos, g = 7, 9 terms; relative error ~1e-15).
@@ -119,7 +201,7 @@ fn gamma_q(a: f64, x: f64) -> f64 {
 }
 
 /// The probability that a χ² variable of `dof` degrees of freedom exceeds `chi2`.
-pub(super) fn chi2_survival(chi2: f64, dof: usize) -> f64 {
+pub(crate) fn chi2_survival(chi2: f64, dof: usize) -> f64 {
     if dof == 0 || !chi2.is_finite() {
         return f64::NAN;
     }
@@ -131,7 +213,7 @@ pub(super) fn chi2_survival(chi2: f64, dof: usize) -> f64 {
 /// (a slope `≤ 0` gives 1). Returns the p-value (`None` if the `z_i` or the `|e_i|` do not
 /// vary). With `z = |f|` it has more power against a relative scatter than the Breusch–Pagan
 /// regression of `e_i²` (measured on the synthetic data of `tests/fit_coverage.rs`).
-pub(super) fn glejser(e: &[f64], z: &[f64]) -> Option<f64> {
+pub(crate) fn glejser(e: &[f64], z: &[f64]) -> Option<f64> {
     let n = e.len() as f64;
     let u: Vec<f64> = e.iter().map(|v| v.abs()).collect();
     let (mu, mz) = (u.iter().sum::<f64>() / n, z.iter().sum::<f64>() / n);
