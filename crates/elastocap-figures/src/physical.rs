@@ -791,3 +791,102 @@ pub fn fit_chart(
     }
     chart
 }
+
+/// The chart of a force–indentation fit (`elastocap fit-force --plot`): the data against the
+/// elastocapillary fit (solid) and the Hertz and JKR fits of the same data (dashed), over the
+/// residuals of each. `curves` holds the fitted curves at the indentations `grid` (measured
+/// indentations, m): `(name, forces)` per model, the elastocapillary one first.
+pub fn fit_force_chart(
+    data: &elastocap::fit_force::ForceData,
+    r: &elastocap::fit_force::FitForceResult,
+    grid: &[f64],
+    curves: &[(&str, Vec<f64>)],
+) -> Chart {
+    let (xf, xp) = si_prefix(max_abs(data.indentation.iter().copied()));
+    let (ff, fp) = si_prefix(max_abs(data.force.iter().copied()));
+    let fits: Vec<&elastocap::fit_force::ForceFit> = std::iter::once(&r.elastocapillary)
+        .chain(r.hertz.as_ref())
+        .chain(r.jkr.as_ref())
+        .collect();
+    let (rf, rp) = si_prefix(max_abs(
+        fits.iter().flat_map(|f| f.residuals.iter().copied()),
+    ));
+    let x_axis = || Axis::linear(format!("indentation $δ$ ({xp}m)"));
+    let zero = LineStyle::solid(GREY, 0.9);
+    let style = |name: &str| match name {
+        "hertz" => (LineStyle::dashed(BLUE, 1.6), BLUE, MarkerShape::Square),
+        "jkr" => (LineStyle::dashed(GREEN, 1.6), GREEN, MarkerShape::Triangle),
+        _ => (LineStyle::solid(RED, 2.0), RED, MarkerShape::Circle),
+    };
+    let mut top = Panel::new(x_axis(), Axis::linear(format!("force $P$ ({fp}N)")))
+        .hline(0.0, zero, "")
+        .series(Series::scatter(
+            "data",
+            data.indentation
+                .iter()
+                .zip(&data.force)
+                .map(|(&d, &p)| (d / xf, p / ff))
+                .collect(),
+            Marker::open(MarkerShape::Circle, BLACK, 4.0),
+        ));
+    for (name, forces) in curves {
+        top = top.series(Series::line(
+            format!("{name} fit"),
+            grid.iter()
+                .zip(forces)
+                .map(|(&d, &p)| (d / xf, p / ff))
+                .collect(),
+            style(name).0,
+        ));
+    }
+    let mut bottom =
+        Panel::new(x_axis(), Axis::linear(format!("model − data ({rp}N)"))).hline(0.0, zero, "");
+    for f in &fits {
+        let (_, color, shape) = style(f.model.name());
+        bottom = bottom.series(Series::scatter(
+            f.model.name(),
+            data.indentation
+                .iter()
+                .zip(&f.residuals)
+                .map(|(&d, &v)| (d / xf, v / rf))
+                .collect(),
+            Marker::filled(shape, color, 3.0),
+        ));
+    }
+    let line = |f: &elastocap::fit_force::ForceFit| {
+        let parts: Vec<String> = f
+            .parameters
+            .iter()
+            .map(|e| {
+                let (symbol, unit) = match e.name {
+                    "shear_modulus" => ("$μ$", "Pa"),
+                    "work_of_adhesion" => ("$W$", "J/m²"),
+                    "surface_tension" => ("$γ$", "N/m"),
+                    _ => ("$δ_0$", "m"),
+                };
+                let (f, p) = si_prefix(e.value.abs().max(e.standard_error));
+                format!(
+                    "{symbol} = {} ± {} {p}{unit}",
+                    sig(e.value / f, 4),
+                    sig(e.standard_error / f, 2)
+                )
+            })
+            .collect();
+        format!("{}: {}", f.model.name(), parts.join(", "))
+    };
+    let title = format!(
+        "Fit of {} points ({} segment, sphere, $R$ = {})\n{}",
+        data.force.len(),
+        r.segment.name(),
+        quantity(r.radius, "m"),
+        fits.iter().map(|f| line(f)).collect::<Vec<_>>().join("\n")
+    );
+    Chart::new()
+        .title(title)
+        .width(1000.0)
+        .columns(1)
+        .row_weights(&[3.0, 1.25])
+        .share_x()
+        .panel(top)
+        .panel(bottom)
+}

@@ -1,11 +1,12 @@
 //! The commands in physical (SI) units: `contact`, `curve`, `pulloff`, `pulloff-sweep`, `fit`,
-//! `force-curve`
+//! `force-curve`, `fit-force`
 //! (library: `elastocap::physical`, `elastocap::fit`; theory: docs/physical-units.md).
 
 mod args;
 mod contact;
 mod curve;
 mod fit;
+mod fit_force;
 mod force_curve;
 mod pulloff;
 
@@ -15,6 +16,7 @@ use clap::Subcommand;
 use contact::ContactArgs;
 use curve::CurveArgs;
 use fit::FitArgs;
+use fit_force::FitForceArgs;
 use force_curve::ForceCurveArgs;
 use pulloff::{PulloffArgs, SweepArgs};
 
@@ -38,6 +40,10 @@ pub enum PhysicalCommand {
     /// branch, with the stability under load and displacement control, the pull-off and
     /// jump-in points and an error estimate per value, as CSV (--json, --plot).
     ForceCurve(ForceCurveArgs),
+    /// Least-squares fit of a measured force-indentation curve (AFM, nanoindenter; sphere) for
+    /// mu, gamma, W and the contact point, with the Hertz and JKR fits of the same data beside
+    /// it (--json, --out, --plot).
+    FitForce(FitForceArgs),
 }
 
 /// Runs one physical command.
@@ -49,5 +55,6 @@ pub fn run(cmd: PhysicalCommand) -> Result<()> {
         PhysicalCommand::PulloffSweep(a) => pulloff::sweep(a),
         PhysicalCommand::Fit(a) => fit::fit_command(a),
         PhysicalCommand::ForceCurve(a) => force_curve::force_curve_command(a),
+        PhysicalCommand::FitForce(a) => fit_force::fit_force_command(a),
     }
 }
