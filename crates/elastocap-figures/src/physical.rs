@@ -862,7 +862,7 @@ pub fn fit_force_chart(
                     "shear_modulus" => ("$μ$", "Pa"),
                     "work_of_adhesion" => ("$W$", "J/m²"),
                     "surface_tension" => ("$γ$", "N/m"),
-                    _ => ("$δ_0$", "m"),
+                    _ => ("$δ$₀", "m"),
                 };
                 let (f, p) = si_prefix(e.value.abs().max(e.standard_error));
                 format!(

@@ -497,7 +497,10 @@ fn bad_data_are_clear_errors() {
         CurveSegment::Retract,
     )
     .unwrap_err();
-    assert!(e.contains("no retract data"), "{e}");
+    assert!(
+        e.contains("line 4, column indentation: no retract data") && e.contains("last row"),
+        "{e}"
+    );
     let e = read(
         "indentation,force,segment\n0,0,approach\n1e-7,1e-9,approach\n",
         CurveSegment::Retract,

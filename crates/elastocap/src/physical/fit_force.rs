@@ -239,15 +239,14 @@ pub fn read_force_data(
                 CurveSegment::Approach => (0..=imax).collect(),
                 CurveSegment::Retract => (imax..ind.len()).collect(),
             };
-            if rows.len() < 2 {
+            if rows.len() < 2 && ind.len() >= 2 {
                 return Err(table.error(
                     Some(lines[imax]),
                     ind_col,
                     format!(
                         "no {} data: without a segment column the curve is split at its largest \
-                         indentation, here at {} the {} row (the segment flag matches no data)",
+                         indentation, which is in the {} row (the segment flag matches no data)",
                         segment.name(),
-                        if imax == 0 { "the first" } else { "the last" },
                         if imax == 0 { "first" } else { "last" }
                     ),
                 ));
@@ -1393,7 +1392,44 @@ pub fn fit_force_in(
             });
         }
     }
-    let elastocapillary = fit_model(setup(ForceModel::Elastocapillary), data, table, &starts)?;
+    let elastocapillary = fit_model(setup(ForceModel::Elastocapillary), data, table, &starts)
+        .map_err(|e| {
+            // the reason, and what the fits without surface tension found
+            let f = crate::format::number;
+            let beside: Vec<String> = [&hertz, &jkr]
+                .into_iter()
+                .flatten()
+                .map(|h| {
+                    format!(
+                        "{} gives mu = {} Pa, W = {} J/m^2",
+                        h.model.name(),
+                        f(h.values.shear_modulus),
+                        f(h.values.work_of_adhesion)
+                    )
+                })
+                .collect();
+            let hint = if options.surface_tension.is_none() {
+                " (the data may not determine gamma: fix it with --surface-tension)"
+            } else {
+                ""
+            };
+            let inner = match &e {
+                Error::Numerical(m) | Error::NoSolution(m) => m.clone(),
+                other => other.to_string(),
+            };
+            let msg = format!(
+                "the elastocapillary fit failed: {inner}{hint}{}",
+                if beside.is_empty() {
+                    String::new()
+                } else {
+                    format!("; beside it, {}", beside.join(", "))
+                }
+            );
+            match e {
+                Error::NoSolution(_) => Error::NoSolution(msg),
+                _ => Error::Numerical(msg),
+            }
+        })?;
     Ok(FitForceResult {
         elastocapillary,
         hertz,
