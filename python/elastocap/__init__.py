@@ -13,8 +13,9 @@ Hertz load:
 * :func:`similarity` evaluates the universal edge function 𝓗(ζ) (paper eqs. 12–14);
 * in SI units, :func:`contact` (given the load or the contact size), :func:`pulloff` (the
   pull-off force under load or displacement control), :func:`fit` (μ, W and γ from measured
-  loads and contact sizes) and :func:`force_curve` (the force against the indentation on
-  every branch, as an AFM or a nanoindenter measures it).
+  loads and contact sizes), :func:`force_curve` (the force against the indentation on
+  every branch, as an AFM or a nanoindenter measures it) and :func:`fit_force` (μ, γ, W and
+  the contact point from a measured force–indentation curve, with Hertz and JKR beside it).
 
 Bad input raises ``ValueError`` with the message of the ``elastocap`` command line (it names
 the parameter and its valid range). The solves release the GIL.
@@ -45,10 +46,13 @@ from ._physical import (
     Contact,
     ElastocapWarning,
     Fit,
+    FitForce,
     ForceCurve,
+    ForceFit,
     PullOff,
     contact,
     fit,
+    fit_force,
     force_curve,
     pulloff,
 )
@@ -62,7 +66,9 @@ __all__ = [
     "Contact",
     "ElastocapWarning",
     "Fit",
+    "FitForce",
     "ForceCurve",
+    "ForceFit",
     "Profile",
     "PullOff",
     "Similarity",
@@ -72,6 +78,7 @@ __all__ = [
     "contact",
     "cylinder",
     "fit",
+    "fit_force",
     "force_curve",
     "pulloff",
     "similarity",

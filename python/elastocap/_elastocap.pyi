@@ -260,3 +260,15 @@ def _model_curve(
     indentation: bool = False,
     step: Optional[float] = None,
 ) -> Tuple[List[float], Optional[List[float]]]: ...
+def _fit_force(
+    indentation: Sequence[float],
+    force: Sequence[float],
+    radius: float,
+    geometry: str = "sphere",
+    surface_tension: Optional[float] = None,
+    work_of_adhesion: Optional[float] = None,
+    segment: str = "approach",
+    shear_modulus_start: Optional[float] = None,
+    poisson: Optional[float] = None,
+    step: Optional[float] = None,
+) -> Dict[str, Any]: ...

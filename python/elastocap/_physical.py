@@ -43,7 +43,7 @@ def _warn(messages: Iterable[str]) -> None:
 
 def _plain(value: Any) -> Any:
     """JSON-like value: tuples and arrays to lists, records to dicts."""
-    if isinstance(value, (Branch, PullOff, Fit, ForceCurve)):
+    if isinstance(value, (Branch, PullOff, Fit, ForceCurve, ForceFit, FitForce)):
         return value.as_dict()
     if isinstance(value, np.ndarray):
         return value.tolist()
@@ -547,3 +547,139 @@ def force_curve(
     )
     _warn(warns)
     return ForceCurve._from_json(dict(doc))
+
+
+@dataclass(frozen=True)
+class ForceFit(_Record):
+    """One fit of a force–indentation curve (:attr:`FitForce.elastocapillary`,
+    :attr:`FitForce.hertz`, :attr:`FitForce.jkr`): the parameters with standard errors (None
+    where fixed or set by the model), the correlations, the residuals (NumPy arrays) and the
+    statistics."""
+
+    model: str
+    """"elastocapillary", "hertz" (γ = W = 0) or "jkr" (γ = 0)."""
+    shear_modulus: float
+    """μ (Pa)."""
+    shear_modulus_error: Optional[float]
+    youngs_modulus: float
+    """E = 4(1 − ν²)μ (Pa) with :attr:`FitForce.poisson`."""
+    youngs_modulus_error: Optional[float]
+    surface_tension: float
+    """γ (N/m): fitted, fixed, or 0 (Hertz, JKR)."""
+    surface_tension_error: Optional[float]
+    surface_tension_fixed: bool
+    work_of_adhesion: float
+    """W (J/m²): fitted, fixed, or 0 (Hertz)."""
+    work_of_adhesion_error: Optional[float]
+    work_of_adhesion_fixed: bool
+    contact_point: float
+    """δ₀ (m) in the data's indentation: the model indentation is δ − δ₀."""
+    contact_point_error: Optional[float]
+    parameters: Tuple[str, ...]
+    """The fitted parameters, in the order of :attr:`correlation`."""
+    correlation: np.ndarray
+    model_force: np.ndarray
+    """Model forces at the data (N)."""
+    residuals: np.ndarray
+    """f_i − P_i (N)."""
+    contact_size: np.ndarray
+    """Contact radius of each point (m; 0 off contact)."""
+    in_contact: int
+    rms: float
+    force_scatter: float
+    """Estimated force scatter (Σ r²/(m − p))^(1/2) (N)."""
+    residual_sum_of_squares: float
+    dof: int
+    aic: float
+    """Akaike's criterion m ln(Σ r²/m) + 2p: lower is better (compare the models)."""
+    evaluations: int
+    undetermined_parameters: Tuple[str, ...]
+    """The parameters the data do not determine (relative standard error above 100 %)."""
+    strong_correlations: Tuple[Dict[str, Any], ...]
+    """Pairs correlated above 0.99 in magnitude: ``{"parameters": [a, b], "correlation": ρ}``."""
+    warnings: Tuple[str, ...]
+
+    @classmethod
+    def _from_json(cls, doc: Dict[str, Any]) -> "ForceFit":
+        doc = dict(doc)
+        for key in ["correlation", "model_force", "residuals", "contact_size"]:
+            doc[key] = np.array(doc[key], dtype=float)
+        for key in ["parameters", "undetermined_parameters", "strong_correlations", "warnings"]:
+            doc[key] = tuple(doc[key])
+        return cls(**doc)
+
+
+@dataclass(frozen=True)
+class FitForce(_Record):
+    """The result of :func:`fit_force`: the elastocapillary fit and, beside it, the Hertz and
+    JKR fits of the same data (the CLI's ``fit-force --json``)."""
+
+    geometry: str
+    radius: float
+    segment: str
+    """"approach" or "retract"."""
+    points: int
+    poisson: float
+    """The Poisson ratio of the reported Young's moduli."""
+    indentation: np.ndarray
+    force: np.ndarray
+    elastocapillary: ForceFit
+    hertz: Optional[ForceFit]
+    """None if the Hertz fit failed (see :attr:`notes`)."""
+    jkr: Optional[ForceFit]
+    """None if the JKR fit failed, or is the Hertz fit (``work_of_adhesion=0``)."""
+    shear_modulus_bias: Dict[str, Optional[float]]
+    """``{"hertz": μ_H/μ − 1, "jkr": μ_JKR/μ − 1}``: the bias of ignoring surface tension."""
+    notes: Tuple[str, ...]
+
+
+def fit_force(
+    indentation: ArrayLike,
+    force: ArrayLike,
+    *,
+    radius: float,
+    geometry: str = "sphere",
+    surface_tension: Optional[float] = None,
+    work_of_adhesion: Optional[float] = None,
+    segment: str = "approach",
+    shear_modulus_start: Optional[float] = None,
+    poisson: Optional[float] = None,
+    step: Optional[float] = None,
+) -> FitForce:
+    """Least-squares fit of a measured force–indentation curve (the CLI's ``fit-force``):
+    forces ``force`` (N) at indentations ``indentation`` (m, any origin: the contact point is
+    fitted) of one segment, for μ, γ (unless ``surface_tension`` is given), W (unless
+    ``work_of_adhesion`` is given; 0 for an approach curve without adhesion) and the contact
+    point, with the Hertz and JKR fits beside it.
+
+    Parameters
+    ----------
+    segment : {"approach", "retract"}
+        The branch the data follow: the approach (force 0 before contact) or the retract (the
+        stable branch down to the pull-off, force 0 beyond).
+    shear_modulus_start : float, optional
+        A start for μ (Pa); default from the Hertz linearisation.
+    poisson : float, optional
+        ν of the reported Young's moduli E = 4(1 − ν²)μ (default 0.5).
+
+    Raises
+    ------
+    ValueError
+        Bad input (the library's message, as the CLI's), or a fit that did not converge.
+    """
+    doc = dict(_core._fit_force(
+        _column("indentation (data, m)", indentation), _column("force (data, N)", force),
+        radius, geometry, surface_tension, work_of_adhesion, segment, shear_modulus_start,
+        poisson, step,
+    ))
+    fits = {}
+    for key in ["elastocapillary", "hertz", "jkr"]:
+        if doc[key] is not None:
+            fits[key] = ForceFit._from_json(doc[key])
+            _warn(f"{key} fit: {w}" for w in fits[key].warnings)
+        doc[key] = fits.get(key)
+    for key in ["indentation", "force"]:
+        doc[key] = np.array(doc[key], dtype=float)
+    doc["notes"] = tuple(doc["notes"])
+    doc["shear_modulus_bias"] = dict(doc["shear_modulus_bias"])
+    return FitForce(**doc)

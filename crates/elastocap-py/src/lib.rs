@@ -42,5 +42,6 @@ fn _elastocap(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(physical::_fit, m)?)?;
     m.add_function(wrap_pyfunction!(physical::_model_curve, m)?)?;
     m.add_function(wrap_pyfunction!(physical::_force_curve, m)?)?;
+    m.add_function(wrap_pyfunction!(physical::_fit_force, m)?)?;
     Ok(())
 }

@@ -1,5 +1,5 @@
 //! The physical-units layer (`elastocap::physical`, `elastocap::fit`): `_contact`, `_pulloff`,
-//! `_fit`, `_model_curve`, `_force_curve`. Each returns a dict with the keys and values of the CLI's `--json`
+//! `_fit`, `_model_curve`, `_force_curve`, `_fit_force`. Each returns a dict with the keys and values of the CLI's `--json`
 //! output (without `version`) and the warnings the CLI prints on stderr; the Python package
 //! (`python/elastocap/_physical.py`) wraps them in typed result classes.
 
@@ -402,4 +402,53 @@ pub fn _force_curve<'py>(
     warnings.extend(m.contact_size_warning(largest));
     let report = ForceCurveReport::new(ind, &input, &m, &opts, &c);
     Ok((to_py_dict(py, &report, &["version", "plot"])?, warnings))
+}
+
+/// `json`: the CLI's `fit-force --json` (without `version` and `plot`): the elastocapillary fit
+/// of a force–indentation curve (`indentation` m, `force` N) and the Hertz and JKR fits beside
+/// it. `segment` is "approach" or "retract"; `surface_tension` and `work_of_adhesion` fix those
+/// parameters when given.
+#[pyfunction]
+#[pyo3(signature = (indentation, force, radius, geometry="sphere", surface_tension=None,
+                    work_of_adhesion=None, segment="approach", shear_modulus_start=None,
+                    poisson=None, step=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn _fit_force<'py>(
+    py: Python<'py>,
+    indentation: Vec<f64>,
+    force: Vec<f64>,
+    radius: f64,
+    geometry: &str,
+    surface_tension: Option<f64>,
+    work_of_adhesion: Option<f64>,
+    segment: &str,
+    shear_modulus_start: Option<f64>,
+    poisson: Option<f64>,
+    step: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use elastocap::fit_force::{fit_force, CurveSegment, FitForceOptions, ForceData};
+    let ind = indenter(geometry)?;
+    let segment: CurveSegment = segment.parse().map_err(|_| {
+        value_error(format!(
+            "invalid segment {segment:?}: must be \"approach\" or \"retract\""
+        ))
+    })?;
+    let data = ForceData {
+        indentation,
+        force,
+        lines: None,
+    };
+    let options = FitForceOptions {
+        surface_tension,
+        work_of_adhesion,
+        segment,
+        shear_modulus_start,
+        poisson,
+        step,
+    };
+    let r = py
+        .detach(|| fit_force(ind, radius, &data, &options))
+        .map_err(value_error)?;
+    let report = elastocap::report::FitForceReport::new(&data, &r);
+    to_py_dict(py, &report, &["version", "plot"])
 }
