@@ -593,6 +593,9 @@ class ForceFit(_Record):
     aic: float
     """Akaike's criterion m ln(Σ r²/m) + 2p: lower is better (compare the models)."""
     evaluations: int
+    gradient_cosine: float
+    """The gradient test at the optimum: the largest cosine between the residual and a column
+    of the Jacobian (at most 1e-6)."""
     undetermined_parameters: Tuple[str, ...]
     """The parameters the data do not determine (relative standard error above 100 %)."""
     strong_correlations: Tuple[Dict[str, Any], ...]

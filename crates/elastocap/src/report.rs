@@ -780,6 +780,9 @@ pub struct ForceFitReport {
     pub aic: f64,
     /// Residual evaluations of the optimiser.
     pub evaluations: usize,
+    /// The gradient test at the optimum: the largest cosine between the residual and a column
+    /// of the Jacobian (at most 1e-6).
+    pub gradient_cosine: f64,
     /// Parameters the data do not determine (relative standard error above 100 %; the contact
     /// point relative to the indentation span); each also has a warning.
     pub undetermined_parameters: Vec<&'static str>,
@@ -821,6 +824,7 @@ impl ForceFitReport {
             dof: f.dof,
             aic: f.aic,
             evaluations: f.evaluations,
+            gradient_cosine: f.gradient_cosine,
             undetermined_parameters: f.undetermined.clone(),
             strong_correlations: f
                 .strong_correlations

@@ -138,6 +138,7 @@ fn noise_free_curves_are_recovered() {
 }
 
 struct Coverage {
+    worst_gradient: f64,
     within2: [usize; 4],
     fits: usize,
     failures: usize,
@@ -158,6 +159,7 @@ fn coverage(n: usize, seed: u64) -> Coverage {
         ..Default::default()
     };
     let mut out = Coverage {
+        worst_gradient: 0.0,
         within2: [0; 4],
         fits: 0,
         failures: 0,
@@ -184,6 +186,7 @@ fn coverage(n: usize, seed: u64) -> Coverage {
         match fit_force_in(&mut t, RADIUS, &data, &options) {
             Ok(r) => {
                 out.fits += 1;
+                out.worst_gradient = out.worst_gradient.max(r.elastocapillary.gradient_cosine);
                 if std::env::var("FIT_FORCE_DEBUG").is_ok() {
                     let z: Vec<String> = names
                         .iter()
@@ -224,12 +227,14 @@ fn coverage_of_the_standard_errors() {
         .collect();
     println!(
         "coverage (2 sigma) of mu, gamma, W, delta0 over {} fits: {pct:?} % ({} failures, \
-         {:.1} s)",
+         {:.1} s; largest gradient cosine {:.1e})",
         c.fits,
         c.failures,
-        start.elapsed().as_secs_f64()
+        start.elapsed().as_secs_f64(),
+        c.worst_gradient
     );
     assert_eq!(c.failures, 0);
+    assert!(c.worst_gradient <= elastocap::fit_force::GRADIENT_TOLERANCE);
     for p in pct {
         assert!((90.0..=99.0).contains(&p), "{p}");
     }

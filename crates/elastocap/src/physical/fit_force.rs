@@ -386,6 +386,9 @@ pub struct ForceFit {
     pub aic: f64,
     /// Residual evaluations of the optimiser (all starts).
     pub evaluations: usize,
+    /// The gradient test at the optimum: the largest `|J_kᵀ r|/(|J_k| |r|)` over the parameters
+    /// (at most [`GRADIENT_TOLERANCE`], or the residual is at rounding level).
+    pub gradient_cosine: f64,
     /// Parameters not determined by the data (relative standard error > 100 %).
     pub undetermined: Vec<&'static str>,
     /// Pairs of parameters correlated above 0.99 in magnitude, with the correlation.
@@ -436,6 +439,10 @@ struct PointValue {
 struct Branch {
     knots: Vec<(f64, f64)>,
 }
+
+/// The largest cosine between the residual and a column of the Jacobian at an accepted optimum
+/// (the gradient test; [`ForceFit::gradient_cosine`]).
+pub const GRADIENT_TOLERANCE: f64 = 1e-6;
 
 /// The leverage of one point above which a fit warns that it rests on that point.
 pub const LEVERAGE_WARNING: f64 = 0.5;
@@ -983,20 +990,48 @@ fn fit_model(
             Err(e) => last_error = Some(e),
         }
     }
-    let (params, _) = best.ok_or_else(|| {
+    let (mut params, _) = best.ok_or_else(|| {
         last_error.unwrap_or_else(|| Error::Numerical("the fit did not converge".into()))
     })?;
-    let mut problem = Curve {
-        setup,
-        data,
-        table,
-        weight,
-        params: params.clone(),
-        residuals: None,
-        jacobian: None,
-        failure: None,
+    // the optimum verified: the gradient Jᵀr vanishes (each column's cosine with the residual),
+    // unless the residual is at rounding level (noise-free data); a run that stopped short of
+    // it (MINPACK's relative-reduction test) is restarted from where it stopped, at most twice
+    let mut polish = 0;
+    let (r, j, v, gradient_cosine) = loop {
+        let mut problem = Curve {
+            setup,
+            data,
+            table,
+            weight,
+            params: params.clone(),
+            residuals: None,
+            jacobian: None,
+            failure: None,
+        };
+        let (r, j, v) = problem.evaluate()?;
+        let rn = r.norm();
+        let cosine = (0..j.ncols())
+            .map(|k| {
+                let col = j.column(k);
+                col.dot(&r).abs() / (col.norm() * rn).max(f64::MIN_POSITIVE)
+            })
+            .fold(0.0f64, f64::max);
+        if cosine <= GRADIENT_TOLERANCE || rn <= 1e-9 * (r.len() as f64).sqrt() {
+            break (r, j, v, cosine);
+        }
+        if polish == 2 {
+            return Err(Error::Numerical(format!(
+                "the {} fit stopped where the gradient does not vanish (largest cosine between \
+                 the residual and a column of the Jacobian {cosine:.1e} > \
+                 {GRADIENT_TOLERANCE:e}): not a verified optimum, no standard errors",
+                setup.model.name()
+            )));
+        }
+        polish += 1;
+        let (p, _, ev) = run(setup, data, table, weight, &params)?;
+        evaluations += ev;
+        params = p;
     };
-    let (r, j, v) = problem.evaluate()?;
     let values = setup.unpack(&params);
     let names = setup.names();
     let (m, np) = (r.len(), names.len());
@@ -1132,6 +1167,7 @@ fn fit_model(
         residuals,
         dof,
         evaluations,
+        gradient_cosine,
         undetermined: id.undetermined,
         strong_correlations: id.strong_correlations,
         warnings,
