@@ -47,10 +47,10 @@ pub(crate) enum Command {
     #[command(flatten)]
     Physical(physical::PhysicalCommand),
     /// Print the JSON Schema of a `--json` document (solution, contact, pulloff, fit,
-    /// similarity, collapse), or list the names.
+    /// force_curve, fit_force, similarity, collapse), or list the names.
     Schema {
-        /// The document: solution (cylinder, sphere), contact, pulloff, fit, similarity or
-        /// collapse. Without it, the names are listed.
+        /// The document: solution (cylinder, sphere), contact, pulloff, fit, force_curve,
+        /// fit_force, similarity or collapse. Without it, the names are listed.
         #[arg(value_name = "NAME")]
         name: Option<String>,
     },

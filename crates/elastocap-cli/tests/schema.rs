@@ -209,6 +209,7 @@ fn schema_command_prints_the_published_schemas() {
         "contact",
         "pulloff",
         "fit",
+        "fit_force",
         "similarity",
         "collapse",
     ] {

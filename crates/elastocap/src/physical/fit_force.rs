@@ -1020,11 +1020,17 @@ fn fit_model(
             break (r, j, v, cosine);
         }
         if polish == 2 {
+            let at = setup.unpack(&params);
+            let f = crate::format::number;
             return Err(Error::Numerical(format!(
                 "the {} fit stopped where the gradient does not vanish (largest cosine between \
                  the residual and a column of the Jacobian {cosine:.1e} > \
-                 {GRADIENT_TOLERANCE:e}): not a verified optimum, no standard errors",
-                setup.model.name()
+                 {GRADIENT_TOLERANCE:e}), at mu = {} Pa, gamma = {} N/m, W = {} J/m^2: not a \
+                 verified optimum (a parameter running to a bound?), no standard errors",
+                setup.model.name(),
+                f(at.shear_modulus),
+                f(at.surface_tension),
+                f(at.work_of_adhesion)
             )));
         }
         polish += 1;
@@ -1444,10 +1450,19 @@ pub fn fit_force_in(
                     )
                 })
                 .collect();
-            let hint = if options.surface_tension.is_none() {
-                " (the data may not determine gamma: fix it with --surface-tension)"
-            } else {
-                ""
+            let hint = match (options.surface_tension, options.work_of_adhesion) {
+                (None, None) => {
+                    " (the data may not determine gamma, or show no adhesion, W -> 0: fix \
+                     --surface-tension, or --work-of-adhesion 0 for a curve without adhesion)"
+                }
+                (None, Some(_)) => {
+                    " (the data may not determine gamma: fix it with --surface-tension)"
+                }
+                (Some(_), None) => {
+                    " (the data may show no adhesion, W -> 0: fix --work-of-adhesion 0 for a \
+                     curve without adhesion)"
+                }
+                (Some(_), Some(_)) => "",
             };
             let inner = match &e {
                 Error::Numerical(m) | Error::NoSolution(m) => m.clone(),
