@@ -22,7 +22,7 @@
 //! The universal functions `F_p, F_h, δ_p, δ_h` of `S` and their `d/d ln S` come from the
 //! load–contact fit's [`ResponseTable`] (Chebyshev panels in `ln S`, `S ∈ [1e-6, 1e6]`); no
 //! solver runs per data point. The root `ℓ_i` is found by a safeguarded Newton iteration in
-//! `ln ℓ` on a bracket of the branch (a scan of `δ` in steps of 0.3 in `ln ℓ` from above the
+//! `ln ℓ` on a bracket of the branch (a scan of `δ` in steps of 0.1 in `ln ℓ` from above the
 //! largest `d_i` down to `δ_c`, located as the root of `dδ/dℓ`, or to the smallest `d_i`).
 //!
 //! **Derivatives** (analytic, by implicit differentiation of `δ(ℓ_i; q) = d_i`, tested against
@@ -48,9 +48,9 @@
 //! indentation is taken as the controlled variable), by the Levenberg–Marquardt implementation
 //! of the `levenberg-marquardt` crate in `ln μ, ln W, ln γ` and `δ₀` (scaled by the indentation
 //! span of the data). Hertz starts from the linearisation `P^{2/3} = (16μR^{1/2}/3)^{2/3}(δ − δ₀)`
-//! over the loaded points, JKR from Hertz, the elastocapillary fit from JKR (and Hertz) with,
-//! for a free `γ`, several starts spread so that `S` at the typical contact `(R · span)^{1/2}`
-//! runs over 0.03 … 3; the best converged run is kept. A run that does not converge is an error,
+//! over the loaded points, JKR from Hertz, the elastocapillary fit from JKR (from Hertz if no
+//! run from JKR converges) with, for a free `γ`, several starts spread so that `S` at the
+//! typical contact `(R · span)^{1/2}` runs over 0.03 … 3; the best converged run is kept. A run that does not converge is an error,
 //! never a silent result: converged means MINPACK's tests, or no further improvement at a point
 //! whose gradient `Jᵀr` vanishes to rounding ([`crate::fit`]'s test).
 //!
@@ -448,7 +448,7 @@ pub const GRADIENT_TOLERANCE: f64 = 1e-6;
 pub const LEVERAGE_WARNING: f64 = 0.5;
 
 /// Step of the branch scan in `ln ℓ`.
-const SCAN_STEP: f64 = 0.3;
+const SCAN_STEP: f64 = 0.1;
 
 fn branch(
     table: &mut ResponseTable,
@@ -480,7 +480,7 @@ fn branch(
                 crate::format::number(gamma)
             )));
         }
-        t = (t + 2.0 * SCAN_STEP).min(t_hi);
+        t = (t + 0.5).min(t_hi);
         p = at(t)?;
     }
     let mut knots = vec![(t, p.indentation)];
@@ -545,14 +545,18 @@ fn on_branch(
             tb = t;
         }
         let slope = p.indentation_slope * t.exp();
-        let mut next = t - g / slope;
+        let step = g / slope;
+        if slope > 0.0 && step.abs() < 1e-14 * (1.0 + t.abs()) {
+            // converged at t (the Newton step is below rounding)
+            break;
+        }
+        let mut next = t - step;
         if !(slope > 0.0 && next > ta && next < tb) {
             next = 0.5 * (ta + tb);
         }
-        let done = (next - t).abs() < 1e-14 * (1.0 + t.abs()) || tb - ta < 1e-14;
         t = next;
         p = model_point(table, Indenter::Sphere, radius, mat, t.exp())?;
-        if done {
+        if tb - ta < 1e-14 * (1.0 + t.abs()) {
             break;
         }
     }
@@ -1404,7 +1408,8 @@ pub fn fit_force_in(
             }
         }
     };
-    // the elastocapillary fit, from JKR (or Hertz) and γ spread over S ~ 0.03 … 3
+    // the elastocapillary fit, from JKR (or, if no run from it converges, Hertz) and γ spread
+    // over S ~ 0.03 … 3
     let mut bases = Vec::new();
     if let Some(j) = &jkr {
         bases.push(j.values);
@@ -1413,8 +1418,7 @@ pub fn fit_force_in(
         work_of_adhesion: options.work_of_adhesion.unwrap_or(w_start),
         ..base
     });
-    let mut starts = Vec::new();
-    for b in &bases {
+    let starts_from = |b: &ForceParameters| -> Vec<ForceParameters> {
         let gammas: Vec<f64> = match options.surface_tension {
             Some(g) => vec![g],
             None => [0.03, 0.3, 3.0]
@@ -1422,65 +1426,76 @@ pub fn fit_force_in(
                 .map(|s| 2.0 * b.shear_modulus * ell * s / PI)
                 .collect(),
         };
-        for g in gammas {
-            let w = match options.work_of_adhesion {
-                Some(w) => w,
-                None => b.work_of_adhesion.clamp(1e-9 * g, g),
-            };
-            starts.push(ForceParameters {
+        gammas
+            .into_iter()
+            .map(|g| ForceParameters {
                 surface_tension: g,
-                work_of_adhesion: w,
+                work_of_adhesion: match options.work_of_adhesion {
+                    Some(w) => w,
+                    None => b.work_of_adhesion.clamp(1e-9 * g, g),
+                },
                 ..*b
-            });
-        }
+            })
+            .collect()
+    };
+    let mut first = fit_model(
+        setup(ForceModel::Elastocapillary),
+        data,
+        table,
+        &starts_from(&bases[0]),
+    );
+    if first.is_err() && bases.len() > 1 {
+        first = fit_model(
+            setup(ForceModel::Elastocapillary),
+            data,
+            table,
+            &starts_from(&bases[1]),
+        );
     }
-    let elastocapillary = fit_model(setup(ForceModel::Elastocapillary), data, table, &starts)
-        .map_err(|e| {
-            // the reason, and what the fits without surface tension found
-            let f = crate::format::number;
-            let beside: Vec<String> = [&hertz, &jkr]
-                .into_iter()
-                .flatten()
-                .map(|h| {
-                    format!(
-                        "{} gives mu = {} Pa, W = {} J/m^2",
-                        h.model.name(),
-                        f(h.values.shear_modulus),
-                        f(h.values.work_of_adhesion)
-                    )
-                })
-                .collect();
-            let hint = match (options.surface_tension, options.work_of_adhesion) {
-                (None, None) => {
-                    " (the data may not determine gamma, or show no adhesion, W -> 0: fix \
+    let elastocapillary = first.map_err(|e| {
+        // the reason, and what the fits without surface tension found
+        let f = crate::format::number;
+        let beside: Vec<String> = [&hertz, &jkr]
+            .into_iter()
+            .flatten()
+            .map(|h| {
+                format!(
+                    "{} gives mu = {} Pa, W = {} J/m^2",
+                    h.model.name(),
+                    f(h.values.shear_modulus),
+                    f(h.values.work_of_adhesion)
+                )
+            })
+            .collect();
+        let hint = match (options.surface_tension, options.work_of_adhesion) {
+            (None, None) => {
+                " (the data may not determine gamma, or show no adhesion, W -> 0: fix \
                      --surface-tension, or --work-of-adhesion 0 for a curve without adhesion)"
-                }
-                (None, Some(_)) => {
-                    " (the data may not determine gamma: fix it with --surface-tension)"
-                }
-                (Some(_), None) => {
-                    " (the data may show no adhesion, W -> 0: fix --work-of-adhesion 0 for a \
-                     curve without adhesion)"
-                }
-                (Some(_), Some(_)) => "",
-            };
-            let inner = match &e {
-                Error::Numerical(m) | Error::NoSolution(m) => m.clone(),
-                other => other.to_string(),
-            };
-            let msg = format!(
-                "the elastocapillary fit failed: {inner}{hint}{}",
-                if beside.is_empty() {
-                    String::new()
-                } else {
-                    format!("; beside it, {}", beside.join(", "))
-                }
-            );
-            match e {
-                Error::NoSolution(_) => Error::NoSolution(msg),
-                _ => Error::Numerical(msg),
             }
-        })?;
+            (None, Some(_)) => " (the data may not determine gamma: fix it with --surface-tension)",
+            (Some(_), None) => {
+                " (the data may show no adhesion, W -> 0: fix --work-of-adhesion 0 for a \
+                     curve without adhesion)"
+            }
+            (Some(_), Some(_)) => "",
+        };
+        let inner = match &e {
+            Error::Numerical(m) | Error::NoSolution(m) => m.clone(),
+            other => other.to_string(),
+        };
+        let msg = format!(
+            "the elastocapillary fit failed: {inner}{hint}{}",
+            if beside.is_empty() {
+                String::new()
+            } else {
+                format!("; beside it, {}", beside.join(", "))
+            }
+        );
+        match e {
+            Error::NoSolution(_) => Error::NoSolution(msg),
+            _ => Error::Numerical(msg),
+        }
+    })?;
     Ok(FitForceResult {
         elastocapillary,
         hertz,
