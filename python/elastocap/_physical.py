@@ -22,10 +22,13 @@ __all__ = [
     "Contact",
     "ElastocapWarning",
     "Fit",
+    "FitForce",
     "ForceCurve",
+    "ForceFit",
     "PullOff",
     "contact",
     "fit",
+    "fit_force",
     "force_curve",
     "pulloff",
 ]
