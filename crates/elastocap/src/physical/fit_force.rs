@@ -1030,11 +1030,17 @@ fn fit_model(
                 "the {} fit stopped where the gradient does not vanish (largest cosine between \
                  the residual and a column of the Jacobian {cosine:.1e} > \
                  {GRADIENT_TOLERANCE:e}), at mu = {} Pa, gamma = {} N/m, W = {} J/m^2: not a \
-                 verified optimum (a parameter running to a bound?), no standard errors",
+                 verified optimum (a parameter running to a bound?{}), no standard errors",
                 setup.model.name(),
                 f(at.shear_modulus),
                 f(at.surface_tension),
-                f(at.work_of_adhesion)
+                f(at.work_of_adhesion),
+                if setup.segment == CurveSegment::Retract && v.iter().any(|p| !p.in_contact) {
+                    " or the pull-off pinned at a data point, where the model force jumps to 0: \
+                     fit the retract curve down to a little above the pull-off"
+                } else {
+                    ""
+                }
             )));
         }
         polish += 1;
