@@ -13,7 +13,8 @@ trap 'rm -rf "$venv"' EXIT
 echo "== fresh venv ($("$python" --version 2>&1)) in $venv"
 "$python" -m venv "$venv"
 py="$venv/bin/python"
-"$py" -m pip install --quiet --disable-pip-version-check maturin pytest numpy matplotlib
+# afmformats: the AFM reader whose datasets elastocap.afm converts (tests/python/test_afm.py)
+"$py" -m pip install --quiet --disable-pip-version-check maturin pytest numpy matplotlib afmformats
 
 echo "== cargo build --release -p elastocap-cli (the CLI the tests compare with)"
 cargo build --release -p elastocap-cli

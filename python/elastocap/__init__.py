@@ -56,6 +56,7 @@ from ._physical import (
     force_curve,
     pulloff,
 )
+from . import afm
 
 __all__ = [
     "ADHESION_RANGE",
@@ -84,4 +85,5 @@ __all__ = [
     "similarity",
     "sphere",
     "sweep",
+    "afm",
 ]
