@@ -56,7 +56,7 @@ from ._physical import (
     force_curve,
     pulloff,
 )
-from . import afm
+from . import afm  # noqa: F401  (the submodule elastocap.afm: afmformats datasets to fit_force)
 
 __all__ = [
     "ADHESION_RANGE",
@@ -85,5 +85,4 @@ __all__ = [
     "similarity",
     "sphere",
     "sweep",
-    "afm",
 ]

@@ -31,6 +31,11 @@
 //!   `δ_L = δ̂ ℓ²/R + (f/(2πμ)) ln(L/ℓ)`, exact up to `O((ℓ/L)²)`. Displacement control of the
 //!   cylinder needs `L` ([`Options::reference_length`]): without it the reference would move
 //!   with the contact.
+//! * **Where the values come from.** On the half-space at the default step (no
+//!   [`Options::step`]) every value along the family (`F`, `δ̂`, their estimates) is read from
+//!   the precomputed universal functions of [`crate::universal`]: the solver's values on both
+//!   grids of its estimate, interpolated in `ln S` to ~1e-14, so that "a solve" in the method
+//!   descriptions below costs ~1 µs. With a step given, and on a layer, each is solved.
 //! * **Range.** The solver supports `S ∈ [1e-6, 1e6]`, i.e. `ℓ ∈ [s/1e6, s/1e-6]`
 //!   ([`Material::size_range`]). Beyond `S = 1e6` the pull-off search under load control uses the
 //!   liquid asymptote of the load ([`liquid_load`], error bound included); every other quantity
