@@ -10,22 +10,9 @@ use elastocap::fit::{
 };
 use elastocap::physical::{Indenter, Material};
 
-/// A deterministic normal generator (64-bit LCG + Box–Muller).
-struct Normal(u64);
-
-impl Normal {
-    fn uniform(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        ((self.0 >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn sample(&mut self) -> f64 {
-        let (a, b) = (self.uniform(), self.uniform());
-        (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
-    }
-}
+#[path = "support/normal.rs"]
+mod normal;
+use normal::Normal;
 
 /// The kind of scatter added to the synthetic loads.
 #[derive(Clone, Copy, Debug, PartialEq)]

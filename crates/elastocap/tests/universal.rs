@@ -13,18 +13,9 @@ use elastocap::{Condition, Model, Problem};
 
 const INDENTERS: [Indenter; 2] = [Indenter::Cylinder, Indenter::Sphere];
 
-/// A small deterministic generator (64-bit LCG, top 53 bits).
-struct Lcg(u64);
-
-impl Lcg {
-    fn uniform(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+#[path = "support/normal.rs"]
+mod normal;
+use normal::Normal;
 
 /// Regenerating the table from the solver gives the committed one: every coefficient within
 /// 1/1000 of its series' interpolation bound (which is at least 16 ε times the series' size, so
@@ -70,7 +61,7 @@ fn committed_tables_are_the_generated_ones() {
 /// measured at) the table is within its interpolation bound of the solver, for all eight series.
 #[test]
 fn interpolation_bounds_hold_at_random_points() {
-    let mut rng = Lcg(20261215);
+    let mut rng = Normal(20261215);
     for indenter in INDENTERS {
         let table = half_space(indenter).unwrap();
         let mut worst = 0.0f64;
