@@ -327,32 +327,36 @@ impl Family {
         Ok(self.load_value(l, liquid)?.load * self.material.load_scale(self.indenter, l))
     }
 
-    /// The full solution at `ℓ` (fine grid, with its coarse-grid error estimate).
-    pub(super) fn point(&self, l: f64) -> Result<Point> {
-        self.point_with(l, true)
+    /// The point at `ℓ` from the table, where the family is tabulated; it counts its unknowns
+    /// only when asked (0 otherwise). `ℓ` is assumed checked.
+    fn tabulated_point(&self, l: f64, count: bool) -> Result<Option<Point>> {
+        let Some((v, coarse, s, a)) = self.tabulated(l)? else {
+            return Ok(None);
+        };
+        Problem::new(self.model_at(l), s, Condition::Adhesion(a))?;
+        // on the coarse series the estimates are those of the fine one's difference (the
+        // coarse grid's own estimate would need a third grid; only its values are used)
+        let (f, d) = if coarse {
+            (v.coarse_load(a), v.coarse_indentation(a))
+        } else {
+            (v.load(a), v.indentation(a))
+        };
+        Ok(Some(Point {
+            tension: s,
+            adhesion: a,
+            load_number: f,
+            load_number_error: v.load_error(a),
+            indentation_number: d,
+            indentation_number_error: v.indentation_error(a),
+            unknowns: if count { self.unknowns_at(l, s) } else { 0 },
+        }))
     }
 
-    /// [`Self::point`]; a tabulated point counts its unknowns only when asked (0 otherwise).
-    fn point_with(&self, l: f64, count: bool) -> Result<Point> {
+    /// The full solution at `ℓ` (fine grid, with its coarse-grid error estimate).
+    pub(super) fn point(&self, l: f64) -> Result<Point> {
         self.check_size(l)?;
-        if let Some((v, coarse, s, a)) = self.tabulated(l)? {
-            Problem::new(self.model_at(l), s, Condition::Adhesion(a))?;
-            // on the coarse series the estimates are those of the fine one's difference (the
-            // coarse grid's own estimate would need a third grid; only its values are used)
-            let (f, d) = if coarse {
-                (v.coarse_load(a), v.coarse_indentation(a))
-            } else {
-                (v.load(a), v.indentation(a))
-            };
-            return Ok(Point {
-                tension: s,
-                adhesion: a,
-                load_number: f,
-                load_number_error: v.load_error(a),
-                indentation_number: d,
-                indentation_number_error: v.indentation_error(a),
-                unknowns: if count { self.unknowns_at(l, s) } else { 0 },
-            });
+        if let Some(p) = self.tabulated_point(l, true)? {
+            return Ok(p);
         }
         let (s, a) = self.numbers(l);
         let opts = self.options.solver(self.indenter);
@@ -424,8 +428,7 @@ impl Family {
         // the value only: the fine solution of `point` (the same numbers) without its coarse
         // error estimate
         self.check_size(l)?;
-        if self.tabulated(l)?.is_some() {
-            let p = self.point_with(l, false)?;
+        if let Some(p) = self.tabulated_point(l, false)? {
             let load = p.load_number * self.material.load_scale(self.indenter, l);
             return Ok((load, self.indentation(l, &p).0));
         }

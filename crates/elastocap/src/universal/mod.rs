@@ -173,9 +173,7 @@ impl Values {
 
     /// The estimated absolute error of [`Self::indentation`] (module docs).
     pub fn indentation_error(&self, a: f64) -> f64 {
-        (self.indentation(a) - self.coarse_indentation(a)).abs()
-            + self.interpolation_bound(2, a)
-            + self.indentation_roundoff(a)
+        self.indentation_error_between(a, a)
     }
 }
 
