@@ -194,7 +194,7 @@ fn taylor_panels() -> &'static [TaylorPanel] {
             let hi = 2.0 * c - lo;
             let mut coefficients = [[0.0; 4]; PANEL_TERMS];
             for (f, series) in a.iter().enumerate() {
-                for k in 0..PANEL_TERMS {
+                for (k, row) in coefficients.iter_mut().enumerate() {
                     // Σ_{n≥k} a_n C(n,k) c^{n−k}, C(n,k) c^{n−k} by its ratio in n
                     let (mut w, mut sum) = (1.0f64, 0.0f64);
                     for (n, &an) in series.iter().enumerate().skip(k) {
@@ -203,7 +203,7 @@ fn taylor_panels() -> &'static [TaylorPanel] {
                         }
                         sum += an * w;
                     }
-                    coefficients[k][f] = sum;
+                    row[f] = sum;
                 }
             }
             panels.push(TaylorPanel {
