@@ -455,6 +455,96 @@ fn derived_quantities_are_reported_by_the_inputs() {
     );
 }
 
+/// `pulloff-sweep --thickness-ratio t/l*`: the universal curve on a layer. Every row solved,
+/// not the half-space's numbers, the same for any thread count; the layer's flags need
+/// `--thickness-ratio` and are checked.
+#[test]
+fn pulloff_sweep_on_a_layer() {
+    let sweep = |extra: &[&str]| {
+        let mut args = vec![
+            "pulloff-sweep",
+            "--geometry",
+            "cylinder",
+            "--omega-min",
+            "1e-2",
+            "--omega-max",
+            "1",
+            "--points",
+            "3",
+        ];
+        args.extend_from_slice(extra);
+        let text = String::from_utf8(ok(&args).stdout).unwrap();
+        text.lines()
+            .skip(1)
+            .map(|l| l.split(',').map(String::from).collect::<Vec<_>>())
+            .collect::<Vec<_>>()
+    };
+    let layer = sweep(&[
+        "--thickness-ratio",
+        "0.5",
+        "--base",
+        "sliding",
+        "--poisson",
+        "0.3",
+    ]);
+    let half = sweep(&[]);
+    assert_eq!(layer.len(), 3);
+    for (l, h) in layer.iter().zip(&half) {
+        assert_eq!(l[7], "ok", "{l:?}");
+        assert_eq!(l[6], "false");
+        let (rl, rh): (f64, f64) = (l[1].parse().unwrap(), h[1].parse().unwrap());
+        assert!(
+            rl < 0.0 && (rl - rh).abs() > 1e-3 * rh.abs(),
+            "{rl} vs {rh}"
+        );
+    }
+    assert_eq!(
+        layer,
+        sweep(&[
+            "--thickness-ratio",
+            "0.5",
+            "--base",
+            "sliding",
+            "--poisson",
+            "0.3",
+            "--threads",
+            "2"
+        ])
+    );
+    fails_with(
+        &[
+            "pulloff-sweep",
+            "--geometry",
+            "cylinder",
+            "--base",
+            "bonded",
+        ],
+        "--thickness-ratio",
+    );
+    fails_with(
+        &[
+            "pulloff-sweep",
+            "--geometry",
+            "cylinder",
+            "--thickness-ratio",
+            "1",
+            "--poisson",
+            "0.7",
+        ],
+        "--poisson 0.7",
+    );
+    fails_with(
+        &[
+            "pulloff-sweep",
+            "--geometry",
+            "cylinder",
+            "--thickness-ratio",
+            "0",
+        ],
+        "--thickness-ratio",
+    );
+}
+
 /// `pulloff-sweep --threads N` gives the same CSV, byte for byte, for any N.
 #[test]
 fn pulloff_sweep_is_the_same_for_any_thread_count() {

@@ -168,3 +168,87 @@ fn bad_layers_are_refused() {
     .unwrap_err();
     assert!(e.to_string().contains("too thin"), "{e}");
 }
+
+/// The pull-off against ω on a layer (`pull_off_against_omega_on`, the `pulloff-sweep
+/// --thickness-ratio` of the CLI) depends on the material only through ω and `t/ℓ_*`: the gel
+/// (R = 1 mm, μ = 1 kPa) on a layer of `t = 0.5 ℓ_*` and the sweep's canonical material
+/// (R = μ = 1) at the gel's ω give the same `f_c/f_JKR` and `ℓ_c/ℓ_*` within their estimates,
+/// for both geometries and both bases; a pull-off beyond S = 1e6 on a layer is refused (the
+/// liquid asymptote is the half-space's), and a bad ratio is named.
+#[test]
+fn pull_off_against_omega_on_a_layer_depends_on_omega_and_t_over_l_star_only() {
+    let m = gel();
+    for (indenter, base) in [
+        (Indenter::Cylinder, Base::Bonded),
+        (Indenter::Cylinder, Base::Sliding),
+        (Indenter::Sphere, Base::Bonded),
+    ] {
+        let l_star = m.reference_size(indenter);
+        let ratio = 0.5;
+        let o = on_layer(ratio * l_star, base, 0.5);
+        let gel = pull_off(indenter, &m, Control::Load, &o).unwrap();
+        let layer = ScaledLayer {
+            thickness_ratio: ratio,
+            base,
+            poisson: 0.5,
+        };
+        let sweep =
+            pull_off_against_omega_on(indenter, Control::Load, gel.omega, None, None, Some(layer))
+                .unwrap();
+        let (r_gel, r_sweep) = (
+            gel.force / gel.jkr_force.abs(),
+            sweep.force / sweep.jkr_force.abs(),
+        );
+        let allowed = (gel.force_error / gel.jkr_force.abs()
+            + sweep.force_error / sweep.jkr_force.abs())
+        .max(1e-14);
+        assert!(
+            (r_gel - r_sweep).abs() <= allowed,
+            "{indenter:?} {base:?}: {r_gel} vs {r_sweep} (allowed {allowed:e})"
+        );
+        let sweep_l_star = 0.1 * gel.omega.sqrt();
+        let (s_gel, s_sweep) = (gel.contact_size / l_star, sweep.contact_size / sweep_l_star);
+        let allowed =
+            gel.contact_size_error / l_star + sweep.contact_size_error / sweep_l_star + 1e-12;
+        assert!(
+            (s_gel - s_sweep).abs() <= allowed,
+            "{indenter:?} {base:?}: contact {s_gel} vs {s_sweep} (allowed {allowed:e})"
+        );
+        // a thin layer changes the pull-off: not the half-space's number
+        let half = pull_off_against_omega(indenter, Control::Load, gel.omega, None, None).unwrap();
+        assert!((half.force / half.jkr_force.abs() - r_sweep).abs() > 1e3 * allowed);
+    }
+    // ω = 100: the cylinder's load-control pull-off lies beyond S = 1e6
+    let layer = ScaledLayer {
+        thickness_ratio: 1.0,
+        base: Base::Bonded,
+        poisson: 0.5,
+    };
+    let e = pull_off_against_omega_on(
+        Indenter::Cylinder,
+        Control::Load,
+        100.0,
+        None,
+        None,
+        Some(layer),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("not used on a layer"), "{e}");
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let e = pull_off_against_omega_on(
+            Indenter::Cylinder,
+            Control::Load,
+            1.0,
+            None,
+            None,
+            Some(ScaledLayer {
+                thickness_ratio: bad,
+                ..layer
+            }),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("t/l_*"), "{e}");
+    }
+}

@@ -8,7 +8,7 @@ use crate::output::{
 };
 use anyhow::{bail, Result};
 use clap::{Args, ValueEnum};
-use elastocap::physical::{pull_off, pull_off_against_omega, Control, Indenter};
+use elastocap::physical::{pull_off, pull_off_against_omega_on, Control, Indenter, ScaledLayer};
 use elastocap::report::{self, PullOffReport};
 use elastocap_figures::physical::{sweep_chart, SweepCurve};
 use std::path::PathBuf;
@@ -52,6 +52,27 @@ pub struct SweepArgs {
     #[arg(long = "reference-ratio", value_name = "L/l*", allow_hyphen_values = true,
           value_parser = parse_positive)]
     reference_ratio: Option<f64>,
+    /// An elastic layer on a rigid base instead of the half-space, of thickness t in units of
+    /// l_* (the reference of --reference-ratio): on a layer the universal curve depends on
+    /// omega and t/l_* (docs/layers.md). f_JKR stays the half-space JKR force. Every pull-off is
+    /// solved (seconds each; --threads helps).
+    #[arg(long = "thickness-ratio", value_name = "t/l*", allow_hyphen_values = true,
+          value_parser = parse_positive)]
+    thickness_ratio: Option<f64>,
+    /// The layer's interface with its base: bonded (no slip, default) or sliding
+    /// (frictionless). Needs --thickness-ratio.
+    #[arg(long, value_name = "BASE", requires = "thickness_ratio",
+          value_parser = crate::args::base_parser())]
+    base: Option<elastocap::model::layer::Base>,
+    /// Poisson ratio nu of the layer, in [0, 0.49] or exactly 0.5 (default 0.5,
+    /// incompressible). Needs --thickness-ratio.
+    #[arg(
+        long,
+        value_name = "NU",
+        requires = "thickness_ratio",
+        allow_hyphen_values = true
+    )]
+    poisson: Option<f64>,
     /// Sinc step h of the solver (default: 0.3 cylinder, 0.2 sphere, read from the precomputed
     /// tables of the solver; given, even the default value, every contact is solved directly).
     #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
@@ -162,6 +183,20 @@ pub fn sweep(args: SweepArgs) -> Result<()> {
             );
         }
     }
+    let layer = match args.thickness_ratio {
+        None => None,
+        Some(ratio) => {
+            let poisson = args.poisson.unwrap_or(0.5);
+            if let Err(e) = elastocap::model::layer::check_poisson(poisson) {
+                bail!("invalid --poisson {}: {e}", human(poisson));
+            }
+            Some(ScaledLayer {
+                thickness_ratio: ratio,
+                base: args.base.unwrap_or(elastocap::model::layer::Base::Bonded),
+                poisson,
+            })
+        }
+    };
     if args.omega_min > args.omega_max {
         bail!(
             "invalid --omega-min {} > --omega-max {}: need omega-min <= omega-max",
@@ -218,7 +253,9 @@ pub fn sweep(args: SweepArgs) -> Result<()> {
     let results = elastocap::numerics::parallel::map_in_order(
         &tasks,
         args.threads as usize,
-        |&(control, w)| pull_off_against_omega(ind, control, w, args.reference_ratio, args.step),
+        |&(control, w)| {
+            pull_off_against_omega_on(ind, control, w, args.reference_ratio, args.step, layer)
+        },
         &|n| {
             if let Some(b) = &bar {
                 b.set_position(n as u64);

@@ -198,7 +198,8 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
     let ind = family.indenter;
     let (lo, hi) = family.size_range();
     let l_star = m.reference_size(ind);
-    let liquid = control == Control::Load;
+    // the liquid asymptote beyond S = 1e6 is the half-space's: not on a layer
+    let liquid = control == Control::Load && family.options.layer.is_none();
     // JKR estimates of the pull-off size: load control ℓ_c/ℓ_* = 1/2 (sphere), 32^{-1/3}
     // (cylinder); displacement control smaller by 3^{-2/3} (sphere).
     let jkr = ind.jkr_pull_off_size_ratio(control == Control::Displacement) * l_star;
@@ -268,9 +269,21 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
                 if liquid && ind == Indenter::Cylinder {
                     return cylinder_liquid_pull_off(family);
                 }
+                // on a layer the floor is S = 1e6 or T = t/l = 1e4, whichever is reached first
+                let why = match family.options.layer {
+                    Some(layer) if l_floor > m.size_range().0 * (1.0 + 1e-12) => format!(
+                        "the thickness number t/l > 1e4 of the layer t = {:e} m, outside the \
+                         solver's range [0.01, 1e4]",
+                        layer.thickness
+                    ),
+                    Some(_) => "S > 1e6, outside the solver's range [1e-6, 1e6]; the liquid \
+                                asymptote is the half-space's, not used on a layer"
+                        .to_string(),
+                    None => "S > 1e6, outside the solver's range [1e-6, 1e6]".to_string(),
+                };
                 return Err(Error::NoSolution(format!(
-                    "the {} pull-off of this {} lies at a contact size below {:e} m (S > 1e6, \
-                     outside the solver's range [1e-6, 1e6]); omega = {:e}",
+                    "the {} pull-off of this {} lies at a contact size below {:e} m ({why}); \
+                     omega = {:e}",
                     control.name(),
                     ind.name(),
                     l_floor,
@@ -509,12 +522,50 @@ pub fn pull_off_against_omega(
     reference_ratio: Option<f64>,
     step: Option<f64>,
 ) -> Result<PullOff> {
+    pull_off_against_omega_on(indenter, control, omega, reference_ratio, step, None)
+}
+
+/// A layer in the units of a pull-off sweep: thickness `t = thickness_ratio · ℓ_*`, with
+/// `ℓ_*³ = k W R²/μ` ([`Indenter::reference_size_coefficient`]: `k = 16/π` for the cylinder,
+/// `9π/4` for the sphere; `ℓ_*` is `2^{1/3}` times the half-space JKR contact size at zero load).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScaledLayer {
+    /// `t/ℓ_*`, positive and finite.
+    pub thickness_ratio: f64,
+    /// The interface with the base.
+    pub base: crate::model::layer::Base,
+    /// Poisson ratio `ν` (`[0, 0.49]` or exactly 0.5).
+    pub poisson: f64,
+}
+
+/// [`pull_off_against_omega`], on the half-space (`layer = None`) or on an elastic layer of
+/// thickness `t/ℓ_*` given. On a layer the dimensionless pull-off depends on ω and `t/ℓ_*`
+/// (and `ν`, the base) only: with lengths in units of `ℓ_*`, `S = (π/2) ω ℓ_*/ℓ`,
+/// `A² ∝ (ℓ_*/ℓ)²/ω` and `T = (t/ℓ_*)(ℓ_*/ℓ)`. `f_JKR` is still the half-space JKR force.
+pub fn pull_off_against_omega_on(
+    indenter: Indenter,
+    control: Control,
+    omega: f64,
+    reference_ratio: Option<f64>,
+    step: Option<f64>,
+    layer: Option<ScaledLayer>,
+) -> Result<PullOff> {
     crate::error::check_range(
         "omega (elastocapillary number)",
         omega,
         OMEGA_RANGE.0,
         OMEGA_RANGE.1,
     )?;
+    if let Some(layer) = &layer {
+        if !(layer.thickness_ratio.is_finite() && layer.thickness_ratio > 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "t/l_* (layer thickness over the JKR size)",
+                value: layer.thickness_ratio,
+                range: "positive and finite".into(),
+            });
+        }
+        crate::model::layer::check_poisson(layer.poisson)?;
+    }
     let gamma = 0.1 * omega.powf(1.5);
     // ω = γ/(μ ℓ_*), ℓ_*³ = k W R²/μ
     let l_star = gamma / omega;
@@ -523,7 +574,11 @@ pub fn pull_off_against_omega(
     let options = Options {
         step,
         reference_length: reference_ratio.map(|r| r * l_star),
-        layer: None,
+        layer: layer.map(|l| Layer {
+            thickness: l.thickness_ratio * l_star,
+            base: l.base,
+            poisson: l.poisson,
+        }),
     };
     pull_off(indenter, &material, control, &options)
 }
