@@ -225,10 +225,21 @@ pub struct Layer {
 }
 
 impl Layer {
-    /// The dimensionless substrate at contact size `ℓ`: thickness number `T = t/ℓ`.
+    /// The dimensionless substrate at contact size `ℓ`: thickness number `T = t/ℓ` (moved onto
+    /// an end of [`crate::model::cylinder_layer::THICKNESS_RANGE`] when it misses it by rounding
+    /// only, 1e-12 relative: the ends of a family's size range are `t/T_max`, `t/T_min`).
     pub fn substrate_at(&self, contact_size: f64) -> crate::model::Substrate {
+        let (lo, hi) = crate::model::cylinder_layer::THICKNESS_RANGE;
+        let t = self.thickness / contact_size;
+        let t = if t < lo && t >= lo * (1.0 - 1e-12) {
+            lo
+        } else if t > hi && t <= hi * (1.0 + 1e-12) {
+            hi
+        } else {
+            t
+        };
         crate::model::Substrate::Layer {
-            thickness: self.thickness / contact_size,
+            thickness: t,
             base: self.base,
             poisson: self.poisson,
         }
