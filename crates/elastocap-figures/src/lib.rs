@@ -2,7 +2,7 @@
 //!
 //! The five figures of Karpitschka, van Wijngaarden & Snoeijer, *Surface tension regularizes
 //! the crack singularity of adhesive contacts*, recomputed from elastocap's numerics, and a
-//! sixth beyond the paper (the contact on an elastic layer, docs/layers.md). The paper's
+//! sixth beyond the paper (contact and pull-off on an elastic layer, docs/layers.md). The paper's
 //! captions are the specification; each figure is written as
 //!
 //! * `figN.svg` — the master, drawn with plotters' SVG backend (text in DejaVu Sans, with
@@ -54,8 +54,9 @@ pub use fig3::{
 pub use fig4::{fig4_data, scale_curves, Fig4Data, ScaledCurve, COLLAPSE_WINDOW};
 pub use fig5::{fig5_data, jkr_sphere_load, Fig5Data};
 pub use fig6::{
-    fig6_data, lubrication_inverse_adhesion, winkler_inverse_adhesion, Fig6Data, LayerCurve,
-    LAYER_TENSIONS,
+    fig6_data, lubrication_inverse_adhesion, sphere_lubrication_inverse_adhesion,
+    sphere_winkler_inverse_adhesion, thin_layer_pull_off_ratio, winkler_inverse_adhesion, Fig6Data,
+    LayerCurve, PullOffCurve, ThinPullOff, LAYER_TENSIONS, PULL_OFF_OMEGAS, PULL_OFF_RATIOS,
 };
 pub use output::{gallery_section, write_all, FILE_NAMES};
 pub use render::{font_faces, rendered_text_nodes, svg_to_png};

@@ -248,42 +248,112 @@ fn power_law_fit() {
 }
 
 /// Fig. 6 (the contact on a layer): thick layers reach the half-space, thin ones the JKR laws on
-/// a thin layer (lubrication, Winkler), and a thicker layer always gives a larger contact.
+/// a thin layer (lubrication, Winkler), and a thicker layer always gives a larger contact; both
+/// geometries. The pull-off panels: thick layers give the half-space's pull-off at each ω, a
+/// thinner layer always pulls off at a larger force, and the thinnest approach the thin-layer
+/// JKR laws (the gap to the law shrinks as the layer thins).
 #[test]
 fn fig6_layers() {
     use elastocap::model::layer::Base;
+    use elastocap::Indenter;
     let d = fig6_data().unwrap();
     assert_eq!(d.curves.len(), 6);
-    for c in &d.curves {
-        let (t_last, last) = *c.points.last().unwrap();
-        assert_eq!(t_last, 1e4);
+    assert_eq!(d.sphere_curves.len(), 6);
+    for (indenter, curves) in [
+        (Indenter::Cylinder, &d.curves),
+        (Indenter::Sphere, &d.sphere_curves),
+    ] {
+        for c in curves {
+            let (t_last, last) = *c.points.last().unwrap();
+            assert_eq!(t_last, 1e4);
+            assert!(
+                (last / c.half_space - 1.0).abs() < 1e-6,
+                "{indenter:?} {} S {}: {last} vs {}",
+                c.base,
+                c.tension,
+                c.half_space
+            );
+            for w in c.points.windows(2) {
+                // to the solver's accuracy (1e-8; ~2e-9 at T = 1e4 on the incompressible layer)
+                assert!(
+                    w[1].1 >= w[0].1 * (1.0 - 1e-8),
+                    "{indenter:?} {} S {}: {w:?}",
+                    c.base,
+                    c.tension
+                );
+            }
+            if c.tension == LAYER_TENSIONS[0] {
+                // T = 0.01: measured 4.0 % (cylinder) and 5.0 % (sphere) from the lubrication
+                // law, 0.5 % from Winkler's
+                let (t, v) = c.points[0];
+                let (law, tol) = match (indenter, c.base) {
+                    (Indenter::Cylinder, Base::Bonded) => {
+                        (lubrication_inverse_adhesion(c.tension, t), 0.06)
+                    }
+                    (Indenter::Cylinder, Base::Sliding) => {
+                        (winkler_inverse_adhesion(c.tension, t), 0.01)
+                    }
+                    (Indenter::Sphere, Base::Bonded) => {
+                        (sphere_lubrication_inverse_adhesion(c.tension, t), 0.06)
+                    }
+                    (Indenter::Sphere, Base::Sliding) => {
+                        (sphere_winkler_inverse_adhesion(c.tension, t), 0.01)
+                    }
+                };
+                assert!(
+                    (v / law - 1.0).abs() < tol,
+                    "{indenter:?} {} T {t}: {v} vs {law}",
+                    c.base
+                );
+            }
+        }
+    }
+    assert_eq!(
+        d.pull_off.len(),
+        2 * 2 * PULL_OFF_OMEGAS.len(),
+        "both geometries and bases per omega"
+    );
+    for c in &d.pull_off {
+        let tag = format!("{:?} {} omega {}", c.indenter, c.base, c.omega);
+        let (_, last) = *c.points.last().unwrap();
+        // t = 30 l_*: the half-space to 1e-4 (measured)
         assert!(
-            (last / c.half_space - 1.0).abs() < 1e-6,
-            "{} S {}: {last} vs {}",
-            c.base,
-            c.tension,
+            (last / c.half_space - 1.0).abs() < 1e-3,
+            "{tag}: {last} vs {}",
             c.half_space
         );
         for w in c.points.windows(2) {
-            // to the solver's accuracy (1e-8; ~2e-9 at T = 1e4 on the incompressible layer)
-            assert!(
-                w[1].1 >= w[0].1 * (1.0 - 1e-8),
-                "{} S {}: {w:?}",
-                c.base,
-                c.tension
-            );
+            assert!(w[1].1 < w[0].1 * (1.0 + 1e-8), "{tag}: {w:?}");
         }
-        if c.tension == LAYER_TENSIONS[0] {
-            let (t, v) = c.points[0];
-            let (law, tol) = match c.base {
-                Base::Bonded => (lubrication_inverse_adhesion(c.tension, t), 0.06),
-                Base::Sliding => (winkler_inverse_adhesion(c.tension, t), 0.01),
+        if c.omega == PULL_OFF_OMEGAS[0] {
+            let gap = |i: usize| {
+                let (r, v) = c.points[i];
+                (v / thin_layer_pull_off_ratio(c.indenter, c.base, c.omega, r) - 1.0).abs()
             };
             assert!(
-                (v / law - 1.0).abs() < tol,
-                "{} T {t}: {v} vs {law}",
-                c.base
+                gap(0) < gap(1) && gap(1) < gap(2),
+                "{tag}: {} {} {}",
+                gap(0),
+                gap(1),
+                gap(2)
             );
+            // the cylinder's are close at t = 0.03 l_*: measured 0.9 % (bonded), 0.002 %
+            // (sliding)
+            if c.indenter == Indenter::Cylinder {
+                assert!(gap(0) < 0.02, "{tag}: {}", gap(0));
+            }
+        }
+    }
+    // the thin-layer laws: the sphere's tend to 2 and 4/3 of the JKR force
+    for thin in &d.thin_pull_off {
+        if thin.indenter == Indenter::Sphere {
+            let want = match thin.base {
+                Base::Bonded => 2.0,
+                Base::Sliding => 4.0 / 3.0,
+            };
+            for &(_, v) in &thin.points {
+                assert!((v - want).abs() < 1e-12, "{v} vs {want}");
+            }
         }
     }
 }
