@@ -79,6 +79,14 @@ const SAME: &[(&str, &[&str])] = &[
             "--points", "5",
         ],
     ),
+    (
+        "/api/v1/pulloff-sweep?geometry=cylinder&thickness-ratio=0.5&base=sliding&poisson=0.3&omega-min=1e-2&omega-max=1&points=2",
+        &[
+            "pulloff-sweep", "--geometry", "cylinder", "--thickness-ratio", "0.5", "--base",
+            "sliding", "--poisson", "0.3", "--omega-min", "1e-2", "--omega-max", "1",
+            "--points", "2",
+        ],
+    ),
     ("/api/v1/schema?name=contact", &["schema", "contact"]),
 ];
 
