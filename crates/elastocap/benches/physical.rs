@@ -5,13 +5,15 @@
 //! `contact` (`contact_at_load` at zero load and at 30 times the JKR pull-off force), `pulloff` (load and displacement control),
 //! `curve` (`load_curve`, 200 points), `fit` (9 synthetic points, γ free) and `pulloff-sweep`
 //! (`pull_off_against_omega` over 50 ω in [1e-4, 1e4], per control) and `force-curve`
-//! (`force_curve`, 200 indentations).
+//! (`force_curve`, 200 indentations). On a film (`physical_layer`): a bonded incompressible layer
+//! t = 100 µm under the R = 1 mm material, `contact` at zero load, `pulloff` under load control
+//! and `curve` (50 points), both geometries.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use elastocap::fit::{fit, model_curve, FitData, FitOptions};
 use elastocap::physical::{
     contact_at_load, force_curve, load_curve, pull_off, pull_off_against_omega, Control,
-    CurveOptions, ForceCurveOptions, Indenter, Material, Options,
+    CurveOptions, ForceCurveOptions, Indenter, Layer, Material, Options,
 };
 use std::hint::black_box;
 use std::time::Duration;
@@ -153,5 +155,41 @@ fn force_curves(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, commands, fits, sweeps, force_curves);
+/// The commands on a film: a bonded incompressible layer of t = 100 µm (T = t/ℓ ≈ 0.5–2 at the
+/// contacts of the R = 1 mm material), solved directly (no tables exist for layers).
+fn layer_commands(c: &mut Criterion) {
+    let mut group = c.benchmark_group("physical_layer");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(100))
+        .measurement_time(Duration::from_secs(10));
+    let (_, m) = materials()[0];
+    let o = Options {
+        layer: Some(Layer {
+            thickness: 1e-4,
+            base: elastocap::model::layer::Base::Bonded,
+            poisson: 0.5,
+        }),
+        ..Options::default()
+    };
+    for indenter in [Indenter::Cylinder, Indenter::Sphere] {
+        let id = |what: &str| format!("{what}/{}", indenter.name());
+        group.bench_function(id("contact_zero_load"), |b| {
+            b.iter(|| contact_at_load(indenter, black_box(&m), 0.0, &o).unwrap())
+        });
+        group.bench_function(id("pulloff_load"), |b| {
+            b.iter(|| pull_off(indenter, black_box(&m), Control::Load, &o).unwrap())
+        });
+        let curve = CurveOptions {
+            points: 50,
+            ..CurveOptions::default()
+        };
+        group.bench_function(id("curve_50"), |b| {
+            b.iter(|| load_curve(indenter, black_box(&m), &curve, &o).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, commands, fits, sweeps, force_curves, layer_commands);
 criterion_main!(benches);
