@@ -2,7 +2,8 @@
 //!
 //! One zero-load cylinder solve (fine + coarse grid, i.e. with its error estimate, as a user
 //! gets it) for S ∈ {1e-6, 1e-3, 1, 1e3}, the same for the sphere, and a 1000-point cylinder
-//! sweep over S ∈ [1e-6, 1e6]; the cylinder on three layers (`cylinder_layer_zero_load_solve`).
+//! sweep over S ∈ [1e-6, 1e6]; the cylinder on three layers (`cylinder_layer_zero_load_solve`);
+//! the sphere on the same layers (`sphere_layer_zero_load_solve`).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use elastocap::{solve, sweep, Condition, Cylinder, Problem, SolverOptions, Sphere};
@@ -120,12 +121,56 @@ fn sphere_sweep_100(c: &mut Criterion) {
     group.finish();
 }
 
+/// One zero-load solve of the sphere on a layer (with its error estimate), the cases of
+/// [`layer_solve`]. The sphere caches the discretisation of its layer's operator per grid (exact
+/// bits of `T` and the grid): each iteration takes the next of eight problems with `T` and `S`
+/// scaled by `1 + 0.001 k`, more than the cache holds, so every solve builds its operator, as a
+/// family of physical points (contact size varying) does.
+fn sphere_layer_solve(c: &mut Criterion) {
+    use elastocap::model::layer::Base;
+    use elastocap::{Indenter, Model, Substrate};
+    let mut group = c.benchmark_group("sphere_layer_zero_load_solve");
+    for (name, nu, base) in [
+        ("bonded_nu0.5", 0.5, Base::Bonded),
+        ("bonded_nu0.3", 0.3, Base::Bonded),
+        ("sliding", 0.3, Base::Sliding),
+    ] {
+        for (t, s) in [(0.1, 1e-3), (1.0, 0.1), (100.0, 1.0)] {
+            let problems: Vec<(Problem, SolverOptions)> = (0..8)
+                .map(|k| {
+                    let f = 1.0 + 0.001 * k as f64;
+                    let model = Model {
+                        indenter: Indenter::Sphere,
+                        substrate: Substrate::layer(t * f, base, nu).unwrap(),
+                    };
+                    let problem = Problem::new(model, s * f, Condition::Load(0.0)).unwrap();
+                    (problem, SolverOptions::for_geometry(&model))
+                })
+                .collect();
+            let mut next = 0usize;
+            group.bench_with_input(
+                BenchmarkId::new(name, format!("T{t}_S{s}")),
+                &problems,
+                |b, ps| {
+                    b.iter(|| {
+                        let (p, o) = &ps[next % ps.len()];
+                        next += 1;
+                        solve(black_box(p), o).unwrap().adhesion
+                    })
+                },
+            );
+        }
+    }
+    group.finish();
+}
+
 criterion_group!(
     benches,
     single_solve,
     sphere_solve,
     layer_solve,
     sweep_1000,
-    sphere_sweep_100
+    sphere_sweep_100,
+    sphere_layer_solve
 );
 criterion_main!(benches);

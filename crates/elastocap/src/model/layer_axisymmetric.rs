@@ -189,25 +189,254 @@ fn hankel_pq(nu: f64, x: f64) -> (f64, f64) {
     (p, q)
 }
 
-/// `J₀(x)`: the same numbers as [`bessel_j01`], without `J₁` beyond `x = 20`.
-pub fn bessel_j0(x: f64) -> f64 {
-    let x = x.abs();
-    if x <= 20.0 {
-        return bessel_j01(x).0;
-    }
-    let (s, c) = x.sin_cos();
-    let scale = (1.0 / (PI * x)).sqrt();
-    let (p0, q0) = hankel_pq(0.0, x);
-    scale * (p0 * (c + s) - q0 * (s - c))
+/// Where the piecewise Chebyshev approximation of `J₀` ([`bessel_j0`]) starts: the power series
+/// serves below.
+const CHEBYSHEV_START: f64 = 2.0;
+
+/// Intervals of the piecewise Chebyshev approximation: `[2 + 2i, 4 + 2i]`, `i < CHEBYSHEV_PIECES`
+/// (up to `x = 130`; Hankel's expansion with a fixed number of terms serves beyond).
+const CHEBYSHEV_PIECES: usize = 64;
+
+/// The end of the Chebyshev pieces.
+const CHEBYSHEV_END: f64 = CHEBYSHEV_START + 2.0 * CHEBYSHEV_PIECES as f64;
+
+/// Coefficients per Chebyshev piece (degree 15): on a piece of half-width 1 the coefficients of
+/// `J₀` decay like `2J_k(1) ~ 2^{1−k}/k!`, `~1e-18` at `k = 16`.
+const CHEBYSHEV_LEN: usize = 16;
+
+/// Terms of the power series `J₀(x) = Σ_k (−x²/4)^k/(k!)²` for `x ≤ 2` (`1/(14!)² = 1.3e-22`).
+const SERIES_LEN: usize = 14;
+
+/// Terms of each of Hankel's `P₀(x) = Σ_k (−1)^k a_{2k} x^{−2k}` and
+/// `Q₀(x) = −Σ_k (−1)^k a_{2k+1} x^{−2k−1}`, `a_k = ((2k−1)!!)²/(k! 8^k)`, for `x ≥ 130`: the
+/// first term left out, `a_{10}/130^{10}`, is 8e-20.
+const HANKEL_LEN: usize = 5;
+
+/// `π/4` in three parts of 33, 33 and 53 bits (`π/4 − Σ ≈ −5e-38`): `m·PIO4_HI` and `m·PIO4_MID`
+/// are exact for integers `m < 2^20`, so `x − m π/4` is reduced without cancellation error.
+const PIO4_HI: f64 = 0.785_398_163_367_062_8; // 0x3fe921fb54400000
+const PIO4_MID: f64 = 3.038_550_253_151_983e-11; // 0x3dc0b4611a600000
+const PIO4_LO: f64 = 1.011_133_124_397_975_3e-21; // 0x3b93198a2e037073
+
+/// The tables of the fast `J₀` ([`bessel_j0`]), built once from the accurate [`bessel_j01`].
+struct J0Tables {
+    /// `1/(k!)²`.
+    series: [f64; SERIES_LEN],
+    /// Chebyshev coefficients `c_k` of `J₀(3 + 2i + t) = Σ_k c_k T_k(t)`, `t ∈ [−1, 1]`, with `c_0`
+    /// already halved.
+    chebyshev: Vec<[f64; CHEBYSHEV_LEN]>,
+    /// `(−1)^k a_{2k}` and `−(−1)^k a_{2k+1}`: `P₀ = Σ p_k y^k`, `Q₀ = Σ q_k y^k / x`, `y = x^{−2}`.
+    hankel: ([f64; HANKEL_LEN], [f64; HANKEL_LEN]),
 }
 
-/// `J₀(x) − 1`, without cancellation at small `x`.
-pub fn bessel_j0_minus_1(x: f64) -> f64 {
-    if x.abs() <= 2.0 {
-        bessel_series(0, x, 1)
-    } else {
-        bessel_j0(x) - 1.0
+/// Sample points per Chebyshev piece: four times the coefficients kept, so that the discrete
+/// transform is a least-squares fit that averages the rounding of the reference values (≲ 3.5e-16)
+/// rather than interpolating it.
+const CHEBYSHEV_SAMPLES: usize = 4 * CHEBYSHEV_LEN;
+
+fn j0_tables() -> &'static J0Tables {
+    static TABLES: OnceLock<J0Tables> = OnceLock::new();
+    TABLES.get_or_init(|| {
+        let mut series = [0.0; SERIES_LEN];
+        let mut factorial = 1.0f64;
+        for (k, c) in series.iter_mut().enumerate() {
+            if k > 0 {
+                factorial *= k as f64;
+            }
+            *c = 1.0 / (factorial * factorial);
+        }
+        let m = CHEBYSHEV_SAMPLES;
+        // cos(π p/(2m)) with the integer p reduced to [0, m] first: cos(k θ_j) for k up to 15
+        // from a rounded k θ_j would carry errors up to 5e-15
+        let cos_quarter = |p: usize| {
+            let p = p % (4 * m);
+            let (p, sign) = if p > 2 * m {
+                (4 * m - p, 1.0)
+            } else {
+                (p, 1.0)
+            };
+            let (p, sign) = if p > m { (2 * m - p, -sign) } else { (p, sign) };
+            sign * (PI * p as f64 / (2 * m) as f64).cos()
+        };
+        let chebyshev = (0..CHEBYSHEV_PIECES)
+            .map(|i| {
+                let centre = CHEBYSHEV_START + 1.0 + 2.0 * i as f64;
+                // J₀(c + t_j) from the sample at the rounded x_j = c ⊕ t_j, moved by the exact
+                // δ_j = t_j − (x_j − c) along J₀' = −J₁ (|δ_j| ≤ 2^{−46} at c ≤ 129: the rounding
+                // of x_j would otherwise cost |J₁| δ_j, up to 2e-15 of the envelope)
+                let values: Vec<f64> = (0..m)
+                    .map(|j| {
+                        let t = cos_quarter(2 * j + 1);
+                        let x = centre + t;
+                        let (j0, j1) = bessel_j01(x);
+                        j0 - j1 * (t - (x - centre))
+                    })
+                    .collect();
+                let mut c = [0.0; CHEBYSHEV_LEN];
+                for (k, ck) in c.iter_mut().enumerate() {
+                    let sum: f64 = values
+                        .iter()
+                        .enumerate()
+                        .map(|(j, v)| v * cos_quarter(k * (2 * j + 1)))
+                        .sum();
+                    *ck = 2.0 * sum / m as f64;
+                }
+                c[0] *= 0.5;
+                // to the monomial basis (Horner is more accurate than Clenshaw near t = ±1): the
+                // coefficients of T_k are integers, exact in f64 for k < 16
+                let mut t_prev = [0.0f64; CHEBYSHEV_LEN];
+                let mut t_cur = [0.0f64; CHEBYSHEV_LEN];
+                t_prev[0] = 1.0;
+                t_cur[1] = 1.0;
+                let mut terms = vec![t_prev, t_cur];
+                for _ in 2..CHEBYSHEV_LEN {
+                    let mut next = [0.0f64; CHEBYSHEV_LEN];
+                    for j in 0..CHEBYSHEV_LEN {
+                        let up = if j > 0 { 2.0 * t_cur[j - 1] } else { 0.0 };
+                        next[j] = up - t_prev[j];
+                    }
+                    t_prev = t_cur;
+                    t_cur = next;
+                    terms.push(next);
+                }
+                let mut monomial = [0.0f64; CHEBYSHEV_LEN];
+                for (j, mj) in monomial.iter_mut().enumerate() {
+                    // smallest terms first
+                    *mj = (0..CHEBYSHEV_LEN).rev().map(|k| c[k] * terms[k][j]).sum();
+                }
+                monomial
+            })
+            .collect();
+        let (mut p, mut q) = ([0.0; HANKEL_LEN], [0.0; HANKEL_LEN]);
+        let mut a = 1.0f64;
+        for k in 0..2 * HANKEL_LEN {
+            if k > 0 {
+                let odd = (2 * k - 1) as f64;
+                a *= odd * odd / (8.0 * k as f64);
+            }
+            let sign = if (k / 2) % 2 == 0 { 1.0 } else { -1.0 };
+            if k % 2 == 0 {
+                p[k / 2] = sign * a;
+            } else {
+                q[k / 2] = -sign * a;
+            }
+        }
+        J0Tables {
+            series,
+            chebyshev,
+            hankel: (p, q),
+        }
+    })
+}
+
+/// `(cos(x − π/4), sin(x − π/4))` for `20 ≤ x < 2^19`: `x = (2n + 1)π/4 + r`, `|r| ≤ π/4`, and
+/// Taylor polynomials of `cos r`, `sin r` (to `r^18`, `r^17`: the first terms left out are below
+/// 1e-19 at `π/4`).
+fn cos_sin_shifted(x: f64) -> (f64, f64) {
+    let n = (x * std::f64::consts::FRAC_2_PI - 0.5).round();
+    let m = 2.0 * n + 1.0;
+    let r = ((x - m * PIO4_HI) - m * PIO4_MID) - m * PIO4_LO;
+    let z = r * r;
+    // 1/k! for the even and odd k
+    const C: [f64; 9] = [
+        -1.0 / 2.0,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+        -1.0 / 87_178_291_200.0,
+        1.0 / 20_922_789_888_000.0,
+        -1.0 / 6_402_373_705_728_000.0,
+    ];
+    const S: [f64; 8] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5_040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+        1.0 / 355_687_428_096_000.0,
+    ];
+    let mut c = C[8];
+    for &k in C[..8].iter().rev() {
+        c = c * z + k;
     }
+    let cos = 1.0 + z * c;
+    let mut s = S[7];
+    for &k in S[..7].iter().rev() {
+        s = s * z + k;
+    }
+    let sin = r + r * z * s;
+    match (n as i64).rem_euclid(4) {
+        0 => (cos, sin),
+        1 => (-sin, cos),
+        2 => (-cos, -sin),
+        _ => (sin, -cos),
+    }
+}
+
+/// `J₀(x)` by the tables (the body of [`bessel_j0`]); `x ≥ 0`.
+#[inline]
+fn j0_with(tables: &J0Tables, x: f64) -> f64 {
+    if x <= CHEBYSHEV_START {
+        let y = -0.25 * x * x;
+        let mut s = tables.series[SERIES_LEN - 1];
+        for &c in tables.series[..SERIES_LEN - 1].iter().rev() {
+            s = s * y + c;
+        }
+        return s;
+    }
+    if x <= CHEBYSHEV_END {
+        let i = (((x - CHEBYSHEV_START) * 0.5) as usize).min(CHEBYSHEV_PIECES - 1);
+        let t = x - (CHEBYSHEV_START + 1.0 + 2.0 * i as f64);
+        let c = &tables.chebyshev[i];
+        let mut p = c[CHEBYSHEV_LEN - 1];
+        for &ck in c[..CHEBYSHEV_LEN - 1].iter().rev() {
+            p = p * t + ck;
+        }
+        return p;
+    }
+    let inv = 1.0 / x;
+    let y = inv * inv;
+    let (hp, hq) = &tables.hankel;
+    let (mut p, mut q) = (hp[HANKEL_LEN - 1], hq[HANKEL_LEN - 1]);
+    for k in (0..HANKEL_LEN - 1).rev() {
+        p = p * y + hp[k];
+        q = q * y + hq[k];
+    }
+    let (c, s) = cos_sin_shifted(x);
+    (std::f64::consts::FRAC_2_PI * inv).sqrt() * (p * c - q * inv * s)
+}
+
+/// `J₀(x)` to about 2e-16 of the envelope `min(1, √(2/(πx)))`, fast (the `n × N` tables of the
+/// layer's operator are made of it): the power series `Σ (−x²/4)^k/(k!)²` (14 terms) for
+/// `x ≤ 2`; for `2 < x ≤ 130` Chebyshev polynomials of degree 15 on pieces `[2 + 2i, 4 + 2i]`,
+/// fitted once (least squares on 64 Chebyshev points per piece) to the accurate [`bessel_j01`];
+/// beyond, Hankel's expansion `J₀ = √(2/(πx)) [P₀ cos(x − π/4) − Q₀ sin(x − π/4)]` with five
+/// terms of each of `P₀`, `Q₀` in `1/x²` and `x − π/4` reduced by a three-part `π/4`. Checked
+/// against [`bessel_j01`] and mpmath (module tests).
+pub fn bessel_j0(x: f64) -> f64 {
+    j0_with(j0_tables(), x.abs())
+}
+
+/// `J₀(x) − 1`, without cancellation at small `x` (the series from its second term for `x ≤ 2`).
+pub fn bessel_j0_minus_1(x: f64) -> f64 {
+    j0_minus_1_with(j0_tables(), x.abs())
+}
+
+#[inline]
+fn j0_minus_1_with(tables: &J0Tables, x: f64) -> f64 {
+    if x <= CHEBYSHEV_START {
+        let y = -0.25 * x * x;
+        let mut s = tables.series[SERIES_LEN - 1];
+        for &c in tables.series[1..SERIES_LEN - 1].iter().rev() {
+            s = s * y + c;
+        }
+        return s * y;
+    }
+    j0_with(tables, x) - 1.0
 }
 
 /// `(J₁(x)/x, J₂(x)/x²)`, and the same minus their values `1/2`, `1/8` at `x = 0`, without
@@ -398,9 +627,14 @@ impl AxisymmetricLayer {
     /// `n × N` row-major table of the basis at `q_i s_l/T`.
     fn basis_table(&self, rule: &Rule, radii: &[f64]) -> Vec<f64> {
         let t = self.thickness;
+        let tables = j0_tables();
         let mut table = Vec::with_capacity(radii.len() * rule.q.len());
         for &s in radii {
-            table.extend(rule.q.iter().map(|&q| self.basis(q * s / t)));
+            if self.conserves_volume() {
+                table.extend(rule.q.iter().map(|&q| j0_minus_1_with(tables, q * s / t)));
+            } else {
+                table.extend(rule.q.iter().map(|&q| j0_with(tables, q * s / t)));
+            }
         }
         table
     }
@@ -801,6 +1035,135 @@ mod tests {
                 "{x}: {a} {b}"
             );
         }
+    }
+
+    /// The envelope `min(1, √(2/(πx)))` of `J₀`, the scale of its absolute errors.
+    fn envelope(x: f64) -> f64 {
+        (2.0 / (PI * x.max(1e-300))).sqrt().min(1.0)
+    }
+
+    /// The fast `J₀` ([`bessel_j0`]) against the accurate [`bessel_j01`] (its reference, itself
+    /// within 3.5e-16 of mpmath) at 60 000 points in `[0, 3000]`, against the integral
+    /// representation and against mpmath.
+    #[test]
+    #[allow(clippy::excessive_precision)] // the mpmath values, quoted to 18 digits as printed
+    fn fast_bessel_j0_matches_the_accurate_one() {
+        let mut worst = [0.0f64; 3];
+        let mut worst_m1 = 0.0f64;
+        for i in 0..60_000 {
+            // irregular steps: dense up to 150 (series and Chebyshev pieces), sparse beyond
+            let x = if i < 30_000 {
+                i as f64 * 0.005_013_7
+            } else {
+                150.0 + (i - 30_000) as f64 * 0.095_173
+            };
+            // absolute: the reference carries up to 4.5e-16 (2e-15 of the envelope near x = 15);
+            // the comparison with mpmath below is the sharper one
+            let e = (bessel_j0(x) - bessel_j01(x).0).abs();
+            let region = if x <= CHEBYSHEV_START {
+                0
+            } else if x <= CHEBYSHEV_END {
+                1
+            } else {
+                2
+            };
+            worst[region] = worst[region].max(e);
+            let reference = if x <= 2.0 {
+                bessel_series(0, x, 1)
+            } else {
+                bessel_j01(x).0 - 1.0
+            };
+            let em1 = (bessel_j0_minus_1(x) - reference).abs();
+            // relative near 0, where J₀ − 1 ~ −x²/4
+            let scale = (0.25 * x * x).clamp(1e-300, 1.0);
+            worst_m1 = worst_m1.max(em1 / scale);
+            assert!(
+                e < 8e-16 && em1 < 8e-16 * scale,
+                "x = {x}: {e:.2e}, J0 - 1 {em1:.2e}"
+            );
+            assert_eq!(bessel_j0(-x), bessel_j0(x));
+        }
+        eprintln!(
+            "fast J0 against bessel_j01 (series, Chebyshev, Hankel), absolute: {:.2e} {:.2e} \
+             {:.2e}; J0 - 1 {:.2e} relative",
+            worst[0], worst[1], worst[2], worst_m1
+        );
+        let mut x = 0.0;
+        while x < 200.0 {
+            let e = (bessel_j0(x) - bessel_by_integral(0, x)).abs();
+            let tol = 1e-15 + 3e-16 * x / (0.5 * x + 40.0).sqrt();
+            assert!(e < tol, "x = {x}: {e:.1e}");
+            x += if x < 30.0 { 0.0137 } else { 0.137 };
+        }
+        // mpmath (40 digits, rounded to 18), as for bessel_j01
+        let mut worst_mp = 0.0f64;
+        for &(x, j0) in &[
+            (0.5, 0.938469807240812904),
+            (1.0, 0.765197686557966551),
+            (2.0, 0.223890779141235668),
+            (3.75, -0.401406054936174335),
+            (10.0, -0.245935764451348335),
+            (19.5, 0.178853827040172893),
+            (20.5, 0.115096960253674762),
+            (24.75, 0.0620957917320076898),
+            (25.25, 0.124142086036339093),
+            (57.125, 0.103217850438205744),
+            (1000.5, 0.0194865599871301374),
+            (2999.75, -0.00450468632383101633),
+            // random points over the pieces (mpmath, 40 digits)
+            (2.674922, -0.131279374511495927),
+            (3.043981, -0.274600826062841338),
+            (3.257398, -0.334523463348659957),
+            (3.303853, -0.345143423973945818),
+            (3.632834, -0.394678209977832648),
+            (4.715285, -0.265040700174987231),
+            (7.82899, 0.20949171063539149),
+            (8.582401, 0.0194256079841468472),
+            (9.805622, -0.232794152117112724),
+            (11.133843, -0.146216867901328992),
+            (11.645876, -0.0339502573614659343),
+            (13.716821, 0.201861713688587357),
+            (25.12409, 0.111004225972342101),
+            (33.61822, 0.0215989955992472727),
+            (44.55629, 0.116796744775123367),
+            (51.85702, 0.0768957436628985334),
+            (63.63485, 0.100007545018515987),
+            (66.69711, -0.0974992540665003427),
+            (83.48132, 0.0462218339412165828),
+            (89.01765, 0.0815867102472546778),
+            (110.95373, -0.0740599867565467586),
+            (114.43153, 0.0636768829615973194),
+            (124.24798, -0.0422482896808183596),
+            (127.38806, 0.0418092044679281306),
+            (468.0637, -0.0251797789647032303),
+            (544.0121, -0.0329778723122951565),
+            (648.6847, 0.023322939516599698),
+            (1015.3428, -0.0246480932937878697),
+            (1799.1925, 0.00289954617817974708),
+            (2472.2827, -0.00951386625266837478),
+        ] {
+            let e = (bessel_j0(x) - j0).abs();
+            worst_mp = worst_mp.max(e / envelope(x));
+            assert!(e < 4e-16, "{x}: {e:.2e}");
+        }
+        eprintln!("fast J0 against mpmath: {worst_mp:.2e} of the envelope");
+    }
+
+    /// The reduction of `x − π/4` and the Taylor polynomials against the library's `sin`, `cos`
+    /// of the exact identity `cos(x − π/4) = (cos x + sin x)/√2` (20 000 points up to 2e5).
+    #[test]
+    fn shifted_cos_sin_match_the_library() {
+        let mut worst = 0.0f64;
+        for i in 0..20_000 {
+            let x = 20.0 + i as f64 * 9.876_543;
+            let (c, s) = cos_sin_shifted(x);
+            let (sx, cx) = x.sin_cos();
+            let r = std::f64::consts::FRAC_1_SQRT_2;
+            let e = (c - r * (cx + sx)).abs().max((s - r * (sx - cx)).abs());
+            worst = worst.max(e);
+            assert!(e < 4e-16, "x = {x}: {e:.2e}");
+        }
+        eprintln!("shifted cos/sin: {worst:.2e}");
     }
 
     #[test]
