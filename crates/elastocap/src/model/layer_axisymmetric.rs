@@ -332,9 +332,11 @@ fn j0_tables() -> &'static J0Tables {
 /// `(cos(x − π/4), sin(x − π/4))` for `20 ≤ x < 2^19`: `x = (2n + 1)π/4 + r`, `|r| ≤ π/4`, and
 /// Taylor polynomials of `cos r`, `sin r` (to `r^18`, `r^17`: the first terms left out are below
 /// 1e-19 at `π/4`).
+#[inline]
 fn cos_sin_shifted(x: f64) -> (f64, f64) {
-    let n = (x * std::f64::consts::FRAC_2_PI - 0.5).round();
-    let m = 2.0 * n + 1.0;
+    // n = round(2x/π − 1/2) = ⌊2x/π⌋ (x > 0; the truncating conversion, not libm's `round`)
+    let n = (x * std::f64::consts::FRAC_2_PI) as i64;
+    let m = (2 * n + 1) as f64;
     let r = ((x - m * PIO4_HI) - m * PIO4_MID) - m * PIO4_LO;
     let z = r * r;
     // 1/k! for the even and odd k
@@ -369,7 +371,7 @@ fn cos_sin_shifted(x: f64) -> (f64, f64) {
         s = s * z + k;
     }
     let sin = r + r * z * s;
-    match (n as i64).rem_euclid(4) {
+    match n & 3 {
         0 => (cos, sin),
         1 => (-sin, cos),
         2 => (-cos, -sin),
@@ -755,14 +757,11 @@ impl Discretisation {
             }
         }
         let mut kernel = vec![0.0; n * n];
-        crate::linalg::matmul_transpose_add(n, n, nq, &mut kernel, &scaled, &self.basis);
-        // exactly symmetric: the mean of the two halves (the blocked product may round them
-        // differently)
+        // one triangle (half the multiply-adds), mirrored: exactly symmetric
+        crate::linalg::matmul_transpose_upper_add(n, nq, &mut kernel, &scaled, &self.basis);
         for j in 0..n {
             for l in j + 1..n {
-                let v = 0.5 * (kernel[j * n + l] + kernel[l * n + j]);
-                kernel[j * n + l] = v;
-                kernel[l * n + j] = v;
+                kernel[l * n + j] = kernel[j * n + l];
             }
         }
         if inc {

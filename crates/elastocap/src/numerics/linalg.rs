@@ -93,6 +93,32 @@ pub fn matmul_transpose_add(m: usize, n: usize, k: usize, c: &mut [f64], a: &[f6
     clear_upper_state();
 }
 
+/// `C += A Aᵀ`-like symmetric products: `C[j, l] += Σ_i A[j, i] B[l, i]` for `l ≥ j` only (the
+/// upper triangle of the row-major `n × n` `C`, diagonal included), for row-major `A`, `B`
+/// (`n × k`) whose product is symmetric, `A = B D` with `D` diagonal. Half the multiply-adds of
+/// [`matmul_transpose_add`]; the caller mirrors the triangle (sequential, as [`matmul_add`]).
+pub fn matmul_transpose_upper_add(n: usize, k: usize, c: &mut [f64], a: &[f64], b: &[f64]) {
+    assert!(a.len() == n * k && b.len() == n * k && c.len() == n * n);
+    // column-major views: Aᵀ (k × n), Bᵀ (k × n), Cᵀ (n × n) with Cᵀ = B Aᵀ; the row-major upper
+    // triangle (l ≥ j) is the column-major lower one
+    let at = faer::MatRef::from_column_major_slice(a, k, n);
+    let bt = faer::MatRef::from_column_major_slice(b, k, n);
+    let ct = faer::MatMut::from_column_major_slice_mut(c, n, n);
+    use faer::linalg::matmul::triangular::{matmul, BlockStructure};
+    matmul(
+        ct,
+        BlockStructure::TriangularLower,
+        faer::Accum::Add,
+        bt.transpose(),
+        BlockStructure::Rectangular,
+        at,
+        BlockStructure::Rectangular,
+        1.0,
+        faer::Par::Seq,
+    );
+    clear_upper_state();
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -112,6 +138,21 @@ mod tests {
         let mut c = vec![1.0; 4];
         matmul_add(2, &mut c, &[1.0, 2.0, 3.0, 4.0], &[5.0, 6.0, 7.0, 8.0]);
         assert_eq!(c, vec![20.0, 23.0, 44.0, 51.0]);
+    }
+
+    #[test]
+    fn multiplies_the_upper_triangle() {
+        // A = [[1, 2], [3, 4], [5, 6]] (3 × 2), B = [[1, 1], [0, 2], [1, 0]]: A Bᵀ =
+        // [[3, 4, 1], [7, 8, 3], [11, 12, 5]]; only l ≥ j is written
+        let mut c = vec![0.0; 9];
+        matmul_transpose_upper_add(
+            3,
+            2,
+            &mut c,
+            &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+            &[1.0, 1.0, 0.0, 2.0, 1.0, 0.0],
+        );
+        assert_eq!(c, vec![3.0, 4.0, 1.0, 0.0, 8.0, 3.0, 0.0, 0.0, 5.0]);
     }
 
     #[test]
