@@ -136,7 +136,7 @@ fn sphere_layer_solve(c: &mut Criterion) {
         ("sliding", 0.3, Base::Sliding),
     ] {
         for (t, s) in [(0.1, 1e-3), (1.0, 0.1), (100.0, 1.0)] {
-            let problems: Vec<(Problem, SolverOptions)> = (0..8)
+            let problems: Vec<(Problem<Model>, SolverOptions)> = (0..8)
                 .map(|k| {
                     let f = 1.0 + 0.001 * k as f64;
                     let model = Model {
