@@ -402,13 +402,21 @@ impl Geometry for CylinderOnLayer {
                 (edge_h, edge_psi)
             })
             .collect();
+        let (mut zd, mut zs, mut ell) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         for j in 0..n {
             let at = Abscissa::node(grid, j);
             let (xj, (edge_h, edge_psi)) = (grid.gap[j], rows[j]);
+            // the half-space's log kernel is symmetric off the diagonal (`ln|T_k − X_j|`,
+            // `Ci(π|t_j − t_k|/h)` and the image `ln(T_k + X_j)`): formed once per pair
+            w[j * n + j] = log_kernel_weight(grid, tables, &at, j);
+            for k in j + 1..n {
+                let l = log_kernel_weight(grid, tables, &at, k);
+                w[j * n + k] = l;
+                w[k * n + j] = l;
+            }
             for k in 0..n {
                 let xi = grid.gap[k];
-                w[j * n + k] = log_kernel_weight(grid, tables, &at, k)
-                    + grid.step * (edge_h * xi + edge_psi * xi * xi * xi / 6.0);
+                w[j * n + k] += grid.step * (edge_h * xi + edge_psi * xi * xi * xi / 6.0);
                 let ir = grid.step - tables.integral_weight(grid, grid.t[j], Some(j), k);
                 let d = xi - xj;
                 bh[j * n + k] = ir * d;
@@ -417,10 +425,14 @@ impl Geometry for CylinderOnLayer {
                 }
             }
             // the kernels of the pair {j, k} are symmetric: formed once, weighted by h X'_k
-            for k in j..n {
+            let (zd, zs, ell) = (&mut zd[..n - j], &mut zs[..n - j], &mut ell[..n - j]);
+            for (k, (d, s)) in (j..n).zip(zd.iter_mut().zip(zs.iter_mut())) {
                 let xi = grid.gap[k];
-                let (zd, zs) = ((xj - xi) / t, (2.0 + xj + xi) / t);
-                let f = PI / (t * t) * (self.ell(0, zd) + self.ell(0, zs));
+                (*d, *s) = ((xj - xi) / t, (2.0 + xj + xi) / t);
+            }
+            self.response.kernel0_sums(zd, zs, ell);
+            for (k, ((&zd, &zs), &ell)) in (j..n).zip(zd.iter().zip(zs.iter()).zip(ell.iter())) {
+                let f = PI / (t * t) * ell;
                 let (hj, hk) = (grid.step * grid.jacobian(j), grid.step * grid.jacobian(k));
                 cf[j * n + k] = f * hk;
                 cf[k * n + j] = f * hj;
@@ -433,13 +445,29 @@ impl Geometry for CylinderOnLayer {
         }
         crate::linalg::matmul_add(n, w, &cf, &bh);
         if psi {
-            // M is localised (|M(w)| < 1e-16 M(0) beyond |w| = 13): the Ψ part is banded in the
-            // uniform region, and its product skips the exact zeros
-            for (row, cp_row) in w.chunks_exact_mut(n).zip(cp.chunks_exact(n)) {
-                for (&c, bp_row) in cp_row.iter().zip(bp.chunks_exact(n)) {
-                    if c != 0.0 {
-                        row.iter_mut().zip(bp_row).for_each(|(m, b)| *m += c * b);
+            // M is localised (exactly 0 beyond |w| = 13, [`localised_kernel`]): far from the
+            // contact a block of rows of C_p is non-zero only on a band of columns, and the
+            // product is formed block by block over that band
+            const ROWS: usize = 24;
+            for j0 in (0..n).step_by(ROWS) {
+                let j1 = (j0 + ROWS).min(n);
+                let (mut lo, mut hi) = (n, 0);
+                for row in cp[j0 * n..j1 * n].chunks_exact(n) {
+                    if let Some(first) = row.iter().position(|&c| c != 0.0) {
+                        lo = lo.min(first);
+                        hi = hi.max(n - row.iter().rev().position(|&c| c != 0.0).unwrap_or(0));
                     }
+                }
+                if lo < hi {
+                    crate::linalg::matmul_add_block(
+                        (j1 - j0, n, hi - lo),
+                        &mut w[j0 * n..j1 * n],
+                        n,
+                        &cp[j0 * n + lo..],
+                        n,
+                        &bp[lo * n..hi * n],
+                        n,
+                    );
                 }
             }
         }

@@ -237,7 +237,15 @@ struct Panel {
     a: f64,
     b: f64,
     coef: [Vec<f64>; 5],
+    /// `coef[0]` padded with zeros to [`PANEL_NODES`] (for [`LayerResponse::kernel0_sums`]).
+    coef0: [f64; PANEL_NODES],
 }
+
+/// The largest number of Chebyshev nodes of a [`Panel`].
+const PANEL_NODES: usize = 24;
+
+/// Zero coefficients: the table of an argument beyond the pole series (its value is exactly 0).
+const NO_PANEL: [f64; PANEL_NODES] = [0.0; PANEL_NODES];
 
 impl Panel {
     fn new(a: f64, b: f64, nodes: usize, f: &dyn Fn(f64) -> [f64; 5]) -> Panel {
@@ -247,7 +255,7 @@ impl Panel {
                 f(0.5 * (a + b) + 0.5 * (b - a) * x)
             })
             .collect();
-        let coef = std::array::from_fn(|m| {
+        let coef: [Vec<f64>; 5] = std::array::from_fn(|m| {
             (0..nodes)
                 .map(|k| {
                     let s: f64 = (0..nodes)
@@ -259,7 +267,10 @@ impl Panel {
                 })
                 .collect()
         });
-        Panel { a, b, coef }
+        assert!(nodes <= PANEL_NODES);
+        let mut coef0 = [0.0; PANEL_NODES];
+        coef0[..nodes].copy_from_slice(&coef[0]);
+        Panel { a, b, coef, coef0 }
     }
 
     fn eval(&self, n: usize, w: f64) -> f64 {
@@ -416,6 +427,83 @@ impl LayerResponse {
         sign * self.kernel_positive(n, w.abs())
     }
 
+    /// `out[i] = ℒ₀(a[i]) + ℒ₀(b[i])`, bit-identical to `kernel(0, a[i]) + kernel(0, b[i])`:
+    /// the layer's dense operator needs `ℒ₀` at every pair of nodes, and one Clenshaw recurrence
+    /// is latency-bound, so eight of them (four pairs) run interleaved. Every operation of a
+    /// lane is that of [`Panel::eval`]: a table shorter than [`PANEL_NODES`] is padded with
+    /// leading zeros, which keep its recurrence at exactly 0 until its first coefficient.
+    pub fn kernel0_sums(&self, a: &[f64], b: &[f64], out: &mut [f64]) {
+        const PAIRS: usize = 4;
+        const LANES: usize = 2 * PAIRS;
+        assert!(a.len() == out.len() && b.len() == out.len());
+        for ((a, b), out) in a
+            .chunks(PAIRS)
+            .zip(b.chunks(PAIRS))
+            .zip(out.chunks_mut(PAIRS))
+        {
+            let mut x = [0.0; LANES];
+            let mut outer = [0.0; LANES];
+            let mut beyond = [false; LANES];
+            let mut coef: [&[f64; PANEL_NODES]; LANES] = [&NO_PANEL; LANES];
+            for (i, w) in a.iter().chain(b).enumerate() {
+                let lane = if i < a.len() { i } else { PAIRS + i - a.len() };
+                let w = w.abs();
+                let (panel, v) = self.panel0(w);
+                beyond[lane] = w > self.series_start;
+                outer[lane] = v;
+                if let Some(p) = panel {
+                    x[lane] = (2.0 * w - p.a - p.b) / (p.b - p.a);
+                    coef[lane] = &p.coef0;
+                }
+            }
+            let (mut b1, mut b2) = ([0.0; LANES], [0.0; LANES]);
+            for k in (1..PANEL_NODES).rev() {
+                for l in 0..LANES {
+                    let b0 = 2.0 * x[l] * b1[l] - b2[l] + coef[l][k];
+                    b2[l] = b1[l];
+                    b1[l] = b0;
+                }
+            }
+            let value = |l: usize| -> f64 {
+                let u = x[l] * b1[l] - b2[l] + coef[l][0];
+                if beyond[l] {
+                    outer[l] + u
+                } else {
+                    u
+                }
+            };
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = value(i) + value(PAIRS + i);
+            }
+        }
+    }
+
+    /// The table of `ℒ₀` at `w ≥ 0` (a near panel, or a far panel of the exponential part;
+    /// `None` beyond the pole series) and the part `1/(πw²)` beyond the near tables, as in
+    /// [`Self::kernel_positive`].
+    fn panel0(&self, w: f64) -> (Option<&Panel>, f64) {
+        if w <= self.series_start {
+            let width = self.series_start / self.near.len() as f64;
+            let i = ((w / width) as usize).min(self.near.len() - 1);
+            return (Some(&self.near[i]), 0.0);
+        }
+        let v = self.algebraic(0, w) + self.polynomial(0, w);
+        if w < self.series_end {
+            let i = self.far_panel(w);
+            (Some(&self.far[i]), v)
+        } else {
+            (None, v)
+        }
+    }
+
+    /// The far panel `[2^i, 2^{i+1}] × series_start` holding `w > series_start`: `i` is the
+    /// binary exponent of `w / series_start` (read off its bits; `log2` costs more).
+    fn far_panel(&self, w: f64) -> usize {
+        let r = w / self.series_start;
+        let exponent = ((r.to_bits() >> 52) & 0x7ff) as usize;
+        exponent.saturating_sub(1023).min(self.far.len() - 1)
+    }
+
     fn kernel_positive(&self, n: usize, w: f64) -> f64 {
         if w <= self.series_start {
             let width = self.series_start / self.near.len() as f64;
@@ -424,7 +512,7 @@ impl LayerResponse {
         }
         let mut v = self.algebraic(n, w) + self.polynomial(n, w);
         if w < self.series_end {
-            let i = ((w / self.series_start).log2() as usize).min(self.far.len() - 1);
+            let i = self.far_panel(w);
             v += self.far[i].eval(n, w);
         }
         v

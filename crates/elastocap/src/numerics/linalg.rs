@@ -73,6 +73,30 @@ pub fn matmul_add(n: usize, c: &mut [f64], a: &[f64], b: &[f64]) {
     clear_upper_state();
 }
 
+/// `C += A B` for row-major blocks of larger matrices: `A` is `m × k` with rows `lda` apart,
+/// `B` is `k × n` with rows `ldb` apart and `C` is `m × n` with rows `ldc` apart (sequential, as
+/// [`matmul_add`]).
+#[allow(clippy::too_many_arguments)]
+pub fn matmul_add_block(
+    (m, n, k): (usize, usize, usize),
+    c: &mut [f64],
+    ldc: usize,
+    a: &[f64],
+    lda: usize,
+    b: &[f64],
+    ldb: usize,
+) {
+    if m == 0 || n == 0 || k == 0 {
+        return;
+    }
+    // the column-major views of the row-major blocks are their transposes: Cᵀ += Bᵀ Aᵀ
+    let at = faer::MatRef::from_column_major_slice_with_stride(a, k, m, lda);
+    let bt = faer::MatRef::from_column_major_slice_with_stride(b, n, k, ldb);
+    let ct = faer::MatMut::from_column_major_slice_with_stride_mut(c, n, m, ldc);
+    faer::linalg::matmul::matmul(ct, faer::Accum::Add, bt, at, 1.0, faer::Par::Seq);
+    clear_upper_state();
+}
+
 /// `C += A Bᵀ` for row-major `A` (`m × k`), `B` (`n × k`) and `C` (`m × n`): the product of two
 /// tables whose rows are the points (sequential, as [`matmul_add`]).
 pub fn matmul_transpose_add(m: usize, n: usize, k: usize, c: &mut [f64], a: &[f64], b: &[f64]) {
@@ -112,6 +136,17 @@ mod tests {
         let mut c = vec![1.0; 4];
         matmul_add(2, &mut c, &[1.0, 2.0, 3.0, 4.0], &[5.0, 6.0, 7.0, 8.0]);
         assert_eq!(c, vec![20.0, 23.0, 44.0, 51.0]);
+    }
+
+    #[test]
+    fn multiplies_blocks() {
+        // the block rows 0..2, columns 1..3 of A = [[1, 2, 3], [4, 5, 6], [7, 8, 9]] times rows
+        // 1..3 of B = I (3 × 3), added to the rows 0..2 of C = 0 (3 × 3)
+        let a = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0];
+        let b = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+        let mut c = vec![0.0; 9];
+        matmul_add_block((2, 3, 2), &mut c, 3, &a[1..], 3, &b[3..], 3);
+        assert_eq!(c, vec![0.0, 2.0, 3.0, 0.0, 5.0, 6.0, 0.0, 0.0, 0.0]);
     }
 
     #[test]
