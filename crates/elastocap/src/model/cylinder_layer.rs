@@ -173,7 +173,9 @@ impl CylinderOnLayer {
     }
 
     /// `∫_{−1}^1 M((X−Y)/T) (Y² − 1)/2 dY` and `∫_{−1}^1 M((X−Y)/T)[(Y⁴−1)/24 − (Y²−1)/4] dY`,
-    /// by Gauss–Legendre panels of width `T/2` where `M` is not negligible (`|X − Y| < 13 T`).
+    /// by 12-point Gauss–Legendre panels of width `min(T/2, 1)` where `M` is not negligible
+    /// (`|X − Y| < 13 T`). `M((X − Y)/T)` is analytic in `|Im Y| < 2T`, 8 half-widths of a panel
+    /// or more: the rule's error is `~16^{−24}`, far below rounding.
     fn contact_moments(&self, x: f64) -> (f64, f64) {
         let t = self.thickness;
         let lo = (x - 13.0 * t).max(-1.0);
@@ -181,7 +183,7 @@ impl CylinderOnLayer {
         if lo >= hi {
             return (0.0, 0.0);
         }
-        let panels = ((hi - lo) / (0.5 * t).min(0.25)).ceil().max(1.0) as usize;
+        let panels = ((hi - lo) / (0.5 * t).min(1.0)).ceil().max(1.0) as usize;
         let width = (hi - lo) / panels as f64;
         let (mut q2, mut q4) = (0.0, 0.0);
         for i in 0..panels {
@@ -208,11 +210,12 @@ impl CylinderOnLayer {
     ) -> [Vec<f64>; 4] {
         let n = grid.len();
         let psi = self.incompressible() != 0.0;
+        let right = RightIntegral::new(grid, tables);
         let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         for k in 0..n {
             let (mut acc, xk) = ([0.0; 4], grid.gap[k]);
             for (l, (&r, &m)) in density.iter().zip(noise).enumerate() {
-                let ir = grid.step - tables.integral_weight(grid, grid.t[k], Some(k), l);
+                let ir = right.at(k, l);
                 let d = grid.gap[l] - xk;
                 acc[0] += ir * d * r;
                 acc[2] += (ir * d * m).abs();
@@ -235,7 +238,7 @@ impl CylinderOnLayer {
     /// (Y⁴−1)/24 − (Y²−1)/4` (`G₁ = ∫M`): the load of `Ψ` inside the contact.
     fn contact_double_moments(&self) -> (f64, f64, f64) {
         let t = self.thickness;
-        let panels = (2.0 / (0.5 * t).min(0.25)).ceil() as usize;
+        let panels = (2.0 / (0.5 * t).min(1.0)).ceil() as usize;
         let width = 2.0 / panels as f64;
         let (mut r0, mut r2, mut r4) = (0.0, 0.0, 0.0);
         for i in 0..panels {
@@ -255,6 +258,41 @@ impl CylinderOnLayer {
         (r0, r2, r4)
     }
 }
+
+/// The weights `I_r[k, l] = h − h[1/2 + Si(π(t_k − t_l)/h)/π]` of sinc indefinite integration
+/// from the right, a Toeplitz matrix: tabulated once per grid by the offset `k − l` (the values
+/// of [`SincTables::integral_weight`], bit for bit).
+struct RightIntegral {
+    /// `I_r` at `k ≥ l`, by `k − l`.
+    below: Vec<f64>,
+    /// `I_r` at `k < l`, by `l − k`.
+    above: Vec<f64>,
+}
+
+impl RightIntegral {
+    fn new(grid: &Grid, tables: &SincTables) -> RightIntegral {
+        let n = grid.len();
+        let weight =
+            |k: usize, l: usize| grid.step - tables.integral_weight(grid, grid.t[k], Some(k), l);
+        RightIntegral {
+            below: (0..n).map(|m| weight(m, 0)).collect(),
+            above: (0..n).map(|m| weight(0, m)).collect(),
+        }
+    }
+
+    /// `I_r[k, l]`.
+    #[inline]
+    fn at(&self, k: usize, l: usize) -> f64 {
+        if k >= l {
+            self.below[k - l]
+        } else {
+            self.above[l - k]
+        }
+    }
+}
+
+/// `1/6` (a product is cheaper than a division in the `n²` loops).
+const SIXTH: f64 = 1.0 / 6.0;
 
 /// `M(w)` where it matters, exactly 0 beyond `|w| = 13` (where `|M| < 1e-16 M(0)`), so that
 /// the products over the Ψ part can skip the far pairs.
@@ -403,6 +441,9 @@ impl Geometry for CylinderOnLayer {
             })
             .collect();
         let (mut zd, mut zs, mut ell) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let right = RightIntegral::new(grid, tables);
+        // `ξ_k³/6` of the terms of `Ψ(1)`
+        let cubes: Vec<f64> = grid.gap.iter().map(|&x| x * x * x / 6.0).collect();
         for j in 0..n {
             let at = Abscissa::node(grid, j);
             let (xj, (edge_h, edge_psi)) = (grid.gap[j], rows[j]);
@@ -416,12 +457,12 @@ impl Geometry for CylinderOnLayer {
             }
             for k in 0..n {
                 let xi = grid.gap[k];
-                w[j * n + k] += grid.step * (edge_h * xi + edge_psi * xi * xi * xi / 6.0);
-                let ir = grid.step - tables.integral_weight(grid, grid.t[j], Some(j), k);
+                w[j * n + k] += grid.step * (edge_h * xi + edge_psi * cubes[k]);
+                let ir = right.at(j, k);
                 let d = xi - xj;
                 bh[j * n + k] = ir * d;
                 if psi {
-                    bp[j * n + k] = ir * d * d * d / 6.0;
+                    bp[j * n + k] = ir * (d * d * d) * SIXTH;
                 }
             }
             // the kernels of the pair {j, k} are symmetric: formed once, weighted by h X'_k
@@ -481,6 +522,7 @@ impl Geometry for CylinderOnLayer {
         let t = self.thickness;
         let c = -4.0 / (PI * PI);
         let tables = SincTables::new(n);
+        let right = RightIntegral::new(grid, &tables);
         // ∫_0^1 Σ_f dX = π[T² ℒ₄(2/T) − T ℒ₃(2/T) + H(1) ℒ₂(2/T)]
         //              + (π/T) Σ_k h X'_k H_k [ℒ₁((2+ξ_k)/T) − ℒ₁(ξ_k/T)]
         let z = 2.0 / t;
@@ -520,11 +562,11 @@ impl Geometry for CylinderOnLayer {
             let xl = grid.gap[l];
             let mut sum = grid.step * (edge_h * xl + edge_psi * xl * xl * xl / 6.0);
             for k in 0..n {
-                let ir = grid.step - tables.integral_weight(grid, grid.t[k], Some(k), l);
+                let ir = right.at(k, l);
                 let d = xl - grid.gap[k];
                 sum += gh[k] * ir * d;
                 if p != 0.0 {
-                    sum += gp[k] * ir * d * d * d / 6.0;
+                    sum += gp[k] * ir * (d * d * d) * SIXTH;
                 }
             }
             *wl += c * sum;

@@ -428,34 +428,30 @@ impl LayerResponse {
     }
 
     /// `out[i] = ℒ₀(a[i]) + ℒ₀(b[i])`, bit-identical to `kernel(0, a[i]) + kernel(0, b[i])`:
-    /// the layer's dense operator needs `ℒ₀` at every pair of nodes, and one Clenshaw recurrence
-    /// is latency-bound, so eight of them (four pairs) run interleaved. Every operation of a
+    /// the layer's dense operator needs `ℒ₀` at every pair of nodes. Beyond the pole series
+    /// `ℒ₀ = 1/(πw²)` needs no table; the other arguments are gathered eight at a time and
+    /// their Clenshaw recurrences (each latency-bound) run interleaved. Every operation of a
     /// lane is that of [`Panel::eval`]: a table shorter than [`PANEL_NODES`] is padded with
     /// leading zeros, which keep its recurrence at exactly 0 until its first coefficient.
     pub fn kernel0_sums(&self, a: &[f64], b: &[f64], out: &mut [f64]) {
-        const PAIRS: usize = 4;
-        const LANES: usize = 2 * PAIRS;
-        assert!(a.len() == out.len() && b.len() == out.len());
-        for ((a, b), out) in a
-            .chunks(PAIRS)
-            .zip(b.chunks(PAIRS))
-            .zip(out.chunks_mut(PAIRS))
-        {
-            let mut x = [0.0; LANES];
-            let mut outer = [0.0; LANES];
-            let mut beyond = [false; LANES];
-            let mut coef: [&[f64; PANEL_NODES]; LANES] = [&NO_PANEL; LANES];
-            for (i, w) in a.iter().chain(b).enumerate() {
-                let lane = if i < a.len() { i } else { PAIRS + i - a.len() };
-                let w = w.abs();
-                let (panel, v) = self.panel0(w);
-                beyond[lane] = w > self.series_start;
-                outer[lane] = v;
-                if let Some(p) = panel {
-                    x[lane] = (2.0 * w - p.a - p.b) / (p.b - p.a);
-                    coef[lane] = &p.coef0;
-                }
-            }
+        const LANES: usize = 8;
+        let m = out.len();
+        assert!(a.len() == m && b.len() == m);
+        // the values of a (slots 0..m) and of b (slots m..2m)
+        let mut values = vec![0.0; 2 * m];
+        let mut x = [0.0; LANES];
+        let mut outer = [0.0; LANES];
+        let mut beyond = [false; LANES];
+        let mut slot = [0usize; LANES];
+        let mut coef: [&[f64; PANEL_NODES]; LANES] = [&NO_PANEL; LANES];
+        let mut pending = 0;
+        let flush = |pending: usize,
+                     x: &[f64; LANES],
+                     coef: &[&[f64; PANEL_NODES]; LANES],
+                     outer: &[f64; LANES],
+                     beyond: &[bool; LANES],
+                     slot: &[usize; LANES],
+                     values: &mut [f64]| {
             let (mut b1, mut b2) = ([0.0; LANES], [0.0; LANES]);
             for k in (1..PANEL_NODES).rev() {
                 for l in 0..LANES {
@@ -464,17 +460,36 @@ impl LayerResponse {
                     b1[l] = b0;
                 }
             }
-            let value = |l: usize| -> f64 {
+            for l in 0..pending {
                 let u = x[l] * b1[l] - b2[l] + coef[l][0];
-                if beyond[l] {
-                    outer[l] + u
-                } else {
-                    u
-                }
-            };
-            for (i, o) in out.iter_mut().enumerate() {
-                *o = value(i) + value(PAIRS + i);
+                values[slot[l]] = if beyond[l] { outer[l] + u } else { u };
             }
+        };
+        for (i, &w) in a.iter().chain(b).enumerate() {
+            let w = w.abs();
+            let (panel, v) = self.panel0(w);
+            match panel {
+                // the recurrence of no table is exactly 0, and v + 0 = v
+                None => values[i] = v,
+                Some(p) => {
+                    x[pending] = (2.0 * w - p.a - p.b) / (p.b - p.a);
+                    coef[pending] = &p.coef0;
+                    outer[pending] = v;
+                    beyond[pending] = w > self.series_start;
+                    slot[pending] = i;
+                    pending += 1;
+                    if pending == LANES {
+                        flush(pending, &x, &coef, &outer, &beyond, &slot, &mut values);
+                        pending = 0;
+                    }
+                }
+            }
+        }
+        if pending > 0 {
+            flush(pending, &x, &coef, &outer, &beyond, &slot, &mut values);
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = values[i] + values[m + i];
         }
     }
 
