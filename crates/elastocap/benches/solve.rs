@@ -37,7 +37,8 @@ fn sphere_solve(c: &mut Criterion) {
 }
 
 /// One zero-load solve of the cylinder on a layer (with its error estimate), at the default
-/// step of each layer, next to the half-space at the same S (`docs/layers.md`).
+/// step of each layer, next to the half-space at the same S (`docs/layers.md`); T from 0.1 to
+/// the thickest supported layer, 1e4 (the longest grids).
 fn layer_solve(c: &mut Criterion) {
     use elastocap::model::layer::Base;
     use elastocap::{Indenter, Model, Substrate};
@@ -47,7 +48,7 @@ fn layer_solve(c: &mut Criterion) {
         ("bonded_nu0.3", 0.3, Base::Bonded),
         ("sliding", 0.3, Base::Sliding),
     ] {
-        for (t, s) in [(0.1, 1e-3), (1.0, 0.1), (100.0, 1.0)] {
+        for (t, s) in [(0.1, 1e-3), (1.0, 0.1), (100.0, 1.0), (1e4, 1.0)] {
             let model = Model {
                 indenter: Indenter::Cylinder,
                 substrate: Substrate::layer(t, base, nu).unwrap(),

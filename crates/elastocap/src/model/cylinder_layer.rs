@@ -173,9 +173,9 @@ impl CylinderOnLayer {
     }
 
     /// `∫_{−1}^1 M((X−Y)/T) (Y² − 1)/2 dY` and `∫_{−1}^1 M((X−Y)/T)[(Y⁴−1)/24 − (Y²−1)/4] dY`,
-    /// by 12-point Gauss–Legendre panels of width `min(T/2, 1)` where `M` is not negligible
-    /// (`|X − Y| < 13 T`). `M((X − Y)/T)` is analytic in `|Im Y| < 2T`, 8 half-widths of a panel
-    /// or more: the rule's error is `~16^{−24}`, far below rounding.
+    /// by 12-point Gauss–Legendre panels of width `min(T, 1)` where `M` is not negligible
+    /// (`|X − Y| < 13 T`). `M((X − Y)/T)` is analytic in `|Im Y| < 2T`, 4 half-widths of a panel
+    /// or more: the rule's error is `~(4 + √17)^{−24} ≈ 6e-22`, far below rounding.
     fn contact_moments(&self, x: f64) -> (f64, f64) {
         let t = self.thickness;
         let lo = (x - 13.0 * t).max(-1.0);
@@ -183,7 +183,7 @@ impl CylinderOnLayer {
         if lo >= hi {
             return (0.0, 0.0);
         }
-        let panels = ((hi - lo) / (0.5 * t).min(1.0)).ceil().max(1.0) as usize;
+        let panels = ((hi - lo) / t.min(1.0)).ceil().max(1.0) as usize;
         let width = (hi - lo) / panels as f64;
         let (mut q2, mut q4) = (0.0, 0.0);
         for i in 0..panels {
@@ -238,7 +238,7 @@ impl CylinderOnLayer {
     /// (Y⁴−1)/24 − (Y²−1)/4` (`G₁ = ∫M`): the load of `Ψ` inside the contact.
     fn contact_double_moments(&self) -> (f64, f64, f64) {
         let t = self.thickness;
-        let panels = (2.0 / (0.5 * t).min(1.0)).ceil() as usize;
+        let panels = (2.0 / t.min(1.0)).ceil() as usize;
         let width = 2.0 / panels as f64;
         let (mut r0, mut r2, mut r4) = (0.0, 0.0, 0.0);
         for i in 0..panels {
@@ -289,6 +289,16 @@ impl RightIntegral {
             self.above[l - k]
         }
     }
+}
+
+/// [`log_kernel_weight`] of node `k` at node `j ≠ k` (symmetric):
+/// `h [max(τ_j, τ_k) + ln((1 − e^{−|τ_k − τ_j|})(2 + ξ_j + ξ_k)) − Ci(π|j − k|)]`, the gap's
+/// and the image's logarithms taken as one (equal to rounding).
+fn pair_log_kernel(grid: &Grid, tables: &SincTables, j: usize, k: usize) -> f64 {
+    let (tj, tk) = (grid.tau[j], grid.tau[k]);
+    let gap = -(-(tk - tj).abs()).exp_m1();
+    let sum = 2.0 + grid.gap[j] + grid.gap[k];
+    grid.step * (tj.max(tk) + (gap * sum).ln() - tables.cosine_integral(j.abs_diff(k)))
 }
 
 /// `1/6` (a product is cheaper than a division in the `n²` loops).
@@ -451,7 +461,7 @@ impl Geometry for CylinderOnLayer {
             // `Ci(π|t_j − t_k|/h)` and the image `ln(T_k + X_j)`): formed once per pair
             w[j * n + j] = log_kernel_weight(grid, tables, &at, j);
             for k in j + 1..n {
-                let l = log_kernel_weight(grid, tables, &at, k);
+                let l = pair_log_kernel(grid, tables, j, k);
                 w[j * n + k] = l;
                 w[k * n + j] = l;
             }

@@ -112,6 +112,11 @@ impl SincTables {
         }
     }
 
+    /// `Ci(πm)` (`m ≤ N`; `−∞` at `m = 0`).
+    pub fn cosine_integral(&self, m: usize) -> f64 {
+        self.ci[m]
+    }
+
     /// Indefinite-integration weight `h [1/2 + Si(π(t − t_k)/h)/π]` of node k at `t`.
     pub fn integral_weight(&self, grid: &Grid, t: f64, node: Option<usize>, k: usize) -> f64 {
         let si = match node {
