@@ -144,10 +144,18 @@ impl<G: Geometry> Response<G> {
             .iter()
             .map(|&t| if t <= 0.0 { 1.0 } else { 0.0 })
             .collect();
+        // the weights depend only on j − k (Toeplitz): tabulated once by the offset, the values
+        // of `integral_weight` bit for bit
+        let below: Vec<f64> = (0..n)
+            .map(|m| tables.integral_weight(&grid, grid.t[m], Some(m), 0))
+            .collect();
+        let above: Vec<f64> = (0..n)
+            .map(|m| tables.integral_weight(&grid, grid.t[0], Some(0), m))
+            .collect();
         let integration: Vec<f64> = (0..n * n)
             .map(|jk| {
                 let (j, k) = (jk / n, jk % n);
-                let w = tables.integral_weight(&grid, grid.t[j], Some(j), k);
+                let w = if j >= k { below[j - k] } else { above[k - j] };
                 if edge_indicator[j] == 1.0 {
                     w
                 } else {
