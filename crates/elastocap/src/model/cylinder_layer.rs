@@ -173,7 +173,9 @@ impl CylinderOnLayer {
     }
 
     /// `∫_{−1}^1 M((X−Y)/T) (Y² − 1)/2 dY` and `∫_{−1}^1 M((X−Y)/T)[(Y⁴−1)/24 − (Y²−1)/4] dY`,
-    /// by Gauss–Legendre panels of width `T/2` where `M` is not negligible (`|X − Y| < 13 T`).
+    /// by 12-point Gauss–Legendre panels of width `min(T, 1)` where `M` is not negligible
+    /// (`|X − Y| < 13 T`). `M((X − Y)/T)` is analytic in `|Im Y| < 2T`, 4 half-widths of a panel
+    /// or more: the rule's error is `~(4 + √17)^{−24} ≈ 6e-22`, far below rounding.
     fn contact_moments(&self, x: f64) -> (f64, f64) {
         let t = self.thickness;
         let lo = (x - 13.0 * t).max(-1.0);
@@ -181,7 +183,7 @@ impl CylinderOnLayer {
         if lo >= hi {
             return (0.0, 0.0);
         }
-        let panels = ((hi - lo) / (0.5 * t).min(0.25)).ceil().max(1.0) as usize;
+        let panels = ((hi - lo) / t.min(1.0)).ceil().max(1.0) as usize;
         let width = (hi - lo) / panels as f64;
         let (mut q2, mut q4) = (0.0, 0.0);
         for i in 0..panels {
@@ -208,11 +210,12 @@ impl CylinderOnLayer {
     ) -> [Vec<f64>; 4] {
         let n = grid.len();
         let psi = self.incompressible() != 0.0;
+        let right = RightIntegral::new(grid, tables);
         let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         for k in 0..n {
             let (mut acc, xk) = ([0.0; 4], grid.gap[k]);
             for (l, (&r, &m)) in density.iter().zip(noise).enumerate() {
-                let ir = grid.step - tables.integral_weight(grid, grid.t[k], Some(k), l);
+                let ir = right.at(k, l);
                 let d = grid.gap[l] - xk;
                 acc[0] += ir * d * r;
                 acc[2] += (ir * d * m).abs();
@@ -235,7 +238,7 @@ impl CylinderOnLayer {
     /// (Y⁴−1)/24 − (Y²−1)/4` (`G₁ = ∫M`): the load of `Ψ` inside the contact.
     fn contact_double_moments(&self) -> (f64, f64, f64) {
         let t = self.thickness;
-        let panels = (2.0 / (0.5 * t).min(0.25)).ceil() as usize;
+        let panels = (2.0 / t.min(1.0)).ceil() as usize;
         let width = 2.0 / panels as f64;
         let (mut r0, mut r2, mut r4) = (0.0, 0.0, 0.0);
         for i in 0..panels {
@@ -255,6 +258,51 @@ impl CylinderOnLayer {
         (r0, r2, r4)
     }
 }
+
+/// The weights `I_r[k, l] = h − h[1/2 + Si(π(t_k − t_l)/h)/π]` of sinc indefinite integration
+/// from the right, a Toeplitz matrix: tabulated once per grid by the offset `k − l` (the values
+/// of [`SincTables::integral_weight`], bit for bit).
+struct RightIntegral {
+    /// `I_r` at `k ≥ l`, by `k − l`.
+    below: Vec<f64>,
+    /// `I_r` at `k < l`, by `l − k`.
+    above: Vec<f64>,
+}
+
+impl RightIntegral {
+    fn new(grid: &Grid, tables: &SincTables) -> RightIntegral {
+        let n = grid.len();
+        let weight =
+            |k: usize, l: usize| grid.step - tables.integral_weight(grid, grid.t[k], Some(k), l);
+        RightIntegral {
+            below: (0..n).map(|m| weight(m, 0)).collect(),
+            above: (0..n).map(|m| weight(0, m)).collect(),
+        }
+    }
+
+    /// `I_r[k, l]`.
+    #[inline]
+    fn at(&self, k: usize, l: usize) -> f64 {
+        if k >= l {
+            self.below[k - l]
+        } else {
+            self.above[l - k]
+        }
+    }
+}
+
+/// [`log_kernel_weight`] of node `k` at node `j ≠ k` (symmetric):
+/// `h [max(τ_j, τ_k) + ln((1 − e^{−|τ_k − τ_j|})(2 + ξ_j + ξ_k)) − Ci(π|j − k|)]`, the gap's
+/// and the image's logarithms taken as one (equal to rounding).
+fn pair_log_kernel(grid: &Grid, tables: &SincTables, j: usize, k: usize) -> f64 {
+    let (tj, tk) = (grid.tau[j], grid.tau[k]);
+    let gap = -(-(tk - tj).abs()).exp_m1();
+    let sum = 2.0 + grid.gap[j] + grid.gap[k];
+    grid.step * (tj.max(tk) + (gap * sum).ln() - tables.cosine_integral(j.abs_diff(k)))
+}
+
+/// `1/6` (a product is cheaper than a division in the `n²` loops).
+const SIXTH: f64 = 1.0 / 6.0;
 
 /// `M(w)` where it matters, exactly 0 beyond `|w| = 13` (where `|M| < 1e-16 M(0)`), so that
 /// the products over the Ψ part can skip the far pairs.
@@ -402,25 +450,40 @@ impl Geometry for CylinderOnLayer {
                 (edge_h, edge_psi)
             })
             .collect();
+        let (mut zd, mut zs, mut ell) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let right = RightIntegral::new(grid, tables);
+        // `ξ_k³/6` of the terms of `Ψ(1)`
+        let cubes: Vec<f64> = grid.gap.iter().map(|&x| x * x * x / 6.0).collect();
         for j in 0..n {
             let at = Abscissa::node(grid, j);
             let (xj, (edge_h, edge_psi)) = (grid.gap[j], rows[j]);
+            // the half-space's log kernel is symmetric off the diagonal (`ln|T_k − X_j|`,
+            // `Ci(π|t_j − t_k|/h)` and the image `ln(T_k + X_j)`): formed once per pair
+            w[j * n + j] = log_kernel_weight(grid, tables, &at, j);
+            for k in j + 1..n {
+                let l = pair_log_kernel(grid, tables, j, k);
+                w[j * n + k] = l;
+                w[k * n + j] = l;
+            }
             for k in 0..n {
                 let xi = grid.gap[k];
-                w[j * n + k] = log_kernel_weight(grid, tables, &at, k)
-                    + grid.step * (edge_h * xi + edge_psi * xi * xi * xi / 6.0);
-                let ir = grid.step - tables.integral_weight(grid, grid.t[j], Some(j), k);
+                w[j * n + k] += grid.step * (edge_h * xi + edge_psi * cubes[k]);
+                let ir = right.at(j, k);
                 let d = xi - xj;
                 bh[j * n + k] = ir * d;
                 if psi {
-                    bp[j * n + k] = ir * d * d * d / 6.0;
+                    bp[j * n + k] = ir * (d * d * d) * SIXTH;
                 }
             }
             // the kernels of the pair {j, k} are symmetric: formed once, weighted by h X'_k
-            for k in j..n {
+            let (zd, zs, ell) = (&mut zd[..n - j], &mut zs[..n - j], &mut ell[..n - j]);
+            for (k, (d, s)) in (j..n).zip(zd.iter_mut().zip(zs.iter_mut())) {
                 let xi = grid.gap[k];
-                let (zd, zs) = ((xj - xi) / t, (2.0 + xj + xi) / t);
-                let f = PI / (t * t) * (self.ell(0, zd) + self.ell(0, zs));
+                (*d, *s) = ((xj - xi) / t, (2.0 + xj + xi) / t);
+            }
+            self.response.kernel0_sums(zd, zs, ell);
+            for (k, ((&zd, &zs), &ell)) in (j..n).zip(zd.iter().zip(zs.iter()).zip(ell.iter())) {
+                let f = PI / (t * t) * ell;
                 let (hj, hk) = (grid.step * grid.jacobian(j), grid.step * grid.jacobian(k));
                 cf[j * n + k] = f * hk;
                 cf[k * n + j] = f * hj;
@@ -433,13 +496,29 @@ impl Geometry for CylinderOnLayer {
         }
         crate::linalg::matmul_add(n, w, &cf, &bh);
         if psi {
-            // M is localised (|M(w)| < 1e-16 M(0) beyond |w| = 13): the Ψ part is banded in the
-            // uniform region, and its product skips the exact zeros
-            for (row, cp_row) in w.chunks_exact_mut(n).zip(cp.chunks_exact(n)) {
-                for (&c, bp_row) in cp_row.iter().zip(bp.chunks_exact(n)) {
-                    if c != 0.0 {
-                        row.iter_mut().zip(bp_row).for_each(|(m, b)| *m += c * b);
+            // M is localised (exactly 0 beyond |w| = 13, [`localised_kernel`]): far from the
+            // contact a block of rows of C_p is non-zero only on a band of columns, and the
+            // product is formed block by block over that band
+            const ROWS: usize = 24;
+            for j0 in (0..n).step_by(ROWS) {
+                let j1 = (j0 + ROWS).min(n);
+                let (mut lo, mut hi) = (n, 0);
+                for row in cp[j0 * n..j1 * n].chunks_exact(n) {
+                    if let Some(first) = row.iter().position(|&c| c != 0.0) {
+                        lo = lo.min(first);
+                        hi = hi.max(n - row.iter().rev().position(|&c| c != 0.0).unwrap_or(0));
                     }
+                }
+                if lo < hi {
+                    crate::linalg::matmul_add_block(
+                        (j1 - j0, n, hi - lo),
+                        &mut w[j0 * n..j1 * n],
+                        n,
+                        &cp[j0 * n + lo..],
+                        n,
+                        &bp[lo * n..hi * n],
+                        n,
+                    );
                 }
             }
         }
@@ -453,6 +532,7 @@ impl Geometry for CylinderOnLayer {
         let t = self.thickness;
         let c = -4.0 / (PI * PI);
         let tables = SincTables::new(n);
+        let right = RightIntegral::new(grid, &tables);
         // ∫_0^1 Σ_f dX = π[T² ℒ₄(2/T) − T ℒ₃(2/T) + H(1) ℒ₂(2/T)]
         //              + (π/T) Σ_k h X'_k H_k [ℒ₁((2+ξ_k)/T) − ℒ₁(ξ_k/T)]
         let z = 2.0 / t;
@@ -492,11 +572,11 @@ impl Geometry for CylinderOnLayer {
             let xl = grid.gap[l];
             let mut sum = grid.step * (edge_h * xl + edge_psi * xl * xl * xl / 6.0);
             for k in 0..n {
-                let ir = grid.step - tables.integral_weight(grid, grid.t[k], Some(k), l);
+                let ir = right.at(k, l);
                 let d = xl - grid.gap[k];
                 sum += gh[k] * ir * d;
                 if p != 0.0 {
-                    sum += gp[k] * ir * d * d * d / 6.0;
+                    sum += gp[k] * ir * (d * d * d) * SIXTH;
                 }
             }
             *wl += c * sum;
