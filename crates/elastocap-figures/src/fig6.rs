@@ -222,8 +222,21 @@ fn pull_off_curves() -> Result<Vec<PullOffCurve>> {
 }
 
 /// Computes Fig. 6: 96 zero-load solutions on layers and three on the half-space per geometry,
-/// and 56 pull-off forces on layers.
+/// and 56 pull-off searches on layers (about a minute: every layered solve is direct). The data
+/// are a deterministic function of the constants above, so they are computed once per process
+/// and cloned (a second [`crate::write_all`] or [`crate::figures`] does not recompute them).
 pub fn fig6_data() -> Result<Fig6Data> {
+    use std::sync::OnceLock;
+    static DATA: OnceLock<Fig6Data> = OnceLock::new();
+    if let Some(d) = DATA.get() {
+        return Ok(d.clone());
+    }
+    let d = compute()?;
+    Ok(DATA.get_or_init(|| d).clone())
+}
+
+/// [`fig6_data`], computed.
+fn compute() -> Result<Fig6Data> {
     // four per decade where the layer matters, one per decade where it is the half-space
     let mut thicknesses = log_space(THICKNESS_RANGE.0, 10.0, 13);
     thicknesses.extend([1e2, 1e3, THICKNESS_RANGE.1]);

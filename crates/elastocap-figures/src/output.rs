@@ -222,7 +222,7 @@ pub(crate) fn gallery_html(figures: &[Figure]) -> String {
 pub(crate) fn gallery_markdown(figures: &[Figure], prefix: &str) -> String {
     let mut out = String::from(
         "# Figures\n\nThe five figures of the paper, recomputed by `elastocap figures`, and a \
-         sixth beyond it, the contact on an elastic layer (SVG masters, PNG renderings, plotted \
+         sixth beyond it, contact and pull-off on an elastic layer (SVG masters, PNG renderings, plotted \
          data as CSV).\n\n",
     );
     out.push_str(&gallery_body(figures, prefix, "##"));
@@ -251,7 +251,7 @@ pub fn gallery_section(figures: &[Figure]) -> String {
     let mut out = String::from(
         "## Gallery\n\nThe five figures of the paper, recomputed from the numerics by \
          `elastocap figures` (default output directory `figures/`; `--force` overwrites), and a \
-         sixth beyond the paper: the contact on an elastic layer (`docs/layers.md`). Each comes \
+         sixth beyond the paper: contact and pull-off on an elastic layer (`docs/layers.md`). Each comes \
          as an SVG master, a PNG rendering (",
     );
     let _ = write!(

@@ -191,5 +191,12 @@ fn layer_commands(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, commands, fits, sweeps, force_curves, layer_commands);
+criterion_group!(
+    benches,
+    commands,
+    fits,
+    sweeps,
+    force_curves,
+    layer_commands
+);
 criterion_main!(benches);
