@@ -207,6 +207,32 @@ fn pulloff_sweep_plot_with_both_controls() {
         .next()
         .unwrap()
         .ends_with(",liquid_asymptote,status"));
+    // on a layer the title names it (its references stay the half-space's)
+    let layer_svg = dir.arg("layer.svg");
+    ok(&[
+        "pulloff-sweep",
+        "--geometry",
+        "cylinder",
+        "--omega-min",
+        "1e-2",
+        "--omega-max",
+        "1",
+        "--points",
+        "2",
+        "--thickness-ratio",
+        "0.3",
+        "--base",
+        "sliding",
+        "--plot",
+        &layer_svg,
+    ]);
+    check_plot(
+        &dir.path("layer.svg"),
+        &[
+            "sliding layer of thickness",
+            "the references are the half-space",
+        ],
+    );
     // both controls without a reference ratio: the cylinder's displacement control is skipped
     let out = ok(&args(&base, &["--control", "both"]));
     assert!(String::from_utf8_lossy(&out.stderr).contains("skipped"));

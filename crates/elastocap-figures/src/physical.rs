@@ -477,6 +477,17 @@ pub fn liquid_ratio(ind: Indenter, omega: f64) -> Option<f64> {
 /// JKR values and the liquid limit as references. `reference_ratio`: the cylinder's `L/ℓ_*` of
 /// displacement control (named in the legend).
 pub fn sweep_chart(ind: Indenter, reference_ratio: Option<f64>, curves: &[SweepCurve]) -> Chart {
+    sweep_chart_on(ind, reference_ratio, None, curves)
+}
+
+/// [`sweep_chart`] with a line under the title naming the substrate (`pulloff-sweep
+/// --thickness-ratio`: the layer, whose references stay the half-space's).
+pub fn sweep_chart_on(
+    ind: Indenter,
+    reference_ratio: Option<f64>,
+    substrate: Option<&str>,
+    curves: &[SweepCurve],
+) -> Chart {
     let ratio = |p: &PullOff| p.force / p.jkr_force;
     let values: Vec<f64> = curves
         .iter()
@@ -591,6 +602,10 @@ pub fn sweep_chart(ind: Indenter, reference_ratio: Option<f64>, curves: &[SweepC
          $f$_{{JKR}} under load control",
         geometry_title(ind)
     );
+    if let Some(substrate) = substrate {
+        title.push('\n');
+        title.push_str(substrate);
+    }
     if !notes.is_empty() {
         title.push('\n');
         title.push_str(&notes.join("; "));

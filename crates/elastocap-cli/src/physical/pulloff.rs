@@ -10,7 +10,7 @@ use anyhow::{bail, Result};
 use clap::{Args, ValueEnum};
 use elastocap::physical::{pull_off, pull_off_against_omega_on, Control, Indenter, ScaledLayer};
 use elastocap::report::{self, PullOffReport};
-use elastocap_figures::physical::{sweep_chart, SweepCurve};
+use elastocap_figures::physical::{sweep_chart_on, SweepCurve};
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -311,7 +311,23 @@ pub fn sweep(args: SweepArgs) -> Result<()> {
     let doc = csv_document(&header, &rows)?;
     let drawn = plot
         .as_ref()
-        .map(|t| t.render(&sweep_chart(ind, args.reference_ratio, &curves)))
+        .map(|t| {
+            let substrate = layer.map(|l| {
+                format!(
+                    "on a {} layer of thickness $t$ = {} $ℓ$_{{*}}, $ν$ = {} (the references \
+                     are the half-space's)",
+                    l.base.name(),
+                    human(l.thickness_ratio),
+                    human(l.poisson)
+                )
+            });
+            t.render(&sweep_chart_on(
+                ind,
+                args.reference_ratio,
+                substrate.as_deref(),
+                &curves,
+            ))
+        })
         .transpose()?;
     let mut files = plot_contents(&plot, &drawn);
     if let Some(path) = &args.out {
