@@ -283,8 +283,8 @@ fn fig6_layers() {
                 );
             }
             if c.tension == LAYER_TENSIONS[0] {
-                // T = 0.01: measured 4.0 % (cylinder) and 5.0 % (sphere) from the lubrication
-                // law, 0.5 % from Winkler's
+                // T = 0.01: measured 4.3 % (cylinder) and 5.0 % (sphere) from the lubrication
+                // law, 0.4 and 0.5 % from Winkler's
                 let (t, v) = c.points[0];
                 let (law, tol) = match (indenter, c.base) {
                     (Indenter::Cylinder, Base::Bonded) => {
