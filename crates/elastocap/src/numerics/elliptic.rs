@@ -42,12 +42,22 @@ pub fn log_split(m: f64, m1: f64) -> LogSplit {
     if m1 <= 0.7 {
         return series(m1);
     }
-    // K(m₁), E(m₁) with m₁ → 1 (m → 0, far from the diagonal): from the split in m itself,
-    // since m₁ = 1 − m rounds to 1 and K(1) = ∞
+    // far from the diagonal: K(m₁), E(m₁) from the split in m itself
     let c = series(m);
-    let l = (16.0 / m).ln();
-    let (kc, ec) = (c.bk * l + c.ak, 1.0 + m * (c.be_over_m1 * l + c.ae_over_m1));
     let (k, e) = (PI * c.bk, PI * (c.bk - m * c.be_over_m1));
+    from_complete(k, e, complementary(&c, m), m1)
+}
+
+/// `(K(m₁), E(m₁))` from the split `c` at `m` (the roles of `m` and `m₁` exchanged), for
+/// `m → 0` where `m₁ = 1 − m` rounds to 1 and `K(1) = ∞`.
+fn complementary(c: &LogSplit, m: f64) -> (f64, f64) {
+    let l = (16.0 / m).ln();
+    (c.bk * l + c.ak, 1.0 + m * (c.be_over_m1 * l + c.ae_over_m1))
+}
+
+/// The split at `m₁` from `K(m)`, `E(m)` and `(K(m₁), E(m₁))`: `b_K = K(m₁)/π`,
+/// `b_E = (K(m₁) − E(m₁))/π`, and the analytic parts by subtraction.
+fn from_complete(k: f64, e: f64, (kc, ec): (f64, f64), m1: f64) -> LogSplit {
     let l = (16.0 / m1).ln();
     let bk = kc / PI;
     let be = (kc - ec) / PI;
@@ -63,22 +73,12 @@ pub fn log_split(m: f64, m1: f64) -> LogSplit {
 #[cfg(test)]
 fn log_split_ellip(m: f64, m1: f64) -> LogSplit {
     let (k, e) = ellip::ellipke(m).unwrap_or((f64::NAN, f64::NAN));
-    let (kc, ec) = if m < 0.3 {
-        let c = series_direct(m);
-        let l = (16.0 / m).ln();
-        (c.bk * l + c.ak, 1.0 + m * (c.be_over_m1 * l + c.ae_over_m1))
+    let complete = if m < 0.3 {
+        complementary(&series_direct(m), m)
     } else {
         ellip::ellipke(m1).unwrap_or((f64::NAN, f64::NAN))
     };
-    let l = (16.0 / m1).ln();
-    let bk = kc / PI;
-    let be = (kc - ec) / PI;
-    LogSplit {
-        bk,
-        ak: k - bk * l,
-        be_over_m1: be / m1,
-        ae_over_m1: (e - 1.0 - be * l) / m1,
-    }
+    from_complete(k, e, complete, m1)
 }
 
 use std::f64::consts::PI;
