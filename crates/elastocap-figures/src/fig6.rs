@@ -119,10 +119,9 @@ pub fn sphere_winkler_inverse_adhesion(tension: f64, thickness: f64) -> f64 {
 /// sphere `πka⁴/(4R) − πa²(2Wk)^{1/2}`; their minimum is `f_c = β a_c^q (q/p − 1)` at
 /// `a_c^{p−q} = qβ/(pα)`.
 pub fn thin_layer_pull_off_ratio(indenter: Indenter, base: Base, omega: f64, ratio: f64) -> f64 {
-    let (r, mu) = (1.0, 1.0);
-    let gamma = 0.1 * omega.powf(1.5);
-    let l_star = gamma / omega;
-    let w = l_star.powi(3) / indenter.reference_size_coefficient();
+    let (m, l_star) = elastocap::physical::omega_material(indenter, omega)
+        .expect("the canonical material of a pull-off sweep at the figure's omega");
+    let (r, mu, w) = (m.radius, m.shear_modulus, m.work_of_adhesion);
     let t = ratio * l_star;
     let k = 4.0 * mu / t;
     let (alpha, p, beta, q) = match (indenter, base) {

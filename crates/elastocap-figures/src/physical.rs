@@ -463,13 +463,7 @@ pub struct SweepCurve {
 /// The liquid-limit ratio `f_liquid/f_JKR` of the sweep's canonical material at ω
 /// (`elastocap::physical::pull_off_against_omega`); `None` if that material is invalid.
 pub fn liquid_ratio(ind: Indenter, omega: f64) -> Option<f64> {
-    let gamma = 0.1 * omega.powf(1.5);
-    let l_star = gamma / omega;
-    let k = match ind {
-        Indenter::Sphere => 9.0 * std::f64::consts::PI / 4.0,
-        Indenter::Cylinder => 16.0 / std::f64::consts::PI,
-    };
-    let m = Material::new(1.0, 1.0, gamma, l_star.powi(3) / k).ok()?;
+    let (m, _) = elastocap::physical::omega_material(ind, omega).ok()?;
     Some(m.liquid_pull_off_force(ind) / m.jkr_pull_off_force(ind))
 }
 

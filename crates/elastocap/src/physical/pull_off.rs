@@ -525,6 +525,16 @@ pub fn pull_off_against_omega(
     pull_off_against_omega_on(indenter, control, omega, reference_ratio, step, None)
 }
 
+/// The canonical material of [`pull_off_against_omega`] at ω and its JKR size `ℓ_*`:
+/// `R = μ = 1`, `γ = 0.1 ω^{3/2}`, `ℓ_* = γ/ω` (`ω = γ/(μ ℓ_*)`) and `W = ℓ_*³/k` from
+/// `ℓ_*³ = k W R²/μ` ([`Indenter::reference_size_coefficient`]).
+pub fn omega_material(indenter: Indenter, omega: f64) -> Result<(Material, f64)> {
+    let gamma = 0.1 * omega.powf(1.5);
+    let l_star = gamma / omega;
+    let w = l_star.powi(3) / indenter.reference_size_coefficient();
+    Ok((Material::new(1.0, 1.0, gamma, w)?, l_star))
+}
+
 /// A layer in the units of a pull-off sweep: thickness `t = thickness_ratio · ℓ_*`, with
 /// `ℓ_*³ = k W R²/μ` ([`Indenter::reference_size_coefficient`]: `k = 16/π` for the cylinder,
 /// `9π/4` for the sphere; `ℓ_*` is `2^{1/3}` times the half-space JKR contact size at zero load).
@@ -564,13 +574,8 @@ pub fn pull_off_against_omega_on(
                 range: "positive and finite".into(),
             });
         }
-        crate::model::layer::check_poisson(layer.poisson)?;
     }
-    let gamma = 0.1 * omega.powf(1.5);
-    // ω = γ/(μ ℓ_*), ℓ_*³ = k W R²/μ
-    let l_star = gamma / omega;
-    let w = l_star.powi(3) / indenter.reference_size_coefficient();
-    let material = Material::new(1.0, 1.0, gamma, w)?;
+    let (material, l_star) = omega_material(indenter, omega)?;
     let options = Options {
         step,
         reference_length: reference_ratio.map(|r| r * l_star),
