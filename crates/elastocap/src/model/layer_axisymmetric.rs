@@ -412,6 +412,127 @@ fn j0_with(tables: &J0Tables, x: f64) -> f64 {
     (std::f64::consts::FRAC_2_PI * inv).sqrt() * (p * c - q * inv * s)
 }
 
+/// Lanes of [`j0_row`]: independent evaluations interleaved, so that their Horner chains overlap.
+const LANES: usize = 8;
+
+/// Which form of [`j0_with`] serves `x`: 0 the power series, 1 the Chebyshev pieces, 2 Hankel.
+#[inline]
+fn j0_form(x: f64) -> u8 {
+    if x <= CHEBYSHEV_START {
+        0
+    } else if x <= CHEBYSHEV_END {
+        1
+    } else {
+        2
+    }
+}
+
+/// [`j0_with`] (or, with `minus_one`, [`j0_minus_1_with`]) at [`LANES`] arguments that share
+/// one form: the same operations on each argument, interleaved (bit-identical to the scalar
+/// forms; four independent Horner chains keep the floating-point units busy where one chain
+/// waits on its own latency).
+#[inline]
+fn j0_lanes(tables: &J0Tables, x: &[f64; LANES], minus_one: bool) -> [f64; LANES] {
+    let form = j0_form(x[0]);
+    if x.iter().any(|&v| j0_form(v) != form) {
+        return x.map(|v| {
+            if minus_one {
+                j0_minus_1_with(tables, v)
+            } else {
+                j0_with(tables, v)
+            }
+        });
+    }
+    match form {
+        0 => {
+            let y = x.map(|v| -0.25 * v * v);
+            let mut s = [tables.series[SERIES_LEN - 1]; LANES];
+            let first = usize::from(minus_one);
+            for &c in tables.series[first..SERIES_LEN - 1].iter().rev() {
+                for l in 0..LANES {
+                    s[l] = s[l] * y[l] + c;
+                }
+            }
+            if minus_one {
+                for l in 0..LANES {
+                    s[l] *= y[l];
+                }
+            }
+            s
+        }
+        1 => {
+            let mut t = [0.0; LANES];
+            let mut c = [&tables.chebyshev[0]; LANES];
+            for l in 0..LANES {
+                let i = (((x[l] - CHEBYSHEV_START) * 0.5) as usize).min(CHEBYSHEV_PIECES - 1);
+                t[l] = x[l] - (CHEBYSHEV_START + 1.0 + 2.0 * i as f64);
+                c[l] = &tables.chebyshev[i];
+            }
+            let mut p = [0.0; LANES];
+            for l in 0..LANES {
+                p[l] = c[l][CHEBYSHEV_LEN - 1];
+            }
+            for k in (0..CHEBYSHEV_LEN - 1).rev() {
+                for l in 0..LANES {
+                    p[l] = p[l] * t[l] + c[l][k];
+                }
+            }
+            if minus_one {
+                p.map(|v| v - 1.0)
+            } else {
+                p
+            }
+        }
+        _ => {
+            let inv = x.map(|v| 1.0 / v);
+            let y = inv.map(|v| v * v);
+            let (hp, hq) = &tables.hankel;
+            let (mut p, mut q) = ([hp[HANKEL_LEN - 1]; LANES], [hq[HANKEL_LEN - 1]; LANES]);
+            for k in (0..HANKEL_LEN - 1).rev() {
+                for l in 0..LANES {
+                    p[l] = p[l] * y[l] + hp[k];
+                    q[l] = q[l] * y[l] + hq[k];
+                }
+            }
+            let mut out = [0.0; LANES];
+            for l in 0..LANES {
+                let (c, s) = cos_sin_shifted(x[l]);
+                out[l] =
+                    (std::f64::consts::FRAC_2_PI * inv[l]).sqrt() * (p[l] * c - q[l] * inv[l] * s);
+                if minus_one {
+                    out[l] -= 1.0;
+                }
+            }
+            out
+        }
+    }
+}
+
+/// Appends `J₀(q_i s/T)` (or `J₀ − 1`) for every `q_i` to `out`: [`j0_lanes`] on groups of
+/// consecutive arguments, the scalar form on the rest (bit-identical to it throughout).
+fn j0_row(tables: &J0Tables, q: &[f64], s: f64, t: f64, minus_one: bool, out: &mut Vec<f64>) {
+    let chunks = q.chunks_exact(LANES);
+    let rest = chunks.remainder();
+    for c in chunks {
+        let x: [f64; LANES] = std::array::from_fn(|l| c[l] * s / t);
+        out.extend_from_slice(&j0_lanes(tables, &x, minus_one));
+    }
+    out.extend(rest.iter().map(|&qi| {
+        if minus_one {
+            j0_minus_1_with(tables, qi * s / t)
+        } else {
+            j0_with(tables, qi * s / t)
+        }
+    }));
+}
+
+/// `J₀` at every `q_i s/T` ([`j0_row`]; for the module's tests and benchmarks).
+pub fn bessel_j0_row(q: &[f64], s: f64, t: f64, minus_one: bool) -> Vec<f64> {
+    let mut out = Vec::with_capacity(q.len());
+    j0_row(j0_tables(), q, s, t, minus_one, &mut out);
+    out
+}
+
 /// `J₀(x)` to about 2e-16 of the envelope `min(1, √(2/(πx)))`, fast (the `n × N` tables of the
 /// layer's operator are made of it): the power series `Σ (−x²/4)^k/(k!)²` (14 terms) for
 /// `x ≤ 2`; for `2 < x ≤ 130` Chebyshev polynomials of degree 15 on pieces `[2 + 2i, 4 + 2i]`,
@@ -632,11 +753,7 @@ impl AxisymmetricLayer {
         let tables = j0_tables();
         let mut table = Vec::with_capacity(radii.len() * rule.q.len());
         for &s in radii {
-            if self.conserves_volume() {
-                table.extend(rule.q.iter().map(|&q| j0_minus_1_with(tables, q * s / t)));
-            } else {
-                table.extend(rule.q.iter().map(|&q| j0_with(tables, q * s / t)));
-            }
+            j0_row(tables, &rule.q, s, t, self.conserves_volume(), &mut table);
         }
         table
     }
@@ -1199,6 +1316,44 @@ mod tests {
 
     /// The rule in `q` converges: a rule for a reach 1.6 times larger (finer panels) gives the
     /// same kernel to 1e-14 of its largest value.
+    #[test]
+    fn rows_are_the_scalar_forms_bit_for_bit() {
+        // arguments through all three forms and across their boundaries, rows of every length
+        // modulo the lanes, T ≠ 1 so that the division rounds
+        let tables = j0_tables();
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for len in [1, 7, 8, 9, 100, 2117] {
+            let q: Vec<f64> = (0..len).map(|_| 28.0 * next()).collect();
+            for &(s, t) in &[(1.0, 0.37), (1.7, 0.013), (45.0, 1.3), (3.0, 1e4)] {
+                for minus_one in [false, true] {
+                    let row = bessel_j0_row(&q, s, t, minus_one);
+                    for (&qi, &v) in q.iter().zip(&row) {
+                        let x = qi * s / t;
+                        let w = if minus_one {
+                            j0_minus_1_with(tables, x)
+                        } else {
+                            j0_with(tables, x)
+                        };
+                        assert_eq!(v.to_bits(), w.to_bits(), "x = {x}, minus_one {minus_one}");
+                    }
+                }
+            }
+        }
+        // a sorted row (as the rule's) crosses each boundary once
+        let q: Vec<f64> = (0..3000).map(|i| i as f64 * 0.05).collect();
+        let row = bessel_j0_row(&q, 1.0, 1.0, false);
+        assert!(q
+            .iter()
+            .zip(&row)
+            .all(|(&x, &v)| v.to_bits() == j0_with(tables, x).to_bits()));
+    }
+
     #[test]
     fn rule_is_converged() {
         for &(nu, base) in &[
