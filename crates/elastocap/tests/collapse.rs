@@ -70,7 +70,13 @@ fn paper_scaling_differs_by_s_over_a() {
     let d = collapse(1e-4, 31).unwrap();
     let offset = d.tension / d.adhesion;
     for p in &d.points {
-        assert!(close(p.paper_stress - p.stress, offset, 1e-9), "{p:?}");
+        // the two are formed separately, `S H''/A` and `S (H'' − 1)/A`, each rounded to within
+        // 2ε of its value: their difference is the offset to within 4ε of the larger (at
+        // ζ = 1e-3 that is 6e-9 of the offset; a relative 1e-9 would ask more than the
+        // arithmetic holds)
+        let bound = 4.0 * f64::EPSILON * p.paper_stress.abs().max(p.stress.abs());
+        let off = (p.paper_stress - p.stress - offset).abs();
+        assert!(off <= bound, "{off:e} > {bound:e}: {p:?}");
     }
     assert!(offset < 1e-2 * d.max_stress_deviation);
 }

@@ -186,13 +186,16 @@ impl Default for TanhSinh {
 /// on the grid) at any abscissa.
 ///
 /// Outside and off the node: `h [ln|T_k − X| − Ci(π|t − t_k|/h)]`, with
-/// `ln|T_k − X| = max(τ_k, τ) + ln(1 − e^{−|τ_k − τ|})` formed without cancellation; on the node,
+/// `ln|T_k − X| = ln|ξ_k − ξ|` (the gaps' difference is exact near the node, where it is small);
+/// on the node,
 /// the limit `h [τ_k + ln φ'_k − γ − ln(π/h)]`. Inside the contact the integrand is smooth and the
 /// weight is the trapezoidal `h ln(T_k − X)`.
 pub fn log_gap_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
     let h = grid.step;
     match *at {
-        Abscissa::Outside { tau, t, node, .. } => {
+        Abscissa::Outside {
+            gap, tau, t, node, ..
+        } => {
             let coincident = match node {
                 Some(j) => j == k,
                 None => (t - grid.t[k]).abs() <= 1e-9 * h,
@@ -201,8 +204,9 @@ pub fn log_gap_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize)
                 // limit t → t_k; evaluated with the target's own (τ, φ') for an off-grid point
                 h * (tau + grid.map.dtau(t).ln() - EULER_GAMMA - (PI / h).ln())
             } else {
-                let dtau = (grid.tau[k] - tau).abs();
-                let log_gap = grid.tau[k].max(tau) + (-(-dtau).exp_m1()).ln();
+                // the two gaps are exact numbers: their difference is exact when they are
+                // within a factor 2 (Sterbenz), and correctly rounded otherwise
+                let log_gap = (grid.gap[k] - gap).abs().ln();
                 h * (log_gap - tables.ci(grid, t, node, k))
             }
         }
