@@ -260,7 +260,7 @@ pub fn _pulloff<'py>(
 #[pyfunction]
 #[pyo3(signature = (geometry, radius, load, contact_size, indentation=None, surface_tension=None,
                     step=None, load_error=None, indentation_error=None, contact_size_error=None,
-                    scatter=None, covariance=None))]
+                    scatter=None, covariance=None, thickness=None, base=None, poisson=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn _fit<'py>(
     py: Python<'py>,
@@ -276,9 +276,17 @@ pub fn _fit<'py>(
     contact_size_error: Option<Vec<f64>>,
     scatter: Option<&str>,
     covariance: Option<&str>,
+    thickness: Option<f64>,
+    base: Option<&str>,
+    poisson: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let ind = indenter(geometry)?;
     let points = load.len();
+    if thickness.is_none() && poisson.is_some() {
+        return Err(value_error(
+            "poisson is the layer's Poisson ratio: give its thickness (m) too, thickness=",
+        ));
+    }
     let data = FitData {
         load,
         contact_size,
@@ -287,6 +295,7 @@ pub fn _fit<'py>(
     let options = FitOptions {
         surface_tension,
         step,
+        layer: layer(thickness, base, poisson)?,
     };
     let uncertainty = Uncertainty {
         errors: FitErrorBars {

@@ -655,6 +655,9 @@ pub struct FitReport {
     pub reweightings: usize,
     /// The plot files, if written.
     pub plot: Option<PlotFiles>,
+    /// The substrate of the model: `{"kind": "half-space"}` or `{"kind": "layer", "thickness":
+    /// t (m), "base": …, "poisson": ν}` (as in [`ContactReport::substrate`]).
+    pub substrate: crate::model::Substrate,
     /// The library version.
     pub version: &'static str,
 }
@@ -719,6 +722,7 @@ impl FitReport {
             heteroscedasticity_p_value: r.heteroscedasticity_p_value,
             reweightings: r.reweightings,
             plot: None,
+            substrate: r.substrate,
             version: VERSION,
         }
     }

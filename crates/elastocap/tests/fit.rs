@@ -69,6 +69,7 @@ fn sphere_fit_recovers_known_parameters() {
         &FitOptions {
             surface_tension: Some(0.05),
             step: None,
+            layer: None,
         },
     )
     .unwrap();
@@ -146,6 +147,7 @@ fn cylinder_fit_errors_are_calibrated() {
             &FitOptions {
                 surface_tension: Some(0.03),
                 step: None,
+                layer: None,
             },
         )
         .unwrap();
@@ -265,6 +267,7 @@ fn uncertainty_models_are_named_and_consistent() {
     let o = FitOptions {
         surface_tension: Some(0.05),
         step: None,
+        layer: None,
     };
     let plain = fit(Indenter::Sphere, 1e-3, &data, &o).unwrap();
     let default = fit_with(Indenter::Sphere, 1e-3, &data, &Uncertainty::default(), &o).unwrap();
@@ -400,6 +403,7 @@ fn contact_size_errors_are_propagated_through_the_slope() {
     let o = FitOptions {
         surface_tension: Some(0.05),
         step: None,
+        layer: None,
     };
     let r = fit_with(Indenter::Sphere, 1e-3, &data, &u, &o).unwrap();
     assert!(r.reweightings >= 1);
@@ -616,6 +620,7 @@ fn undetermined_parameters_and_improbable_chi2_are_reported() {
         &FitOptions {
             surface_tension: Some(0.05),
             step: None,
+            layer: None,
         },
     )
     .unwrap();
@@ -640,6 +645,7 @@ fn undetermined_parameters_and_improbable_chi2_are_reported() {
         &FitOptions {
             surface_tension: Some(0.05),
             step: None,
+            layer: None,
         },
     )
     .unwrap();

@@ -87,6 +87,7 @@ fn run(case: &Case, fits: usize, seed: u64) -> Outcome {
     let options = FitOptions {
         surface_tension: case.gamma_fixed.then_some(gamma),
         step: None,
+        layer: None,
     };
     let mut table = ResponseTable::new(case.indenter, with_d, None);
     // the model slopes for the contact-size scatter: the loads at the observed sizes are

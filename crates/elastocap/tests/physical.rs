@@ -487,6 +487,7 @@ fn fit_with_wrong_units_names_the_data() {
     let options = FitOptions {
         surface_tension: Some(0.03),
         step: None,
+        layer: None,
     };
     let e = fit(Indenter::Sphere, 1e-5, &data, &options)
         .unwrap_err()

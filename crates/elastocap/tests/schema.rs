@@ -136,6 +136,7 @@ fn fit_similarity_and_collapse_validate() {
     let options = elastocap::fit::FitOptions {
         surface_tension: Some(0.03),
         step: None,
+        layer: None,
     };
     let r = elastocap::fit::fit(Indenter::Sphere, 1e-3, &data, &options).unwrap();
     let doc = FitReport::new(Indenter::Sphere, 1e-3, 6, true, &r);

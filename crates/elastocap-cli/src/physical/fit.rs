@@ -1,11 +1,11 @@
 //! `fit`: least-squares fit of measured (load, contact size[, indentation]).
 
-use crate::args::{indenter_parser, parse_positive, parse_step};
+use crate::args::{indenter_parser, parse_finite, parse_positive, parse_step};
 use crate::output::{csv_document, num, outln, plot_contents, plot_files, Outputs, PlotTarget};
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use elastocap::fit::{
-    fit_with, model_curve, read_fit_data, read_weighted_fit_data, Covariance, FitData,
+    fit_with, model_curve_on, read_fit_data, read_weighted_fit_data, Covariance, FitData,
     FitErrorBars, FitOptions, Scatter, Uncertainty,
 };
 use elastocap::physical::{omega, Indenter};
@@ -98,9 +98,37 @@ pub struct FitArgs {
     /// else classical]: `classical` or `hc3` (heteroscedasticity-consistent sandwich).
     #[arg(long, value_enum, value_name = "METHOD")]
     covariance: Option<CovarianceArg>,
+    /// An elastic layer of thickness t (m) on a rigid base instead of the half-space (cylinder
+    /// and sphere; docs/layers.md): every data point's T = t/l must be in [0.01, 1e4]. The fit
+    /// solves the layer at each point's T (seconds to tens of seconds).
+    #[arg(long = "thickness", value_name = "T", allow_hyphen_values = true,
+          value_parser = parse_positive)]
+    thickness: Option<f64>,
+    /// The layer's interface with its base: bonded (no slip, default) or sliding
+    /// (frictionless). Needs --thickness.
+    #[arg(long, value_name = "BASE", requires = "thickness",
+          value_parser = crate::args::base_parser())]
+    base: Option<elastocap::model::layer::Base>,
+    /// The layer's Poisson ratio nu, [0, 0.49] or 0.5 (default 0.5: incompressible; the fitted
+    /// mu is then the shear modulus, else the effective modulus E/(4(1 - nu^2))). Needs
+    /// --thickness.
+    #[arg(long, value_name = "NU", allow_hyphen_values = true, requires = "thickness",
+          value_parser = parse_finite)]
+    poisson: Option<f64>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
+}
+
+impl FitArgs {
+    /// The layer of `--thickness`, `--base`, `--poisson` (`None`: the half-space).
+    fn layer(&self) -> Option<elastocap::physical::Layer> {
+        self.thickness.map(|t| elastocap::physical::Layer {
+            thickness: t,
+            base: self.base.unwrap_or(elastocap::model::layer::Base::Bonded),
+            poisson: self.poisson.unwrap_or(0.5),
+        })
+    }
 }
 
 /// Parses the fit's CSV: a header with `load`, `contact_size` and optionally `indentation`, and
@@ -156,6 +184,7 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
         );
     }
     let ind = args.geometry;
+    let layer = args.layer();
     let uncertainty = Uncertainty {
         errors: if weighted {
             bars.clone()
@@ -175,6 +204,7 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
         &FitOptions {
             surface_tension: args.surface_tension,
             step: args.step,
+            layer,
         },
     );
     drop(spinner);
@@ -217,12 +247,13 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
             .fold(f64::INFINITY, f64::min);
         let hi = data.contact_size.iter().copied().fold(0.0, f64::max);
         let sizes = elastocap::log_space(lo / 1.25, hi * 1.25, 200);
-        let model = model_curve(
+        let model = model_curve_on(
             ind,
             &r.material,
             &sizes,
             data.indentation.is_some(),
             args.step,
+            layer,
         )?;
         Some((sizes, model))
     } else {
@@ -281,8 +312,18 @@ pub fn fit_command(args: FitArgs) -> Result<()> {
         });
         outln!("{}", report::to_json(&doc)?)?;
     } else {
+        let on = match layer {
+            Some(layer) => format!(
+                ", on an {}",
+                super::contact::substrate_line(&elastocap::physical::Options {
+                    layer: Some(layer),
+                    ..Default::default()
+                })
+            ),
+            None => String::new(),
+        };
         outln!(
-            "elastocap: fit of {} points ({}, R = {:e} m)",
+            "elastocap: fit of {} points ({}, R = {:e} m{on})",
             data.load.len(),
             ind.name(),
             args.radius

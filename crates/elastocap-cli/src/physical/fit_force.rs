@@ -111,6 +111,15 @@ pub struct FitForceArgs {
     #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
           value_parser = parse_step)]
     step: Option<f64>,
+    /// Not supported: the force-indentation fit is on the half-space only (refused with a
+    /// message; `fit --thickness` fits measured contact sizes on a layer).
+    #[arg(
+        long = "thickness",
+        value_name = "T",
+        hide = true,
+        allow_hyphen_values = true
+    )]
+    thickness: Option<String>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
@@ -132,6 +141,13 @@ pub const HEADER: [&str; 10] = [
 
 /// `fit-force`.
 pub fn fit_force_command(args: FitForceArgs) -> Result<()> {
+    if let Some(t) = &args.thickness {
+        anyhow::bail!(
+            "invalid --thickness {t}: fit-force fits on the elastic half-space only (on a layer \
+             the contact size of each force is not known beforehand, and T = t/l varies with \
+             it); with measured contact sizes, `elastocap fit --thickness` fits on a layer"
+        );
+    }
     let name = args.data.display().to_string();
     // every output checked before the work
     let plot = PlotTarget::new(args.plot.as_deref())?;

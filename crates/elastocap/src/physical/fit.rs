@@ -70,8 +70,8 @@
 
 use crate::error::{Error, Result};
 use crate::model::{Indenter, Model};
-use crate::physical::Material;
-use crate::problem::{Condition, Problem, TENSION_RANGE};
+use crate::physical::{Layer, Material};
+use crate::problem::{Condition, Geometry, Problem, TENSION_RANGE};
 use crate::solve::{solve, Response, SolverOptions};
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::storage::Owned;
@@ -83,6 +83,12 @@ pub(crate) mod statistics;
 
 /// Chebyshev nodes per one-decade panel of the interpolation table.
 const PANEL_NODES: usize = 16;
+
+/// Chebyshev nodes per one-decade panel of the coarse table of a layered fit's starts.
+const COARSE_PANEL_NODES: usize = 8;
+
+/// The step of the coarse table of a layered fit's starts, in units of the fine table's.
+const COARSE_STEP_RATIO: f64 = 2.0;
 
 /// One Chebyshev panel on `[a, b]` in `λ = ln S`: coefficients of several functions.
 #[derive(Clone, Debug)]
@@ -115,6 +121,18 @@ pub struct ResponseTable {
     panels: HashMap<i32, Panel>,
     /// At the default step: the precomputed tables of [`crate::universal`] (no panel is built).
     universal: Option<crate::universal::Table>,
+    /// On a layer: the layer (then every value depends on `T = t/ℓ` too).
+    layer: Option<Layer>,
+    /// On a layer: the panels of each thickness number `T` (its bits) and decade.
+    layer_panels: HashMap<(u64, i32), Panel>,
+    /// On a layer: `∂/∂ ln T` of `[F_p, F_h, (δ_p, δ_h)]` at `(S, T)` (their bits), by central
+    /// differences (for the slopes `df/dℓ`, `dδ/dℓ`).
+    thickness_slopes: HashMap<(u64, u64), Vec<f64>>,
+    /// Solver factorisations made so far (one per panel node, two per thickness slope).
+    solves: usize,
+    /// Chebyshev nodes per panel on a layer ([`PANEL_NODES`]; fewer on the coarse table of a
+    /// layered fit's starts).
+    nodes: usize,
 }
 
 impl ResponseTable {
@@ -133,7 +151,87 @@ impl ResponseTable {
                 .is_none()
                 .then(|| crate::universal::half_space(indenter))
                 .flatten(),
+            layer: None,
+            layer_panels: HashMap::new(),
+            thickness_slopes: HashMap::new(),
+            solves: 0,
+            nodes: PANEL_NODES,
         }
+    }
+
+    /// An empty table of the indenter on a layer (`None`: the half-space, as [`Self::new`]).
+    /// On a layer the functions depend on the thickness number `T = t/ℓ` too: the table holds,
+    /// for each `T` asked for (a data point's), one-decade Chebyshev panels in `ln S` built
+    /// lazily from the solver at the layer's default step (0.2 on the bonded incompressible
+    /// layer, else the geometry's; `step` overrides it). Values are asked for with
+    /// [`Self::eval_at`]. Errors: a thickness that is not finite and `> 0`, a Poisson ratio
+    /// outside `[0, 0.49]` or 0.5, or a step outside [`crate::solve::STEP_RANGE`].
+    pub fn with_layer(
+        indenter: Indenter,
+        indentation: bool,
+        step: Option<f64>,
+        layer: Option<Layer>,
+    ) -> Result<ResponseTable> {
+        let Some(layer) = layer else {
+            return Ok(ResponseTable::new(indenter, indentation, step));
+        };
+        check_layer(&layer)?;
+        if let Some(h) = step {
+            let (lo, hi) = crate::solve::STEP_RANGE;
+            if !(h.is_finite() && (lo..=hi).contains(&h)) {
+                return Err(Error::InvalidParameter {
+                    name: "h (sinc step)",
+                    value: h,
+                    range: format!("finite and in [{lo}, {hi}]"),
+                });
+            }
+        }
+        // the layer's default step depends on ν and the base, not on T
+        let model = Model {
+            indenter,
+            substrate: layer.substrate_at(layer.thickness),
+        };
+        let options = SolverOptions::with_step(step.unwrap_or_else(|| model.default_step()));
+        Ok(ResponseTable {
+            indenter,
+            indentation,
+            options,
+            panels: HashMap::new(),
+            universal: None,
+            layer: Some(layer),
+            layer_panels: HashMap::new(),
+            thickness_slopes: HashMap::new(),
+            solves: 0,
+            nodes: PANEL_NODES,
+        })
+    }
+
+    /// The coarse companion of a layer's table, for the search of the starts of a fit: step
+    /// × [`COARSE_STEP_RATIO`] (at most the largest step) and [`COARSE_PANEL_NODES`] nodes per
+    /// panel (about 1e-4 relative: enough to find the basin of the optimum, which the fine table
+    /// then refines).
+    fn coarse(&self) -> ResponseTable {
+        let step = (COARSE_STEP_RATIO * self.options.grid.step).min(crate::solve::STEP_RANGE.1);
+        ResponseTable {
+            options: SolverOptions::with_step(step),
+            layer_panels: HashMap::new(),
+            thickness_slopes: HashMap::new(),
+            solves: 0,
+            nodes: COARSE_PANEL_NODES,
+            panels: HashMap::new(),
+            ..self.clone()
+        }
+    }
+
+    /// The layer of the table (`None`: the half-space).
+    pub fn layer(&self) -> Option<Layer> {
+        self.layer
+    }
+
+    /// The solver factorisations the table has made so far (0 for the precomputed half-space
+    /// table): the cost of a fit on a layer.
+    pub fn solves(&self) -> usize {
+        self.solves
     }
 
     /// The indenter whose response the table holds.
@@ -152,6 +250,27 @@ impl ResponseTable {
         } else {
             2
         }
+    }
+
+    /// `[F_p, F_h, (δ_p, δ_h)]` at `S` on the layer at thickness number `T`, from one
+    /// factorisation of the solver's fine grid.
+    fn direct_on_layer(&mut self, s: f64, t: f64) -> Result<Vec<f64>> {
+        let layer = self.layer.expect("a layer table");
+        let g = Model {
+            indenter: self.indenter,
+            substrate: crate::model::Substrate::Layer {
+                thickness: t,
+                base: layer.base,
+                poisson: layer.poisson,
+            },
+        };
+        self.solves += 1;
+        if !self.indentation {
+            let r = Response::new(g, s, &self.options.grid)?;
+            return Ok(vec![r.nonadhesive_load(), r.load_per_adhesion()]);
+        }
+        let v = crate::solve::universal_sample(g, s, &self.options, false)?;
+        Ok(v[..4].to_vec())
     }
 
     /// `[F_p, F_h, δ_p, δ_h]` at `S` from the solver.
@@ -209,10 +328,135 @@ impl ResponseTable {
             let v = table.at(s)?;
             return Ok((0..nf).map(|j| (v.fine[j], v.fine_slope[j])).collect());
         }
+        if self.layer.is_some() {
+            return Err(Error::InvalidParameter {
+                name: "contact size (of a layer's response table)",
+                value: f64::NAN,
+                range: "given: on a layer the functions depend on T = t/l too (eval_at)".into(),
+            });
+        }
         let lam = s.ln();
         let k = ((lam / std::f64::consts::LN_10).floor() as i32).clamp(-6, 5);
         let p = self.panel(k)?;
         Ok((0..nf).map(|j| p.eval(j, lam)).collect())
+    }
+
+    /// The thickness number `T = t/ℓ` of contact size `ℓ` on the table's layer (`None` on the
+    /// half-space), checked against [`crate::model::cylinder_layer::THICKNESS_RANGE`].
+    pub fn thickness_number(&self, contact_size: f64) -> Result<Option<f64>> {
+        let Some(layer) = self.layer else {
+            return Ok(None);
+        };
+        match layer.substrate_at(contact_size) {
+            crate::model::Substrate::Layer { thickness, .. } => {
+                let (lo, hi) = crate::model::cylinder_layer::THICKNESS_RANGE;
+                if thickness.is_finite() && (lo..=hi).contains(&thickness) {
+                    Ok(Some(thickness))
+                } else {
+                    Err(thickness_error(None, contact_size, &layer))
+                }
+            }
+            crate::model::Substrate::HalfSpace => Ok(None),
+        }
+    }
+
+    /// Values and `d/d ln S` (at fixed `T`) of `[F_p, F_h, (δ_p, δ_h)]` at `S ∈ [1e-6, 1e6]`
+    /// and contact size `ℓ` (m): on the half-space as [`Self::eval`] (`ℓ` is not used), on a
+    /// layer at `T = t/ℓ` (which must be in `[0.01, 1e4]`).
+    pub fn eval_at(&mut self, s: f64, contact_size: f64) -> Result<Vec<(f64, f64)>> {
+        let Some(t) = self.thickness_number(contact_size)? else {
+            return self.eval(s);
+        };
+        if !(s.is_finite() && (TENSION_RANGE.0..=TENSION_RANGE.1).contains(&s)) {
+            return Err(Error::InvalidParameter {
+                name: "S (surface tension number)",
+                value: s,
+                range: "finite and in [1e-6, 1e6]".into(),
+            });
+        }
+        let nf = self.functions();
+        let lam = s.ln();
+        let k = ((lam / std::f64::consts::LN_10).floor() as i32).clamp(-6, 5);
+        let key = (t.to_bits(), k);
+        if !self.layer_panels.contains_key(&key) {
+            let ln10 = std::f64::consts::LN_10;
+            let (a, b) = (k as f64 * ln10, (k + 1) as f64 * ln10);
+            let n = self.nodes;
+            let nodes = (0..n)
+                .map(|i| {
+                    let x = (PI * (i as f64 + 0.5) / n as f64).cos();
+                    let lam = 0.5 * (a + b) + 0.5 * (b - a) * x;
+                    self.direct_on_layer(lam.exp().clamp(TENSION_RANGE.0, TENSION_RANGE.1), t)
+                })
+                .collect::<Result<Vec<_>>>()?;
+            let coefficients = (0..nf)
+                .map(|j| {
+                    let f: Vec<f64> = nodes.iter().map(|v| v[j]).collect();
+                    crate::numerics::roots::chebyshev_coefficients(&f)
+                })
+                .collect();
+            self.layer_panels.insert(key, Panel { a, b, coefficients });
+        }
+        let p = &self.layer_panels[&key];
+        Ok((0..nf).map(|j| p.eval(j, lam)).collect())
+    }
+
+    /// On a layer: `∂/∂ ln T` at fixed `S` of `[F_p, F_h, (δ_p, δ_h)]` at `S` and `T = t/ℓ`, by
+    /// a central difference of the solver in `ln T` (step 1e-4, one-sided at the ends of the
+    /// range; two factorisations, cached); `None` on the half-space.
+    fn thickness_slope(&mut self, s: f64, contact_size: f64) -> Result<Option<Vec<f64>>> {
+        let Some(t) = self.thickness_number(contact_size)? else {
+            return Ok(None);
+        };
+        let key = (s.to_bits(), t.to_bits());
+        if let Some(v) = self.thickness_slopes.get(&key) {
+            return Ok(Some(v.clone()));
+        }
+        let (lo, hi) = crate::model::cylinder_layer::THICKNESS_RANGE;
+        let eta: f64 = 1e-4;
+        let (t_minus, t_plus) = ((t * (-eta).exp()).max(lo), (t * eta.exp()).min(hi));
+        let plus = self.direct_on_layer(s, t_plus)?;
+        let minus = self.direct_on_layer(s, t_minus)?;
+        let d = (t_plus / t_minus).ln();
+        let v: Vec<f64> = plus.iter().zip(&minus).map(|(p, m)| (p - m) / d).collect();
+        self.thickness_slopes.insert(key, v.clone());
+        Ok(Some(v))
+    }
+}
+
+/// Checks a layer of a fit: thickness finite and `> 0`, the Poisson ratio.
+fn check_layer(layer: &Layer) -> Result<()> {
+    if !(layer.thickness.is_finite() && layer.thickness > 0.0) {
+        return Err(Error::InvalidParameter {
+            name: "t (layer thickness, m)",
+            value: layer.thickness,
+            range: "finite and > 0".into(),
+        });
+    }
+    crate::model::layer::check_poisson(layer.poisson).map(|_| ())
+}
+
+/// The error of a contact size whose thickness number `T = t/ℓ` is outside the solver's range
+/// (data point `i`, 0-based, when known).
+fn thickness_error(i: Option<usize>, contact_size: f64, layer: &Layer) -> Error {
+    let (lo, hi) = crate::model::cylinder_layer::THICKNESS_RANGE;
+    let f = crate::format::number;
+    Error::InvalidParameter {
+        name: "contact_size (data, m)",
+        value: contact_size,
+        range: format!(
+            "{}T = t/l = {} with the layer thickness t = {} m, outside the solver's range [{}, \
+             {}]: on this layer the contact sizes must be in [t/{}, t/{}] = [{}, {}] m",
+            i.map_or(String::new(), |i| format!("data point {}: ", i + 1)),
+            f(layer.thickness / contact_size),
+            f(layer.thickness),
+            f(lo),
+            f(hi),
+            f(hi),
+            f(lo),
+            f(layer.thickness / hi),
+            f(layer.thickness / lo)
+        ),
     }
 }
 
@@ -373,8 +617,12 @@ fn read_table(text: &str, name: &str, weighted: bool) -> Result<(FitData, FitErr
 pub struct FitOptions {
     /// Fixed surface tension `γ` (N/m); `None` fits it too.
     pub surface_tension: Option<f64>,
-    /// Sinc step of the solver (default: the geometry's).
+    /// Sinc step of the solver (default: the geometry's; on a layer the layer's, 0.2 on the
+    /// bonded incompressible one).
     pub step: Option<f64>,
+    /// An elastic layer on a rigid base instead of the half-space (cylinder and sphere): every
+    /// data point's thickness number `T = t/ℓ_i` must be in `[0.01, 1e4]` (module docs).
+    pub layer: Option<Layer>,
 }
 
 /// The floor of the relative scatter model, relative to the largest model value of its kind
@@ -644,6 +892,15 @@ pub struct FitResult {
     pub heteroscedasticity_p_value: Option<f64>,
     /// Reweighting passes (relative scatter, or error bars of the contact size).
     pub reweightings: usize,
+    /// The substrate of the model: the half-space, or the layer (thickness in m).
+    pub substrate: crate::model::Substrate,
+    /// Solver factorisations of the fit (0 on the half-space at the default step, whose
+    /// functions are precomputed; on a layer, 16 per panel of 16 nodes and two per slope of
+    /// the thickness; with the coarse ones of [`Self::coarse_solves`]).
+    pub solves: usize,
+    /// Of [`Self::solves`], those of the coarse table on which a layered fit runs its starts
+    /// (step × 2, 8 nodes per panel: each about 4× cheaper).
+    pub coarse_solves: usize,
 }
 
 /// The least-squares problem for the crate's optimiser: residuals whitened per point.
@@ -686,17 +943,41 @@ pub(crate) struct ModelPoint {
     pub(crate) indentation_slope: f64,
 }
 
-/// [`ModelPoint`] of material `(μ, W, γ)` at contact size `l`, from the table.
+/// [`ModelPoint`] of material `(μ, W, γ)` at contact size `l`, from the table, with the slopes
+/// `df/dℓ`, `dδ/dℓ` ([`model_point_at`]).
 pub(crate) fn model_point(
+    table: &mut ResponseTable,
+    indenter: Indenter,
+    radius: f64,
+    mat: (f64, f64, f64),
+    l: f64,
+) -> Result<ModelPoint> {
+    model_point_at(table, indenter, radius, mat, l, true)
+}
+
+/// [`ModelPoint`] of material `(μ, W, γ)` at contact size `l`, from the table. The values and
+/// the gradients in the material are at fixed `ℓ`: on a layer `T = t/ℓ` is fixed with it. The
+/// slopes `d/dℓ` at fixed material change `S`, `A` and, on a layer, `T` too: there they need
+/// `∂/∂ ln T` of the functions (two more factorisations per point and `S`, cached), computed only
+/// with `slopes` (otherwise the slopes are NaN on a layer; on the half-space they cost nothing
+/// and are always given).
+pub(crate) fn model_point_at(
     table: &mut ResponseTable,
     indenter: Indenter,
     radius: f64,
     (mu, w, gamma): (f64, f64, f64),
     l: f64,
+    slopes: bool,
 ) -> Result<ModelPoint> {
     let s = PI * gamma / (2.0 * mu * l);
     let a = radius * (2.0 * w / gamma).sqrt() / l;
-    let v = table.eval(s)?;
+    let v = table.eval_at(s, l)?;
+    // on a layer, ∂/∂ ln T at fixed S (d ln T/d ln ℓ = −1)
+    let dt = match (table.layer.is_some(), slopes) {
+        (false, _) => None,
+        (true, true) => table.thickness_slope(s, l)?,
+        (true, false) => Some(vec![f64::NAN; v.len()]),
+    };
     let ((fp, dfp), (fh, dfh)) = (v[0], v[1]);
     let (scale, power) = match indenter {
         Indenter::Sphere => (16.0 * mu * l.powi(3) / (3.0 * radius), 3.0),
@@ -711,17 +992,24 @@ pub(crate) fn model_point(
         scale * 0.5 * a * fh,
         scale * (df_dlam - 0.5 * a * fh),
     ];
-    // ∂ ln ℓ: scale ∝ ℓ^power, ln S and ln A both −1
-    let load_slope = (power * load - scale * (df_dlam + a * fh)) / l;
+    // ∂ ln ℓ: scale ∝ ℓ^power, ln S and ln A both −1 (and ln T −1 on a layer)
+    let mut load_slope = (power * load - scale * (df_dlam + a * fh)) / l;
+    if let Some(dt) = &dt {
+        load_slope -= scale * (dt[0] + a * dt[1]) / l;
+    }
     let (indentation, indentation_grad, indentation_slope) = if v.len() > 2 {
         let ((dp, ddp), (dh, ddh)) = (v[2], v[3]);
         let unit = l * l / radius;
         let d = dp + a * dh;
         let dd = ddp + a * ddh;
+        let mut slope = (2.0 * unit * d - unit * (dd + a * dh)) / l;
+        if let Some(dt) = &dt {
+            slope -= unit * (dt[2] + a * dt[3]) / l;
+        }
         (
             unit * d,
             [-unit * dd, unit * 0.5 * a * dh, unit * (dd - 0.5 * a * dh)],
-            (2.0 * unit * d - unit * (dd + a * dh)) / l,
+            slope,
         )
     } else {
         (0.0, [0.0; 3], 0.0)
@@ -775,7 +1063,7 @@ impl<'a> Problem3<'a> {
         let mat = self.material(&self.params.clone());
         for i in 0..n {
             let l = self.data.contact_size[i];
-            let mp = model_point(self.table, self.indenter, self.radius, mat, l)
+            let mp = model_point_at(self.table, self.indenter, self.radius, mat, l, false)
                 .map_err(|e| self.out_of_range(e, i, l, mat))?;
             let [a, b, c] = self.whitening[i];
             let el = mp.load - self.data.load[i];
@@ -1113,13 +1401,19 @@ pub fn fit_with(
     uncertainty: &Uncertainty,
     options: &FitOptions,
 ) -> Result<FitResult> {
-    let mut table = ResponseTable::new(indenter, data.indentation.is_some(), options.step);
+    let mut table = ResponseTable::with_layer(
+        indenter,
+        data.indentation.is_some(),
+        options.step,
+        options.layer,
+    )?;
     fit_in(&mut table, radius, data, uncertainty, options)
 }
 
 /// [`fit_with`] on a given response table (of the indenter to fit, with the indentation
 /// functions if the data have indentations), which keeps the panels it builds: many fits of one
-/// geometry (e.g. of synthetic data) share it. `options.step` is not used: the table's step is.
+/// geometry (e.g. of synthetic data) share it. `options.step` is not used: the table's step is;
+/// nor `options.layer`: the table's layer is (a different layer given is an error).
 pub fn fit_in(
     table: &mut ResponseTable,
     radius: f64,
@@ -1129,6 +1423,22 @@ pub fn fit_in(
 ) -> Result<FitResult> {
     let indenter = table.indenter();
     validate(indenter, radius, data, options)?;
+    if options.layer.is_some() && options.layer != table.layer() {
+        return Err(Error::InvalidParameter {
+            name: "layer (fit options)",
+            value: options.layer.map_or(f64::NAN, |l| l.thickness),
+            range: "the layer of the response table (ResponseTable::with_layer)".into(),
+        });
+    }
+    if let Some(layer) = table.layer() {
+        check_layer(&layer)?;
+        for (i, &l) in data.contact_size.iter().enumerate() {
+            table
+                .thickness_number(l)
+                .map_err(|_| thickness_error(Some(i), l, &layer))?;
+        }
+    }
+    let solves_before = table.solves();
     let (scatter, covariance) = uncertainty.resolve()?;
     let errors = &uncertainty.errors;
     if scatter == Scatter::ErrorBars {
@@ -1213,19 +1523,65 @@ pub fn fit_in(
     let mut best: Option<(DVector<f64>, f64)> = None;
     let mut evaluations = 0;
     let mut last_error = None;
-    for &g in &gammas {
-        let mut start = vec![mu0.ln(), w0.ln()];
-        if options.surface_tension.is_none() {
-            start.push(g.ln());
-        }
-        match run(table, DVector::from_vec(start), first.clone()) {
-            Ok((p, cost, ev)) => {
+    let mut coarse_solves = 0;
+    let starts: Vec<DVector<f64>> = gammas
+        .iter()
+        .map(|&g| {
+            let mut start = vec![mu0.ln(), w0.ln()];
+            if options.surface_tension.is_none() {
+                start.push(g.ln());
+            }
+            DVector::from_vec(start)
+        })
+        .collect();
+    // W ≤ 2γ at log parameters p (a material)
+    let physical = |p: &DVector<f64>| {
+        let gamma = options.surface_tension.unwrap_or_else(|| p[2].exp());
+        p[1].exp() <= 2.0 * gamma
+    };
+    if table.layer().is_some() {
+        // On a layer every start costs solves (panels at the S it visits, per data point): the
+        // starts are run on a coarse table (step x 2, 8 nodes per panel: ~1/8 of the cost),
+        // and the fine table refines the best that is a material (W <= 2 gamma); from every
+        // start on the fine table only if that fails or ends at W > 2 gamma.
+        let mut coarse = table.coarse();
+        let mut start: Option<(DVector<f64>, f64, bool)> = None;
+        for s in &starts {
+            if let Ok((p, cost, ev)) = run(&mut coarse, s.clone(), first.clone()) {
                 evaluations += ev;
-                if best.as_ref().is_none_or(|b| cost < b.1) {
-                    best = Some((p, cost));
+                let ok = physical(&p);
+                if start
+                    .as_ref()
+                    .is_none_or(|b| (ok && !b.2) || (ok == b.2 && cost < b.1))
+                {
+                    start = Some((p, cost, ok));
                 }
             }
-            Err(e) => last_error = Some(e),
+        }
+        coarse_solves = coarse.solves();
+        if let Some((p, _, _)) = start {
+            match run(table, p, first.clone()) {
+                Ok((p, cost, ev)) => {
+                    evaluations += ev;
+                    if physical(&p) {
+                        best = Some((p, cost));
+                    }
+                }
+                Err(e) => last_error = Some(e),
+            }
+        }
+    }
+    if best.is_none() {
+        for start in &starts {
+            match run(table, start.clone(), first.clone()) {
+                Ok((p, cost, ev)) => {
+                    evaluations += ev;
+                    if best.as_ref().is_none_or(|b| cost < b.1) {
+                        best = Some((p, cost));
+                    }
+                }
+                Err(e) => last_error = Some(e),
+            }
         }
     }
     let (mut params, _) = best.ok_or_else(|| {
@@ -1478,6 +1834,11 @@ pub fn fit_in(
         strong_correlations,
         heteroscedasticity_p_value,
         reweightings,
+        substrate: table
+            .layer()
+            .map_or(crate::model::Substrate::HalfSpace, |l| l.substrate()),
+        solves: table.solves() - solves_before + coarse_solves,
+        coarse_solves,
     })
 }
 
@@ -1513,7 +1874,11 @@ impl Weights<'_> {
             .data
             .contact_size
             .iter()
-            .map(|&l| model_point(table, self.indenter, self.radius, mat, l))
+            .map(|&l| {
+                // the slopes weight the contact-size errors only
+                let slopes = self.errors.contact_size.is_some();
+                model_point_at(table, self.indenter, self.radius, mat, l, slopes)
+            })
             .collect::<Result<Vec<_>>>()?;
         let n = points.len();
         let with_d = self.data.indentation.is_some();
@@ -1545,12 +1910,18 @@ impl Weights<'_> {
         let mut sigma_d = Vec::with_capacity(if with_d { n } else { 0 });
         for (i, q) in points.iter().enumerate() {
             let sl = self.errors.contact_size.as_ref().map_or(0.0, |e| e[i]);
-            let c11 = el[i].powi(2) + (q.load_slope * sl).powi(2);
+            // without contact-size errors the slopes are not computed (NaN on a layer)
+            let (load_slope, indentation_slope) = if self.errors.contact_size.is_some() {
+                (q.load_slope, q.indentation_slope)
+            } else {
+                (0.0, 0.0)
+            };
+            let c11 = el[i].powi(2) + (load_slope * sl).powi(2);
             let l11 = c11.sqrt();
             sigma_l.push(l11);
             if let (true, Some(ed)) = (with_d, &self.errors.indentation) {
-                let c22 = ed[i].powi(2) + (q.indentation_slope * sl).powi(2);
-                let c21 = q.load_slope * q.indentation_slope * sl * sl;
+                let c22 = ed[i].powi(2) + (indentation_slope * sl).powi(2);
+                let c21 = load_slope * indentation_slope * sl * sl;
                 let l21 = c21 / l11;
                 let l22 = (c22 - l21 * l21).max(ed[i].powi(2) * 1e-300).sqrt();
                 sigma_d.push(c22.sqrt());
@@ -1586,13 +1957,53 @@ fn residuals(
     let mut rl = Vec::with_capacity(data.load.len());
     let mut rd = Vec::new();
     for (i, &l) in data.contact_size.iter().enumerate() {
-        let mp = model_point(table, indenter, radius, mat, l)?;
+        let mp = model_point_at(table, indenter, radius, mat, l, false)?;
         rl.push(mp.load - data.load[i]);
         if let Some(d) = &data.indentation {
             rd.push(mp.indentation - d[i]);
         }
     }
     Ok((rl, data.indentation.is_some().then_some(rd)))
+}
+
+/// [`model_curve`] on a substrate: on the half-space (`layer` `None`) the same; on a layer one
+/// factorisation of the solver per size (at `T = t/ℓ`, each size its own thickness number),
+/// the values of the fit's model ([`fit`] with [`FitOptions::layer`]). Errors: a size whose
+/// `T` is outside `[0.01, 1e4]` (naming it), or outside the solver's range of `S`.
+pub fn model_curve_on(
+    indenter: Indenter,
+    material: &Material,
+    sizes: &[f64],
+    indentation: bool,
+    step: Option<f64>,
+    layer: Option<Layer>,
+) -> Result<Vec<(f64, Option<f64>)>> {
+    let Some(layer) = layer else {
+        return model_curve(indenter, material, sizes, indentation, step);
+    };
+    let mut table = ResponseTable::with_layer(indenter, indentation, step, Some(layer))?;
+    let m = material;
+    sizes
+        .iter()
+        .map(|&l| {
+            let t = table
+                .thickness_number(l)?
+                .expect("a layer table has thickness numbers");
+            let s = m.tension_number(l);
+            if !(s.is_finite() && (TENSION_RANGE.0..=TENSION_RANGE.1).contains(&s)) {
+                return Err(Error::InvalidParameter {
+                    name: "S (surface tension number)",
+                    value: s,
+                    range: format!("finite and in [1e-6, 1e6] (contact size {l:e} m)"),
+                });
+            }
+            let a = m.adhesion_number(l);
+            let v = table.direct_on_layer(s, t)?;
+            let load = (v[0] + a * v[1]) * m.load_scale(indenter, l);
+            let d = indentation.then(|| (v[2] + a * v[3]) * l * l / m.radius);
+            Ok((load, d))
+        })
+        .collect()
 }
 
 /// The model load `f(ℓ)` (and indentation for the sphere) of a material at contact sizes `ℓ`,

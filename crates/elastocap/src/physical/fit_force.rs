@@ -724,6 +724,16 @@ pub fn model_force(
 }
 
 fn check_table(table: &ResponseTable) -> Result<()> {
+    if let Some(layer) = table.layer() {
+        return Err(Error::InvalidParameter {
+            name: "response table",
+            value: layer.thickness,
+            range: "the half-space's: the force-indentation fit is not supported on a layer \
+                    (on a layer the contact size of each force is not known beforehand, and \
+                    T = t/l varies with it)"
+                .into(),
+        });
+    }
     if table.indenter() != Indenter::Sphere || !table.has_indentation() {
         return Err(Error::InvalidParameter {
             name: "response table",
