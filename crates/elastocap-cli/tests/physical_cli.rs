@@ -675,3 +675,130 @@ fn contact_and_pulloff_on_a_layer() {
         "--thickness",
     );
 }
+
+/// `fit --thickness` on loads of the direct contact on a 100 µm sliding film (written as CSV):
+/// the JSON names the layer in `substrate` and recovers μ, W, γ; the same data fitted on the
+/// half-space (γ fixed) give `substrate.kind == "half-space"` and otherwise the library's
+/// half-space fit (unchanged), μ off by more than 1 %; the table's header names the layer; `--base`/`--poisson` need `--thickness`,
+/// and `fit-force` refuses it.
+#[test]
+fn fit_on_a_layer() {
+    use elastocap::fit::{fit, FitData, FitOptions};
+    use elastocap::model::layer::Base;
+    use elastocap::physical::{contact_at_size, Indenter, Layer, Material, Options};
+    let dir = TempDir::new("fit-layer");
+    let truth = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+    let layer = Layer {
+        thickness: 1e-4,
+        base: Base::Sliding,
+        poisson: 0.5,
+    };
+    let opts = Options {
+        layer: Some(layer),
+        ..Options::default()
+    };
+    let sizes = elastocap::log_space(35e-6, 300e-6, 8);
+    let mut text = String::from("contact_size,load\n");
+    let mut loads = Vec::new();
+    for &l in &sizes {
+        let c = contact_at_size(Indenter::Cylinder, &truth, l, &opts).unwrap();
+        text.push_str(&format!("{l:e},{:e}\n", c.load));
+        loads.push(c.load);
+    }
+    let data = dir.path("layer.csv");
+    fs::write(&data, &text).unwrap();
+    let d = data.to_str().unwrap();
+    let base = ["fit", d, "--geometry", "cylinder", "--radius", "1e-3"];
+    let layered = with_owned(
+        &base,
+        &["--thickness", "1e-4", "--base", "sliding", "--json"],
+    );
+    let v = ok_json(&layered);
+    assert_eq!(v["substrate"]["kind"], "layer");
+    assert_eq!(num(&v["substrate"], "thickness"), 1e-4);
+    assert_eq!(v["substrate"]["base"], "sliding");
+    assert_eq!(num(&v["substrate"], "poisson"), 0.5);
+    for (key, value) in [
+        ("shear_modulus", 1e3),
+        ("work_of_adhesion", 1e-3),
+        ("surface_tension", 0.03),
+    ] {
+        // the CSV's loads carry 6 significant digits
+        let rel = (num(&v, key) / value - 1.0).abs();
+        assert!(rel < 1e-4, "{key}: {} ({rel:e})", num(&v, key));
+    }
+    // the half-space: the library's half-space fit of the same numbers, and its substrate
+    // (γ free, the half-space fit of these data ends at W > 2γ: γ fixed at the truth)
+    let h = ok_json(&with_owned(&base, &["--surface-tension", "0.03", "--json"]));
+    assert_eq!(h["substrate"]["kind"], "half-space");
+    let (parsed, _) =
+        elastocap::fit::read_fit_data(&text, "layer.csv").expect("the CSV the test wrote");
+    let r = fit(
+        Indenter::Cylinder,
+        1e-3,
+        &FitData {
+            load: parsed.load,
+            contact_size: parsed.contact_size,
+            indentation: None,
+        },
+        &FitOptions {
+            surface_tension: Some(0.03),
+            ..FitOptions::default()
+        },
+    );
+    match r {
+        Ok(r) => {
+            let report = elastocap::report::FitReport::new(Indenter::Cylinder, 1e-3, 8, true, &r);
+            let expected = serde_json::to_value(&report).unwrap();
+            assert_eq!(h, expected);
+        }
+        Err(e) => panic!("the half-space fit: {e}"),
+    }
+    assert!((num(&h, "shear_modulus") / 1e3 - 1.0).abs() > 0.01);
+    // the table names the layer in its header line
+    let out = ok(&with_owned(
+        &base,
+        &["--thickness", "1e-4", "--base", "sliding"],
+    ));
+    let table = String::from_utf8(out.stdout).unwrap();
+    let header = table.lines().next().unwrap();
+    assert!(
+        header.contains("on an elastic layer of thickness t = 0.0001 m")
+            && header.contains("sliding"),
+        "{header}"
+    );
+    // the layer's flags need --thickness; fit-force refuses a layer
+    fails_with(&with_owned(&base, &["--base", "sliding"]), "--thickness");
+    fails_with(&with_owned(&base, &["--poisson", "0.3"]), "--thickness");
+    fails_with(
+        &with_owned(&base, &["--thickness", "1e-4", "--poisson", "0.7"]),
+        "nu",
+    );
+    fails_with(
+        &with_owned(&base, &["--thickness", "1e-7"]),
+        "data point 1: T = t/l = 0.00285714 with the layer thickness t = 1e-7 m",
+    );
+    let force = dir.path("force.csv");
+    fs::write(
+        &force,
+        "indentation,force\n0,0\n1e-6,1e-9\n2e-6,3e-9\n3e-6,6e-9\n",
+    )
+    .unwrap();
+    fails_with(
+        &[
+            "fit-force",
+            force.to_str().unwrap(),
+            "--geometry",
+            "sphere",
+            "--radius",
+            "1e-3",
+            "--thickness",
+            "1e-4",
+        ],
+        "invalid --thickness 1e-4: fit-force fits on the elastic half-space only",
+    );
+}
+
+fn with_owned<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
+    base.iter().chain(extra).copied().collect()
+}

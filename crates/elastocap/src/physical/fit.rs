@@ -445,17 +445,17 @@ fn thickness_error(i: Option<usize>, contact_size: f64, layer: &Layer) -> Error 
         name: "contact_size (data, m)",
         value: contact_size,
         range: format!(
-            "{}T = t/l = {} with the layer thickness t = {} m, outside the solver's range [{}, \
-             {}]: on this layer the contact sizes must be in [t/{}, t/{}] = [{}, {}] m",
+            "in [t/{}, t/{}] = [{}, {}] m on this layer ({}T = t/l = {} with the layer \
+             thickness t = {} m, outside the solver's range [{}, {}])",
+            f(hi),
+            f(lo),
+            f(layer.thickness / hi),
+            f(layer.thickness / lo),
             i.map_or(String::new(), |i| format!("data point {}: ", i + 1)),
             f(layer.thickness / contact_size),
             f(layer.thickness),
             f(lo),
-            f(hi),
-            f(hi),
-            f(lo),
-            f(layer.thickness / hi),
-            f(layer.thickness / lo)
+            f(hi)
         ),
     }
 }
