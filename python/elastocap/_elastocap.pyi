@@ -232,6 +232,9 @@ def _fit(
     contact_size_error: Optional[Sequence[float]] = None,
     scatter: Optional[str] = None,
     covariance: Optional[str] = None,
+    thickness: Optional[float] = None,
+    base: Optional[str] = None,
+    poisson: Optional[float] = None,
 ) -> Dict[str, Any]: ...
 def _force_curve(
     geometry: str,
@@ -259,6 +262,9 @@ def _model_curve(
     contact_size: Sequence[float],
     indentation: bool = False,
     step: Optional[float] = None,
+    thickness: Optional[float] = None,
+    base: Optional[str] = None,
+    poisson: Optional[float] = None,
 ) -> Tuple[List[float], Optional[List[float]]]: ...
 def _fit_force(
     indentation: Sequence[float],

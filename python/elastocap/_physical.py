@@ -243,16 +243,22 @@ class Fit(_Record):
     heteroscedasticity_p_value: Optional[float]
     """"absolute" scatter: the p-value of a test of a load scatter that grows with the load."""
     reweightings: int
+    substrate: Dict[str, Any]
+    """The substrate of the model: ``{"kind": "half-space"}`` or ``{"kind": "layer",
+    "thickness": t (m), "base": "bonded" | "sliding", "poisson": ν}`` (as
+    :attr:`Contact.substrate`)."""
     _step: Optional[float] = None
 
     def curve(self, contact_size: ArrayLike) -> Tuple[NDArray[np.float64], Optional[NDArray[np.float64]]]:
         """The fitted model's load (and, if indentations were fitted, indentation) at the
-        contact sizes ``contact_size`` (m, array_like): the CLI's ``--curve-out``."""
+        contact sizes ``contact_size`` (m, array_like): the CLI's ``--curve-out`` (on a layer
+        one solve per size)."""
         sizes = np.asarray(contact_size, dtype=float)
+        layer = self.substrate if self.substrate.get("kind") == "layer" else {}
         load, ind = _core._model_curve(
             self.geometry, self.radius, self.shear_modulus, self.surface_tension,
             self.work_of_adhesion, sizes.ravel().tolist(), self.model_indentation is not None,
-            self._step,
+            self._step, layer.get("thickness"), layer.get("base"), layer.get("poisson"),
         )
         shape = sizes.shape
         model_load = np.array(load, dtype=float).reshape(shape)
@@ -372,6 +378,9 @@ def fit(
     contact_size_error: Optional[ArrayLike] = None,
     scatter: Optional[str] = None,
     covariance: Optional[str] = None,
+    thickness: Optional[float] = None,
+    base: Optional[str] = None,
+    poisson: Optional[float] = None,
 ) -> Fit:
     """Least-squares fit of measured loads ``load`` (N, or N/m) at contact sizes
     ``contact_size`` (m), and optionally indentations (m, sphere), for μ, W and, unless
@@ -389,6 +398,15 @@ def fit(
         unweighted, as before; "relative": proportional to the load).
     covariance : {"classical", "hc3", "error_bars"}, optional
         The standard errors (default: "error_bars" with error bars, else "classical").
+    thickness : float, optional
+        An elastic layer of thickness t (m) on a rigid base instead of the half-space (cylinder
+        and sphere; docs/layers.md): every point's T = t/ℓ must be in [0.01, 1e4]. The fit
+        solves the layer at each point's T (seconds to tens of seconds).
+    base : {"bonded", "sliding"}, optional
+        The layer's interface with its base (default "bonded"); needs ``thickness``.
+    poisson : float, optional
+        The layer's Poisson ratio ν, [0, 0.49] or 0.5 (default 0.5; the fitted μ is then the
+        shear modulus, else the effective modulus E/(4(1 − ν²))); needs ``thickness``.
 
     Raises
     ------
@@ -406,7 +424,7 @@ def fit(
         optional("load_error (data)", load_error),
         optional("indentation_error (data)", indentation_error),
         optional("contact_size_error (data)", contact_size_error),
-        scatter, covariance,
+        scatter, covariance, thickness, base, poisson,
     )
     _warn(doc["warnings"])
     doc = dict(doc)
@@ -419,6 +437,7 @@ def fit(
     for key in ["parameters", "warnings", "error_columns", "undetermined_parameters",
                 "strong_correlations"]:
         doc[key] = tuple(doc[key])
+    doc["substrate"] = dict(doc["substrate"])
     return Fit(**doc, _step=step)
 
 

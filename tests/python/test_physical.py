@@ -418,3 +418,48 @@ def test_sphere_contact_on_a_layer_matches_the_cli(cli):
     assert c.substrate == ref["substrate"]
     assert c.contact_size == ref["contact_size"]
     assert c.contact_size < elastocap.contact("sphere", **GEL, load=0.0).contact_size
+
+
+def test_fit_on_a_layer_matches_the_cli(cli, tmp_path):
+    """fit(..., thickness=, base=) is the CLI's ``fit --thickness --base``: noise-free loads of
+    the direct contact on a 100 µm sliding film recover the material; ``substrate`` names the
+    layer; the model curve is the layer's (the CLI's --curve-out)."""
+    mat = dict(radius=1e-3, shear_modulus=1e3, surface_tension=0.03, work_of_adhesion=1e-3)
+    sizes = np.geomspace(35e-6, 300e-6, 8)
+    load = np.array([
+        quiet(elastocap.contact, "cylinder", **mat, contact_size=float(l), thickness=1e-4,
+              base="sliding").load
+        for l in sizes
+    ])
+    path = tmp_path / "layer.csv"
+    write_csv(path, sizes, load, None)
+    f = quiet(elastocap.fit, "cylinder", load, sizes, radius=1e-3, thickness=1e-4,
+              base="sliding")
+    ref = cli.json("fit", path, "--geometry", "cylinder", "--radius", "1e-3", "--thickness",
+                   "1e-4", "--base", "sliding")
+    assert ref.pop("version") == elastocap.__version__ and ref.pop("plot") is None
+    d = f.as_dict()
+    for k in ["model_load", "model_indentation"]:
+        d.pop(k)
+    assert d == ref
+    assert f.substrate == {"kind": "layer", "thickness": 1e-4, "base": "sliding", "poisson": 0.5}
+    assert f.shear_modulus == pytest.approx(1e3, rel=1e-9)
+    assert f.work_of_adhesion == pytest.approx(1e-3, rel=1e-9)
+    assert f.surface_tension == pytest.approx(0.03, rel=1e-9)
+    out = tmp_path / "curve.csv"
+    cli.ok("fit", path, "--geometry", "cylinder", "--radius", "1e-3", "--thickness", "1e-4",
+           "--base", "sliding", "--curve-out", out)
+    from conftest import read_csv
+
+    curve = read_csv(out.read_text())
+    ls = np.array([float(v) for v in curve["contact_size"]])
+    fl, _ = f.curve(ls)
+    assert np.array_equal(fl, [float(v) for v in curve["load"]])
+    half = quiet(elastocap.fit, "cylinder", load, sizes, radius=1e-3, surface_tension=0.03)
+    assert half.substrate == {"kind": "half-space"}
+    with pytest.raises(ValueError, match="give its thickness"):
+        elastocap.fit("cylinder", load, sizes, radius=1e-3, base="sliding")
+    with pytest.raises(ValueError, match="give its thickness"):
+        elastocap.fit("cylinder", load, sizes, radius=1e-3, poisson=0.3)
+    with pytest.raises(ValueError, match="data point 1"):
+        elastocap.fit("cylinder", load, sizes, radius=1e-3, thickness=1e-7)

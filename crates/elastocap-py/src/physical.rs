@@ -6,7 +6,7 @@
 use crate::args::{indenter, value_error};
 use crate::report::to_py_dict;
 use elastocap::fit::{
-    fit_with, model_curve, Covariance, FitData, FitErrorBars, FitOptions, Scatter, Uncertainty,
+    fit_with, model_curve_on, Covariance, FitData, FitErrorBars, FitOptions, Scatter, Uncertainty,
 };
 use elastocap::physical::{
     contacts, force_curve_threaded, pull_off, Control, ForceCurveOptions, Given, Material,
@@ -330,7 +330,8 @@ pub fn _fit<'py>(
 /// `(load, indentation or None)` of a material at contact sizes (the CLI's `fit --curve-out`).
 #[pyfunction]
 #[pyo3(signature = (geometry, radius, shear_modulus, surface_tension, work_of_adhesion,
-                    contact_size, indentation=false, step=None))]
+                    contact_size, indentation=false, step=None, thickness=None, base=None,
+                    poisson=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn _model_curve(
     py: Python<'_>,
@@ -342,12 +343,16 @@ pub fn _model_curve(
     contact_size: Vec<f64>,
     indentation: bool,
     step: Option<f64>,
+    thickness: Option<f64>,
+    base: Option<&str>,
+    poisson: Option<f64>,
 ) -> PyResult<(Vec<f64>, Option<Vec<f64>>)> {
     let ind = indenter(geometry)?;
     let m = Material::new(radius, shear_modulus, surface_tension, work_of_adhesion)
         .map_err(value_error)?;
+    let layer = layer(thickness, base, poisson)?;
     let rows = py
-        .detach(|| model_curve(ind, &m, &contact_size, indentation, step))
+        .detach(|| model_curve_on(ind, &m, &contact_size, indentation, step, layer))
         .map_err(value_error)?;
     let load = rows.iter().map(|r| r.0).collect();
     let ind = indentation.then(|| rows.iter().map(|r| r.1.unwrap_or(f64::NAN)).collect());

@@ -7,13 +7,13 @@
 //! (`pull_off_against_omega` over 50 ω in [1e-4, 1e4], per control) and `force-curve`
 //! (`force_curve`, 200 indentations). On a film (`physical_layer`): a bonded incompressible layer
 //! t = 100 µm under the R = 1 mm material, `contact` at zero load, `pulloff` under load control
-//! and `curve` (50 points), both geometries.
+//! and `curve` (50 points), both geometries; `fit` (sphere, 9 points, γ free).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use elastocap::fit::{fit, model_curve, FitData, FitOptions};
 use elastocap::physical::{
-    contact_at_load, force_curve, load_curve, pull_off, pull_off_against_omega, Control,
-    CurveOptions, ForceCurveOptions, Indenter, Layer, Material, Options,
+    contact_at_load, contact_at_size, force_curve, load_curve, pull_off, pull_off_against_omega,
+    Control, CurveOptions, ForceCurveOptions, Indenter, Layer, Material, Options,
 };
 use std::hint::black_box;
 use std::time::Duration;
@@ -188,6 +188,24 @@ fn layer_commands(c: &mut Criterion) {
             b.iter(|| load_curve(indenter, black_box(&m), &curve, &o).unwrap())
         });
     }
+    // fit: 9 noise-free loads of the direct contact on the film (ℓ = 35–300 µm, T = 2.9–0.33),
+    // γ free, sphere; each iteration builds its table from scratch
+    let sizes = elastocap::log_space(35e-6, 300e-6, 9);
+    let data = FitData {
+        load: sizes
+            .iter()
+            .map(|&l| contact_at_size(Indenter::Sphere, &m, l, &o).unwrap().load)
+            .collect(),
+        contact_size: sizes,
+        indentation: None,
+    };
+    let fit_options = FitOptions {
+        layer: o.layer,
+        ..FitOptions::default()
+    };
+    group.bench_function("fit/sphere", |b| {
+        b.iter(|| fit(Indenter::Sphere, 1e-3, black_box(&data), &fit_options).unwrap())
+    });
     group.finish();
 }
 

@@ -10,7 +10,8 @@
 //! (and indentation). With both kinds, each kind is weighted by the inverse of its own residual
 //! variance (two passes: equal relative weights, then reweighted).
 //!
-//! **Numerics.** `F_p, F_h` (and `δ_p, δ_h`) are universal functions of `S`: at the default
+//! **Numerics.** On the half-space `F_p, F_h` (and `δ_p, δ_h`) are universal functions of `S`
+//! (on a layer see below): at the default
 //! step they are the precomputed tables of [`crate::universal`] (half-decade Chebyshev panels
 //! in `ln S`, within ~1e-13 relative of the solver, tested); with another step they are
 //! interpolated in `ln S` by Chebyshev series on one-decade panels (16 nodes, built lazily from
@@ -62,6 +63,29 @@
 //! nearly flat valley). With the absolute scatter model, a Glejser test (`|residual|` regressed
 //! on `|model load|`) warns (p < 0.01) when the scatter grows with the load, i.e. looks
 //! relative.
+//!
+//! **On an elastic layer** ([`FitOptions::layer`]: thickness `t`, base, Poisson ratio; the CLI's
+//! `fit --thickness t [--base] [--poisson]`). The dimensionless solution depends on the
+//! thickness number `T = t/ℓ` too, and `T_i = t/ℓ_i` is fixed by the data: at each data point
+//! the functions `F_p, F_h` (and `δ_p, δ_h`) are still functions of `S` alone, at that point's
+//! `T_i`. The table ([`ResponseTable::with_layer`]) holds, per `T_i`, one-decade Chebyshev
+//! panels in `ln S` (16 nodes) built lazily from one factorisation of the layered solver's fine
+//! grid per node (at the layer's default step: 0.2 on the bonded incompressible layer), so the
+//! values and the gradients in `(ln μ, ln W, ln γ)` are as on the half-space. The slopes
+//! `df/dℓ`, `dδ/dℓ` at fixed material (the contact-size errors' propagation) change `T` as well:
+//! they add `−∂/∂ ln T` of the functions, a central difference of the solver in `ln T` (step
+//! 1e-4; two factorisations per point and `S`, cached), computed only when contact-size errors
+//! are given. Every data point needs `T_i ∈ [0.01, 1e4]` (an error names the point, its size,
+//! `t` and the range). The starts are run on a coarse companion table (step × 2, 8 nodes per
+//! panel, ~1e-4 relative), whose best optimum that is a material (`W ≤ 2γ`) the fine table
+//! refines (every start on the fine table only if that fails). Measured
+//! (`tests/fit_layer.rs`, a 100 µm film under R = 1 mm, μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m²,
+//! 8 contact sizes 35–300 µm, i.e. T = 2.9 … 0.33): noise-free loads of the direct contact give
+//! μ, W, γ to ≤ 5e-12 relative (cylinder and sphere, bonded and sliding, γ free and fixed, also
+//! with indentations), while the half-space fit of the same data (γ fixed at the truth; γ free it ends at W > 2γ) is
+//! off by 170–750 % in μ;
+//! about 540–630 factorisations per fit (of them ~80 % on the coarse table), 0.3–2 s for the
+//! cylinder and 2.4–7.6 s for the sphere on this machine.
 //!
 //! **Coverage** (`tests/fit_coverage.rs`): on seeded synthetic data from the model, the true
 //! values lie within ±1σ and ±2σ of the estimates as often as a normal error says, for both
