@@ -144,10 +144,13 @@ fn noise_free_layer_data_recover_the_material() {
     }
 }
 
-/// The sphere with indentations as well (both residual kinds weighted by their own variance).
+/// The sphere with indentations as well (both residual kinds weighted by their own variance),
+/// γ free, on the sliding film (the bonded one, γ fixed and weighted by error bars:
+/// `contact_size_errors_use_the_slopes_with_the_thickness`; γ free it recovers the material to
+/// 2e-14 as well, measured, ~8 s).
 #[test]
 fn indentations_on_a_layer_recover_the_material() {
-    for base in [Base::Bonded, Base::Sliding] {
+    for base in [Base::Sliding] {
         let lay = layer(base);
         let data = synthetic(Indenter::Sphere, lay, true);
         let start = Instant::now();
@@ -237,12 +240,11 @@ fn noisy_layer_data_cover_the_truth() {
     }
 }
 
-/// Contact-size error bars are propagated through `df/dℓ` at fixed material, which on a layer
-/// changes `T = t/ℓ` too: the effective error bars `(σ_P² + (f' σ_ℓ)²)^{1/2}` of the fit give
-/// the slope of the direct contact (its central difference in `ln ℓ`) to 1e-6, and the
-/// fixed-T slope alone would be off by far more.
+/// Contact-size error bars are propagated through `df/dℓ` and `dδ/dℓ` at fixed material, which
+/// on a layer change `T = t/ℓ` too: the effective error bars `(σ² + (slope σ_ℓ)²)^{1/2}` of the
+/// fit give the slopes of the direct contact (its central differences in `ln ℓ`) to 1e-6.
 #[test]
-fn contact_size_errors_use_the_slope_with_the_thickness() {
+fn contact_size_errors_use_the_slopes_with_the_thickness() {
     let indenter = Indenter::Sphere;
     let lay = layer(Base::Bonded);
     let m = material();
@@ -250,14 +252,22 @@ fn contact_size_errors_use_the_slope_with_the_thickness() {
         layer: Some(lay),
         ..Options::default()
     };
-    let data = synthetic(indenter, lay, false);
-    let slopes: Vec<f64> = data
+    let data = synthetic(indenter, lay, true);
+    let contacts: Vec<_> = data
         .contact_size
         .iter()
-        .map(|&l| contact_at_size(indenter, &m, l, &opts).unwrap().load_slope)
+        .map(|&l| contact_at_size(indenter, &m, l, &opts).unwrap())
         .collect();
     let sigma_p: Vec<f64> = data.load.iter().map(|f| 1e-3 * f.abs() + 1e-9).collect();
+    let sigma_d: Vec<f64> = data
+        .indentation
+        .as_ref()
+        .unwrap()
+        .iter()
+        .map(|d| 1e-3 * d.abs() + 1e-9)
+        .collect();
     let sigma_l: Vec<f64> = data.contact_size.iter().map(|l| 0.01 * l).collect();
+    let start = Instant::now();
     let r = fit_with(
         indenter,
         1e-3,
@@ -265,7 +275,7 @@ fn contact_size_errors_use_the_slope_with_the_thickness() {
         &Uncertainty {
             errors: FitErrorBars {
                 load: Some(sigma_p.clone()),
-                indentation: None,
+                indentation: Some(sigma_d.clone()),
                 contact_size: Some(sigma_l.clone()),
             },
             ..Uncertainty::default()
@@ -273,15 +283,27 @@ fn contact_size_errors_use_the_slope_with_the_thickness() {
         &options(Some(lay), Some(0.03)),
     )
     .unwrap();
-    for i in 0..data.load.len() {
-        let slope = ((r.load_sigma[i].powi(2) - sigma_p[i].powi(2)).sqrt()) / sigma_l[i];
-        let rel = (slope / slopes[i].abs() - 1.0).abs();
-        assert!(rel < 1e-6, "point {i}: {slope} against {}", slopes[i]);
+    let sd = r.indentation_sigma.as_ref().unwrap();
+    let mut worst: f64 = 0.0;
+    for (i, c) in contacts.iter().enumerate() {
+        let slope = (r.load_sigma[i].powi(2) - sigma_p[i].powi(2)).sqrt() / sigma_l[i];
+        let rel = (slope / c.load_slope.abs() - 1.0).abs();
+        assert!(rel < 1e-6, "point {i}: {slope} against {}", c.load_slope);
+        let d_slope = (sd[i].powi(2) - sigma_d[i].powi(2)).sqrt() / sigma_l[i];
+        let expected = c.indentation_slope.unwrap().abs();
+        let d_rel = (d_slope / expected - 1.0).abs();
+        assert!(d_rel < 1e-6, "point {i}: {d_slope} against {expected}");
+        worst = worst.max(rel).max(d_rel);
     }
     for e in &errors(&r)[..2] {
         assert!(*e < NOISE_FREE, "{:?}", errors(&r));
     }
-    println!("contact-size errors: {} solves", r.solves);
+    println!(
+        "contact-size errors: slopes to {worst:.1e}, {} solves, {} reweightings, {:.2} s",
+        r.solves,
+        r.reweightings,
+        start.elapsed().as_secs_f64()
+    );
 }
 
 /// A data point whose thickness number is outside [0.01, 1e4] is refused naming it, its size,

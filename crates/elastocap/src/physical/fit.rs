@@ -77,8 +77,8 @@
 //! 1e-4; two factorisations per point and `S`, cached), computed only when contact-size errors
 //! are given. Every data point needs `T_i ∈ [0.01, 1e4]` (an error names the point, its size,
 //! `t` and the range). The starts are run on a coarse companion table (step × 2, 8 nodes per
-//! panel, ~1e-4 relative), whose best optimum that is a material (`W ≤ 2γ`) the fine table
-//! refines (every start on the fine table only if that fails). Measured
+//! panel; kept in the table for its next fit), whose best optimum that is a material (`W ≤ 2γ`)
+//! the fine table refines (every start on the fine table only if that fails). Measured
 //! (`tests/fit_layer.rs`, a 100 µm film under R = 1 mm, μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m²,
 //! 8 contact sizes 35–300 µm, i.e. T = 2.9 … 0.33): noise-free loads of the direct contact give
 //! μ, W, γ to ≤ 5e-12 relative (cylinder and sphere, bonded and sliding, γ free and fixed, also
@@ -157,6 +157,9 @@ pub struct ResponseTable {
     /// Chebyshev nodes per panel on a layer ([`PANEL_NODES`]; fewer on the coarse table of a
     /// layered fit's starts).
     nodes: usize,
+    /// On a layer: the coarse companion table of the starts, kept with its panels between the
+    /// fits of one table ([`fit_in`]).
+    coarse: Option<Box<ResponseTable>>,
 }
 
 impl ResponseTable {
@@ -180,6 +183,7 @@ impl ResponseTable {
             thickness_slopes: HashMap::new(),
             solves: 0,
             nodes: PANEL_NODES,
+            coarse: None,
         }
     }
 
@@ -227,13 +231,14 @@ impl ResponseTable {
             thickness_slopes: HashMap::new(),
             solves: 0,
             nodes: PANEL_NODES,
+            coarse: None,
         })
     }
 
     /// The coarse companion of a layer's table, for the search of the starts of a fit: step
     /// × [`COARSE_STEP_RATIO`] (at most the largest step) and [`COARSE_PANEL_NODES`] nodes per
-    /// panel (about 1e-4 relative: enough to find the basin of the optimum, which the fine table
-    /// then refines).
+    /// panel (coarser, about 1/8 of the cost: enough to find the basin of the optimum, which the
+    /// fine table then refines).
     fn coarse(&self) -> ResponseTable {
         let step = (COARSE_STEP_RATIO * self.options.grid.step).min(crate::solve::STEP_RANGE.1);
         ResponseTable {
@@ -243,7 +248,11 @@ impl ResponseTable {
             solves: 0,
             nodes: COARSE_PANEL_NODES,
             panels: HashMap::new(),
-            ..self.clone()
+            universal: None,
+            coarse: None,
+            indenter: self.indenter,
+            indentation: self.indentation,
+            layer: self.layer,
         }
     }
 
@@ -1568,10 +1577,14 @@ pub fn fit_in(
         // starts are run on a coarse table (step x 2, 8 nodes per panel: ~1/8 of the cost),
         // and the fine table refines the best that is a material (W <= 2 gamma); from every
         // start on the fine table only if that fails or ends at W > 2 gamma.
-        let mut coarse = table.coarse();
+        let mut coarse = table
+            .coarse
+            .take()
+            .unwrap_or_else(|| Box::new(table.coarse()));
+        let coarse_before = coarse.solves();
         let mut start: Option<(DVector<f64>, f64, bool)> = None;
         for s in &starts {
-            if let Ok((p, cost, ev)) = run(&mut coarse, s.clone(), first.clone()) {
+            if let Ok((p, cost, ev)) = run(coarse.as_mut(), s.clone(), first.clone()) {
                 evaluations += ev;
                 let ok = physical(&p);
                 if start
@@ -1582,7 +1595,8 @@ pub fn fit_in(
                 }
             }
         }
-        coarse_solves = coarse.solves();
+        coarse_solves = coarse.solves() - coarse_before;
+        table.coarse = Some(coarse);
         if let Some((p, _, _)) = start {
             match run(table, p, first.clone()) {
                 Ok((p, cost, ev)) => {
