@@ -82,10 +82,11 @@
 //! (`tests/fit_layer.rs`, a 100 µm film under R = 1 mm, μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m²,
 //! 8 contact sizes 35–300 µm, i.e. T = 2.9 … 0.33): noise-free loads of the direct contact give
 //! μ, W, γ to ≤ 5e-12 relative (cylinder and sphere, bonded and sliding, γ free and fixed, also
-//! with indentations), while the half-space fit of the same data (γ fixed at the truth; γ free it ends at W > 2γ) is
-//! off by 170–750 % in μ;
-//! about 540–630 factorisations per fit (of them ~80 % on the coarse table), 0.3–2 s for the
-//! cylinder and 2.4–7.6 s for the sphere on this machine.
+//! with indentations), while the half-space fit of the same data is off by 170–750 % in μ (γ
+//! fixed at the truth; γ free it ends at W > 2γ); the propagated slopes equal the direct
+//! contact's to 1e-7. A fit costs 540–630 factorisations (~80 % of them on the coarse table):
+//! 0.3–2.5 s for the cylinder, 2.4–9 s for the sphere (sliding–bonded) on a shared machine; the
+//! benchmark `physical_layer/fit/sphere` (bonded, 9 points, γ free) 7.9 s.
 //!
 //! **Coverage** (`tests/fit_coverage.rs`): on seeded synthetic data from the model, the true
 //! values lie within ±1σ and ±2σ of the estimates as often as a normal error says, for both
