@@ -306,6 +306,15 @@ fn contact_size_errors_use_the_slopes_with_the_thickness() {
     );
 }
 
+/// Half-space-sized data for the checks that fail before any solve.
+fn synthetic_sizes_only() -> FitData {
+    FitData {
+        load: vec![-1e-3, -5e-4, 1e-3, 5e-3, 2e-2],
+        contact_size: sizes()[..5].to_vec(),
+        indentation: None,
+    }
+}
+
 /// A data point whose thickness number is outside [0.01, 1e4] is refused naming it, its size,
 /// the thickness and the range; so is a bad layer.
 #[test]
@@ -340,6 +349,37 @@ fn bad_thickness_numbers_are_refused() {
             .to_string();
         assert!(e.contains(needle), "{needle:?} in {e}");
     }
+    // a layer that is not the table's, a layer table asked without the contact size, and the
+    // force-indentation fit (half-space only) on a layer table
+    let mut half = ResponseTable::new(Indenter::Cylinder, false, None);
+    let e = fit_in(
+        &mut half,
+        1e-3,
+        &synthetic_sizes_only(),
+        &Uncertainty::default(),
+        &options(Some(lay), None),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("layer (fit options)"), "{e}");
+    let mut on_layer = ResponseTable::with_layer(Indenter::Sphere, true, None, Some(lay)).unwrap();
+    let e = on_layer.eval(0.1).unwrap_err().to_string();
+    assert!(e.contains("eval_at"), "{e}");
+    let force = elastocap::fit_force::ForceData {
+        indentation: vec![0.0, 1e-6, 2e-6, 3e-6, 4e-6],
+        force: vec![0.0, 1e-9, 3e-9, 6e-9, 1e-8],
+        lines: None,
+    };
+    let e = elastocap::fit_force::fit_force_in(
+        &mut on_layer,
+        1e-3,
+        &force,
+        &elastocap::fit_force::FitForceOptions::default(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("not supported on a layer"), "{e}");
+    assert_eq!(on_layer.solves(), 0);
     // the model curve names the size too
     let e = model_curve_on(
         Indenter::Cylinder,
