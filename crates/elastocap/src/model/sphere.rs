@@ -15,6 +15,13 @@
 //! The remainder acts on the slope `u` itself (not on its derivative), so the sphere uses the
 //! slope weights of [`Geometry::kernel_weights`]; its log singularity is integrated with the same
 //! sinc product rule.
+//!
+//! The contact region's stress `Σ_c(1 + ξ)` and moment `M(ξ)` at the nodes are closed-form
+//! cylinder parts plus remainder integrals over the contact that depend on `ξ` alone; a solve
+//! reads the remainders from a committed Chebyshev table in `ln ξ`
+//! ([`remainder_table_panels`]), within 1.1e-15 of `max(1, |cylinder part|)` of the direct
+//! tanh–sinh rule ([`contact_moment`] and [`Geometry::contact_stress`] keep the direct rule for
+//! points off the grid).
 
 use crate::elliptic::{log_split, LogSplit};
 use crate::kernel::{log_gap_weight, sum_and_difference, Abscissa, SincTables};
