@@ -152,17 +152,16 @@ impl<G: Geometry> Response<G> {
         let above: Vec<f64> = (0..n)
             .map(|m| tables.integral_weight(&grid, grid.t[0], Some(0), m))
             .collect();
-        let integration: Vec<f64> = (0..n * n)
-            .map(|jk| {
-                let (j, k) = (jk / n, jk % n);
-                let w = if j >= k { below[j - k] } else { above[k - j] };
-                if edge_indicator[j] == 1.0 {
-                    w
-                } else {
-                    w - grid.step
-                }
-            })
-            .collect();
+        let mut integration: Vec<f64> = Vec::with_capacity(n * n);
+        for j in 0..n {
+            let shift = if edge_indicator[j] == 1.0 {
+                None
+            } else {
+                Some(grid.step)
+            };
+            let row = below[..=j].iter().rev().chain(&above[1..n - j]);
+            integration.extend(row.map(|&w| shift.map_or(w, |h| w - h)));
+        }
         // The kernel on the density (−W) and on the slope at the nodes (−V + S κ on the
         // diagonal); the slope acts through u = e u(1⁺) + U ρ, so the matrix is −W + C U (the
         // cylinder has no slope terms).
