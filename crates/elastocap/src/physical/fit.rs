@@ -205,16 +205,7 @@ impl ResponseTable {
             return Ok(ResponseTable::new(indenter, indentation, step));
         };
         check_layer(&layer)?;
-        if let Some(h) = step {
-            let (lo, hi) = crate::solve::STEP_RANGE;
-            if !(h.is_finite() && (lo..=hi).contains(&h)) {
-                return Err(Error::InvalidParameter {
-                    name: "h (sinc step)",
-                    value: h,
-                    range: format!("finite and in [{lo}, {hi}]"),
-                });
-            }
-        }
+        crate::physical::check_step(step)?;
         // the layer's default step depends on ν and the base, not on T
         let model = Model {
             indenter,
@@ -350,13 +341,7 @@ impl ResponseTable {
 
     /// Values and `d/d ln S` of `[F_p, F_h, (δ_p, δ_h)]` at `S ∈ [1e-6, 1e6]`.
     pub fn eval(&mut self, s: f64) -> Result<Vec<(f64, f64)>> {
-        if !(s.is_finite() && (TENSION_RANGE.0..=TENSION_RANGE.1).contains(&s)) {
-            return Err(Error::InvalidParameter {
-                name: "S (surface tension number)",
-                value: s,
-                range: "finite and in [1e-6, 1e6]".into(),
-            });
-        }
+        check_tension(s)?;
         let nf = self.functions();
         if let Some(table) = &self.universal {
             let v = table.at(s)?;
@@ -401,13 +386,7 @@ impl ResponseTable {
         let Some(t) = self.thickness_number(contact_size)? else {
             return self.eval(s);
         };
-        if !(s.is_finite() && (TENSION_RANGE.0..=TENSION_RANGE.1).contains(&s)) {
-            return Err(Error::InvalidParameter {
-                name: "S (surface tension number)",
-                value: s,
-                range: "finite and in [1e-6, 1e6]".into(),
-            });
-        }
+        check_tension(s)?;
         let nf = self.functions();
         let lam = s.ln();
         let k = ((lam / std::f64::consts::LN_10).floor() as i32).clamp(-6, 5);
@@ -491,6 +470,19 @@ fn thickness_error(i: Option<usize>, contact_size: f64, layer: &Layer) -> Error 
             f(lo),
             f(hi)
         ),
+    }
+}
+
+/// `S` must be finite and in [`TENSION_RANGE`] (the tables' and the solver's range).
+fn check_tension(s: f64) -> Result<()> {
+    if s.is_finite() && (TENSION_RANGE.0..=TENSION_RANGE.1).contains(&s) {
+        Ok(())
+    } else {
+        Err(Error::InvalidParameter {
+            name: "S (surface tension number)",
+            value: s,
+            range: "finite and in [1e-6, 1e6]".into(),
+        })
     }
 }
 

@@ -165,6 +165,21 @@ pub fn regime(tension: f64, adhesion: f64) -> Regime {
     }
 }
 
+/// A given sinc step must be finite and in [`crate::solve::STEP_RANGE`].
+pub(super) fn check_step(step: Option<f64>) -> Result<()> {
+    if let Some(h) = step {
+        let (lo, hi) = crate::solve::STEP_RANGE;
+        if !(h.is_finite() && (lo..=hi).contains(&h)) {
+            return Err(Error::InvalidParameter {
+                name: "h (sinc step)",
+                value: h,
+                range: format!("finite and in [{lo}, {hi}]"),
+            });
+        }
+    }
+    Ok(())
+}
+
 fn positive(name: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
@@ -297,16 +312,7 @@ impl Options {
     }
 
     fn validate(&self, indenter: Indenter) -> Result<()> {
-        if let Some(h) = self.step {
-            let (lo, hi) = crate::solve::STEP_RANGE;
-            if !(h.is_finite() && (lo..=hi).contains(&h)) {
-                return Err(Error::InvalidParameter {
-                    name: "h (sinc step)",
-                    value: h,
-                    range: format!("finite and in [{lo}, {hi}]"),
-                });
-            }
-        }
+        check_step(self.step)?;
         if let Some(layer) = self.layer {
             positive("t (layer thickness, m)", layer.thickness)?;
             crate::model::layer::check_poisson(layer.poisson)?;
