@@ -310,6 +310,48 @@ fn fit_plot_with_error_bars() {
         "{extra} polylines for the error bars"
     );
     fails_with(&cmd, "--force");
+    // on a layer the title names it: loads of a sliding 200 µm layer at sizes with t/l in [0.5, 3]
+    let layer = elastocap::physical::Layer {
+        thickness: 2e-4,
+        base: elastocap::model::layer::Base::Sliding,
+        poisson: 0.5,
+    };
+    let layer_sizes = elastocap::log_space(7e-5, 4e-4, 6);
+    let layer_model = elastocap::fit::model_curve_on(
+        Indenter::Cylinder,
+        &truth,
+        &layer_sizes,
+        false,
+        None,
+        Some(layer),
+    )
+    .unwrap();
+    let mut layer_text = String::from("contact_size,load\n");
+    for (l, (f, _)) in layer_sizes.iter().zip(&layer_model) {
+        layer_text.push_str(&format!("{l:e},{f:e}\n"));
+    }
+    fs::write(dir.path("layer.csv"), &layer_text).unwrap();
+    let (layer_data, layer_svg) = (dir.arg("layer.csv"), dir.arg("layer.svg"));
+    ok(&[
+        "fit",
+        &layer_data,
+        "--geometry",
+        "cylinder",
+        "--radius",
+        "2e-3",
+        "--surface-tension",
+        "0.03",
+        "--thickness",
+        "2e-4",
+        "--base",
+        "sliding",
+        "--plot",
+        &layer_svg,
+    ]);
+    check_plot(
+        &dir.path("layer.svg"),
+        &["on an elastic layer of thickness", "200 µm", "sliding"],
+    );
     // a negative error bar is refused with its line: as a weight of the fit it must be > 0,
     // drawn only (with --scatter) >= 0
     fs::write(

@@ -784,9 +784,22 @@ pub fn fit_chart(
     } else {
         format!("; error bars: column {}", error_columns.join(", "))
     };
+    // on a layer the title names it (its thickness, base and Poisson ratio)
+    let layer_note = match r.substrate {
+        elastocap::model::Substrate::Layer {
+            thickness,
+            base,
+            poisson,
+        } => format!(
+            "\non an elastic layer of thickness $t$ = {} on a rigid base ({base}, $ν$ = {})",
+            quantity(thickness, "m"),
+            sig(poisson, 3)
+        ),
+        elastocap::model::Substrate::HalfSpace => String::new(),
+    };
     let mut chart = Chart::new()
         .title(format!(
-            "Fit of {} points ({}, $R$ = {}){error_note}\n{line}",
+            "Fit of {} points ({}, $R$ = {}){error_note}{layer_note}\n{line}",
             data.load.len(),
             ind.name(),
             quantity(r.material.radius, "m"),
