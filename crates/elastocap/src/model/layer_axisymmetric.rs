@@ -429,7 +429,7 @@ fn j0_form(x: f64) -> u8 {
 
 /// [`j0_with`] (or, with `minus_one`, [`j0_minus_1_with`]) at [`LANES`] arguments that share
 /// one form: the same operations on each argument, interleaved (bit-identical to the scalar
-/// forms; four independent Horner chains keep the floating-point units busy where one chain
+/// forms; [`LANES`] independent Horner chains keep the floating-point units busy where one chain
 /// waits on its own latency).
 #[inline]
 fn j0_lanes(tables: &J0Tables, x: &[f64; LANES], minus_one: bool) -> [f64; LANES] {
