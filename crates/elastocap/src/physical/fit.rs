@@ -125,6 +125,33 @@ struct Panel {
 }
 
 impl Panel {
+    /// The panel of decade `k` (`λ ∈ [k ln 10, (k + 1) ln 10]`) of `nf` functions, from their
+    /// values `direct(S)` at `n` Chebyshev points (first kind; `S` clamped to the solver's
+    /// range).
+    fn build(
+        k: i32,
+        n: usize,
+        nf: usize,
+        direct: &mut dyn FnMut(f64) -> Result<Vec<f64>>,
+    ) -> Result<Panel> {
+        let ln10 = std::f64::consts::LN_10;
+        let (a, b) = (k as f64 * ln10, (k + 1) as f64 * ln10);
+        let nodes = (0..n)
+            .map(|i| {
+                let x = (PI * (i as f64 + 0.5) / n as f64).cos();
+                let lam = 0.5 * (a + b) + 0.5 * (b - a) * x;
+                direct(lam.exp().clamp(TENSION_RANGE.0, TENSION_RANGE.1))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let coefficients = (0..nf)
+            .map(|j| {
+                let f: Vec<f64> = nodes.iter().map(|v| v[j]).collect();
+                crate::numerics::roots::chebyshev_coefficients(&f)
+            })
+            .collect();
+        Ok(Panel { a, b, coefficients })
+    }
+
     /// Value and `d/dλ` of function `j` at `λ`.
     fn eval(&self, j: usize, lam: f64) -> (f64, f64) {
         crate::numerics::roots::chebyshev_value_and_slope(
@@ -171,19 +198,33 @@ impl ResponseTable {
             None => SolverOptions::for_geometry(&Model::half_space(indenter)),
         };
         ResponseTable {
-            indenter,
-            indentation,
-            options,
-            panels: HashMap::new(),
             universal: step
                 .is_none()
                 .then(|| crate::universal::half_space(indenter))
                 .flatten(),
-            layer: None,
+            ..ResponseTable::empty(indenter, indentation, options, None, PANEL_NODES)
+        }
+    }
+
+    /// A table without panels and without the precomputed half-space functions.
+    fn empty(
+        indenter: Indenter,
+        indentation: bool,
+        options: SolverOptions,
+        layer: Option<Layer>,
+        nodes: usize,
+    ) -> ResponseTable {
+        ResponseTable {
+            indenter,
+            indentation,
+            options,
+            panels: HashMap::new(),
+            universal: None,
+            layer,
             layer_panels: HashMap::new(),
             thickness_slopes: HashMap::new(),
             solves: 0,
-            nodes: PANEL_NODES,
+            nodes,
             coarse: None,
         }
     }
@@ -204,7 +245,7 @@ impl ResponseTable {
         let Some(layer) = layer else {
             return Ok(ResponseTable::new(indenter, indentation, step));
         };
-        check_layer(&layer)?;
+        layer.validate()?;
         crate::physical::check_step(step)?;
         // the layer's default step depends on ν and the base, not on T
         let model = Model {
@@ -212,19 +253,13 @@ impl ResponseTable {
             substrate: layer.substrate_at(layer.thickness),
         };
         let options = SolverOptions::with_step(step.unwrap_or_else(|| model.default_step()));
-        Ok(ResponseTable {
+        Ok(ResponseTable::empty(
             indenter,
             indentation,
             options,
-            panels: HashMap::new(),
-            universal: None,
-            layer: Some(layer),
-            layer_panels: HashMap::new(),
-            thickness_slopes: HashMap::new(),
-            solves: 0,
-            nodes: PANEL_NODES,
-            coarse: None,
-        })
+            Some(layer),
+            PANEL_NODES,
+        ))
     }
 
     /// The coarse companion of a layer's table, for the search of the starts of a fit: step
@@ -233,19 +268,13 @@ impl ResponseTable {
     /// fine table then refines).
     fn coarse(&self) -> ResponseTable {
         let step = (COARSE_STEP_RATIO * self.options.grid.step).min(crate::solve::STEP_RANGE.1);
-        ResponseTable {
-            options: SolverOptions::with_step(step),
-            layer_panels: HashMap::new(),
-            thickness_slopes: HashMap::new(),
-            solves: 0,
-            nodes: COARSE_PANEL_NODES,
-            panels: HashMap::new(),
-            universal: None,
-            coarse: None,
-            indenter: self.indenter,
-            indentation: self.indentation,
-            layer: self.layer,
-        }
+        ResponseTable::empty(
+            self.indenter,
+            self.indentation,
+            SolverOptions::with_step(step),
+            self.layer,
+            COARSE_PANEL_NODES,
+        )
     }
 
     /// The layer of the table (`None`: the half-space).
@@ -317,24 +346,9 @@ impl ResponseTable {
 
     fn panel(&mut self, k: i32) -> Result<&Panel> {
         if !self.panels.contains_key(&k) {
-            let ln10 = std::f64::consts::LN_10;
-            let (a, b) = (k as f64 * ln10, (k + 1) as f64 * ln10);
-            let n = PANEL_NODES;
-            let nodes = (0..n)
-                .map(|i| {
-                    let x = (PI * (i as f64 + 0.5) / n as f64).cos();
-                    let lam = 0.5 * (a + b) + 0.5 * (b - a) * x;
-                    self.direct(lam.exp().clamp(TENSION_RANGE.0, TENSION_RANGE.1))
-                })
-                .collect::<Result<Vec<_>>>()?;
-            let values: Vec<Vec<f64>> = (0..self.functions())
-                .map(|j| nodes.iter().map(|v| v[j]).collect())
-                .collect();
-            let coefficients = values
-                .iter()
-                .map(|f| crate::numerics::roots::chebyshev_coefficients(f))
-                .collect();
-            self.panels.insert(k, Panel { a, b, coefficients });
+            let nf = self.functions();
+            let panel = Panel::build(k, PANEL_NODES, nf, &mut |s| self.direct(s))?;
+            self.panels.insert(k, panel);
         }
         Ok(&self.panels[&k])
     }
@@ -392,23 +406,9 @@ impl ResponseTable {
         let k = ((lam / std::f64::consts::LN_10).floor() as i32).clamp(-6, 5);
         let key = (t.to_bits(), k);
         if !self.layer_panels.contains_key(&key) {
-            let ln10 = std::f64::consts::LN_10;
-            let (a, b) = (k as f64 * ln10, (k + 1) as f64 * ln10);
             let n = self.nodes;
-            let nodes = (0..n)
-                .map(|i| {
-                    let x = (PI * (i as f64 + 0.5) / n as f64).cos();
-                    let lam = 0.5 * (a + b) + 0.5 * (b - a) * x;
-                    self.direct_on_layer(lam.exp().clamp(TENSION_RANGE.0, TENSION_RANGE.1), t)
-                })
-                .collect::<Result<Vec<_>>>()?;
-            let coefficients = (0..nf)
-                .map(|j| {
-                    let f: Vec<f64> = nodes.iter().map(|v| v[j]).collect();
-                    crate::numerics::roots::chebyshev_coefficients(&f)
-                })
-                .collect();
-            self.layer_panels.insert(key, Panel { a, b, coefficients });
+            let panel = Panel::build(k, n, nf, &mut |s| self.direct_on_layer(s, t))?;
+            self.layer_panels.insert(key, panel);
         }
         let p = &self.layer_panels[&key];
         Ok((0..nf).map(|j| p.eval(j, lam)).collect())
@@ -435,18 +435,6 @@ impl ResponseTable {
         self.thickness_slopes.insert(key, v.clone());
         Ok(Some(v))
     }
-}
-
-/// Checks a layer of a fit: thickness finite and `> 0`, the Poisson ratio.
-fn check_layer(layer: &Layer) -> Result<()> {
-    if !(layer.thickness.is_finite() && layer.thickness > 0.0) {
-        return Err(Error::InvalidParameter {
-            name: "t (layer thickness, m)",
-            value: layer.thickness,
-            range: "finite and > 0".into(),
-        });
-    }
-    crate::model::layer::check_poisson(layer.poisson).map(|_| ())
 }
 
 /// The error of a contact size whose thickness number `T = t/ℓ` is outside the solver's range
@@ -1457,7 +1445,7 @@ pub fn fit_in(
         });
     }
     if let Some(layer) = table.layer() {
-        check_layer(&layer)?;
+        // (the layer itself was checked when the table was made, ResponseTable::with_layer)
         for (i, &l) in data.contact_size.iter().enumerate() {
             table
                 .thickness_number(l)
@@ -2021,13 +2009,11 @@ pub fn model_curve_on(
                 .thickness_number(l)?
                 .expect("a layer table has thickness numbers");
             let s = m.tension_number(l);
-            if !(s.is_finite() && (TENSION_RANGE.0..=TENSION_RANGE.1).contains(&s)) {
-                return Err(Error::InvalidParameter {
-                    name: "S (surface tension number)",
-                    value: s,
-                    range: format!("finite and in [1e-6, 1e6] (contact size {l:e} m)"),
-                });
-            }
+            check_tension(s).map_err(|_| Error::InvalidParameter {
+                name: "S (surface tension number)",
+                value: s,
+                range: format!("finite and in [1e-6, 1e6] (contact size {l:e} m)"),
+            })?;
             let a = m.adhesion_number(l);
             let v = table.direct_on_layer(s, t)?;
             let load = (v[0] + a * v[1]) * m.load_scale(indenter, l);

@@ -264,6 +264,12 @@ impl Layer {
     pub fn substrate(&self) -> crate::model::Substrate {
         self.substrate_at(1.0)
     }
+
+    /// Checks the thickness (finite and `> 0`) and the Poisson ratio (`[0, 0.49]` or 0.5).
+    pub(crate) fn validate(&self) -> Result<()> {
+        positive("t (layer thickness, m)", self.thickness)?;
+        crate::model::layer::check_poisson(self.poisson).map(|_| ())
+    }
 }
 
 /// Options of the physical computations.
@@ -314,8 +320,7 @@ impl Options {
     fn validate(&self, indenter: Indenter) -> Result<()> {
         check_step(self.step)?;
         if let Some(layer) = self.layer {
-            positive("t (layer thickness, m)", layer.thickness)?;
-            crate::model::layer::check_poisson(layer.poisson)?;
+            layer.validate()?;
             if let Some(l) = self.reference_length {
                 return Err(Error::InvalidParameter {
                     name: "L (reference length, m)",
