@@ -198,8 +198,7 @@ pub fn render_tables(panels: &[[[f64; REMAINDER_NODES]; 2]], rule: &[(f64, f64)]
     out
 }
 
-/// The contact remainders at `τ = ln ξ` from the committed table (Clenshaw, both series at
-/// once), continued beyond its range as [`REMAINDER_TABLE_RANGE`] says.
+/// The contact remainders at `τ = ln ξ` from the committed table (Clenshaw), continued beyond its range as [`REMAINDER_TABLE_RANGE`] says.
 fn tabulated_remainders(tau: f64) -> (f64, f64) {
     let panels = &remainder_data::PANELS;
     let (lo, hi) = REMAINDER_TABLE_RANGE;
@@ -213,14 +212,8 @@ fn tabulated_remainders(tau: f64) -> (f64, f64) {
         (k, (2.0 * (tau - a) - REMAINDER_PANEL) / REMAINDER_PANEL)
     };
     let [cs, cm] = &panels[k];
-    let (mut b1, mut b2, mut d1, mut d2) = (0.0, 0.0, 0.0, 0.0);
-    for j in (1..REMAINDER_NODES).rev() {
-        let b0 = 2.0 * x * b1 - b2 + cs[j];
-        let d0 = 2.0 * x * d1 - d2 + cm[j];
-        (b2, b1) = (b1, b0);
-        (d2, d1) = (d1, d0);
-    }
-    let (stress, moment) = (x * b1 - b2 + cs[0], x * d1 - d2 + cm[0]);
+    let clenshaw = crate::numerics::roots::clenshaw;
+    let (stress, moment) = (clenshaw(cs, x), clenshaw(cm, x));
     if tau >= hi {
         let decay = (hi - tau).exp();
         (stress * decay * decay, moment * decay)
@@ -324,13 +317,7 @@ fn cylinder_contact(at: &Abscissa) -> f64 {
 /// produced by a unit slope at T; `∫_0^1 Σ X dX = −2/3 + ∫_1^∞ u M dT`.
 pub fn contact_moment(gap: f64) -> f64 {
     let t = 1.0 + gap;
-    let tau = gap.ln();
-    // ∫_0^1 X k_cyl dX = T ln(1 − 1/T²)
-    let cyl = if gap < 1.0 {
-        t * (tau + (2.0 + gap).ln() - 2.0 * gap.ln_1p())
-    } else {
-        t * (-1.0 / (t * t)).ln_1p()
-    };
+    let cyl = cylinder_moment(gap);
     // remainder: ∫_0^1 X k_r(X,T) dX, log singular at X → 1 as T → 1
     let (a1, _) = remainder_parts(1.0, t, -gap, 2.0 + gap);
     let mut sum = 0.0;

@@ -222,7 +222,7 @@ fn chebyshev_x(a: f64, b: f64, t: f64) -> f64 {
 }
 
 /// `Σ_m c_m T_m(x)` (Clenshaw).
-fn clenshaw(c: &[f64], x: f64) -> f64 {
+pub(crate) fn clenshaw(c: &[f64], x: f64) -> f64 {
     let (mut b1, mut b2) = (0.0, 0.0);
     for &ck in c.iter().skip(1).rev() {
         let b0 = 2.0 * x * b1 - b2 + ck;
