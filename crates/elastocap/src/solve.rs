@@ -154,13 +154,10 @@ impl<G: Geometry> Response<G> {
             .collect();
         let mut integration: Vec<f64> = Vec::with_capacity(n * n);
         for j in 0..n {
-            let shift = if edge_indicator[j] == 1.0 {
-                None
-            } else {
-                Some(grid.step)
-            };
+            // from infinity beyond the edge region (w − 0 is w, bit for bit)
+            let h = (1.0 - edge_indicator[j]) * grid.step;
             let row = below[..=j].iter().rev().chain(&above[1..n - j]);
-            integration.extend(row.map(|&w| shift.map_or(w, |h| w - h)));
+            integration.extend(row.map(|&w| w - h));
         }
         // The kernel on the density (−W) and on the slope at the nodes (−V + S κ on the
         // diagonal); the slope acts through u = e u(1⁺) + U ρ, so the matrix is −W + C U (the
