@@ -252,3 +252,41 @@ fn pull_off_against_omega_on_a_layer_depends_on_omega_and_t_over_l_star_only() {
         assert!(e.contains("t/l_*"), "{e}");
     }
 }
+
+/// Two contacts that lie between two samples of the scan: just above the pull-off force the
+/// unstable and the stable branch are ~1e-3 apart in `ln ℓ` around the pull-off size (the scan
+/// steps 0.5), and only the refinement of the scan's minimum, sampled above the load, finds
+/// them. At zero load the minimum is sampled below the load and is not refined: the roots are
+/// the same, each bracketed by the samples (checked on the half-space's table, on a layer and
+/// with a step given, where every value is a solve).
+#[test]
+fn contacts_hidden_between_two_samples_of_the_scan_are_found() {
+    let m = gel();
+    let stepped = Options {
+        step: Some(0.3),
+        ..Options::default()
+    };
+    for (indenter, o) in [
+        (Indenter::Sphere, Options::default()),
+        (Indenter::Sphere, on_layer(100e-6, Base::Bonded, 0.5)),
+        (Indenter::Cylinder, on_layer(100e-6, Base::Sliding, 0.3)),
+        (Indenter::Cylinder, stepped),
+    ] {
+        let p = pull_off(indenter, &m, Control::Load, &o).unwrap();
+        let load = p.force * (1.0 - 1e-6);
+        let sols = contact_at_load(indenter, &m, load, &o).unwrap();
+        assert_eq!(sols.branches.len(), 2, "{indenter:?} {:?}", o.layer);
+        let (small, large) = (&sols.branches[0], &sols.branches[1]);
+        assert!(!small.stable_load_control && large.stable_load_control);
+        assert!(small.contact_size < p.contact_size && large.contact_size > p.contact_size);
+        // about (2e-6 f/(f'' ℓ²))^{1/2} ~ 1e-3 apart, both carrying the load
+        let gap = (large.contact_size / small.contact_size).ln();
+        assert!(gap > 1e-4 && gap < 1e-2, "{indenter:?}: gap {gap:e}");
+        for c in [small, large] {
+            assert!((c.load - load).abs() <= 1e-9 * load.abs(), "{c:?}");
+        }
+        // below the pull-off force: no contact, and the message says why
+        let below = contact_at_load(indenter, &m, p.force * (1.0 + 1e-6), &o);
+        assert!(below.is_err(), "{indenter:?}: {below:?}");
+    }
+}

@@ -100,6 +100,21 @@ const PANEL_POINTS: usize = 48;
 /// factor.
 const PANEL_PHASE: f64 = 30.0;
 
+/// The step from which a grid's rule is the relaxed one ([`RELAXED_Q_MAX`],
+/// [`RELAXED_PANEL_PHASE`]): at steps ≥ 0.35 the sinc discretisation's own error is ~1e-7 or
+/// more (the scan grid of step × 2 that only brackets, the coarse starts of a layered fit),
+/// and the full rule's 1e-18 would cost three times the Bessel functions for nothing. The
+/// solver's default step (0.2) and the coarse grid of its estimate (0.27) keep the full rule.
+pub const RELAXED_RULE_STEP: f64 = 0.35;
+
+/// Upper end of the relaxed rule in `q`: the tail of `∫ (P − q) q J₀ J₀ dq` beyond it is below
+/// `q⁴e^{−2q}/2` ≈ 4e-10 of the layer's scale.
+pub const RELAXED_Q_MAX: f64 = 16.0;
+
+/// Half phase of the relaxed rule's panels: 48 points integrate `cos(ω x)` with an error
+/// `~J₉₆(ω)`, about 1e-14 at `ω = 55` (Debye's form, as for [`PANEL_PHASE`]).
+const RELAXED_PANEL_PHASE: f64 = 55.0;
+
 /// Widest panel of the rule in `q`: the nearest pole of `P` is `0.24 i` at ν = 0.49, and 48
 /// points on a panel of width 1 converge like `1.59^{−96}` ≈ 5e-20 for a pole that near.
 const PANEL_MAX: f64 = 1.0;
@@ -609,6 +624,8 @@ struct Rule {
     q: Vec<f64>,
     w: Vec<f64>,
     reach: f64,
+    /// The relaxed rule ([`RELAXED_RULE_STEP`]).
+    relaxed: bool,
 }
 
 /// The layer under an axisymmetric indenter: `Σ_R` for a given `T`, `ν` and base.
@@ -643,12 +660,18 @@ impl AxisymmetricLayer {
         PI / self.thickness * self.response.stiffness_excess(k.abs() * self.thickness)
     }
 
-    /// The rule in `q` for radii (of nodes and of evaluation points) up to `reach`.
-    fn rule(&self, reach: f64) -> Rule {
+    /// The rule in `q` for radii (of nodes and of evaluation points) up to `reach`; `relaxed`:
+    /// the cheaper rule of the coarse steps ([`RELAXED_RULE_STEP`]).
+    fn rule(&self, reach: f64, relaxed: bool) -> Rule {
         let reach = reach.max(1.0);
-        let width = (PANEL_PHASE * self.thickness / reach).min(PANEL_MAX);
-        let panels = (Q_MAX / width).ceil() as usize;
-        let h = Q_MAX / panels as f64;
+        let (q_max, phase) = if relaxed {
+            (RELAXED_Q_MAX, RELAXED_PANEL_PHASE)
+        } else {
+            (Q_MAX, PANEL_PHASE)
+        };
+        let width = (phase * self.thickness / reach).min(PANEL_MAX);
+        let panels = (q_max / width).ceil() as usize;
+        let h = q_max / panels as f64;
         let mut q = Vec::with_capacity(panels * PANEL_POINTS);
         let mut w = Vec::with_capacity(panels * PANEL_POINTS);
         for p in 0..panels {
@@ -659,7 +682,12 @@ impl AxisymmetricLayer {
                 w.push(0.5 * h * wt * self.response.stiffness_excess(qi) * qi);
             }
         }
-        Rule { q, w, reach }
+        Rule {
+            q,
+            w,
+            reach,
+            relaxed,
+        }
     }
 
     /// The basis function of the sums at `q r/T`: `J₀`, or `J₀ − 1` on the incompressible layer.
@@ -674,7 +702,7 @@ impl AxisymmetricLayer {
     /// The pair kernel `k(r, s)` (`k̃` on the incompressible layer), so that
     /// `Σ_R(r) = ∫_0^∞ k(r, s) H(s) s ds`; one rule per call (for checks and single values).
     pub fn kernel(&self, r: f64, s: f64) -> f64 {
-        let rule = self.rule(r.max(s));
+        let rule = self.rule(r.max(s), false);
         let t = self.thickness;
         let (mut sum, mut as_) = (0.0, 0.0);
         for (&q, &w) in rule.q.iter().zip(&rule.w) {
@@ -694,6 +722,23 @@ impl AxisymmetricLayer {
     /// for evaluation points up to the radius `reach` (at least the largest node; farther points
     /// cost a new rule, see [`Discretisation::weights_at`]).
     pub fn discretise(&self, nodes: &[f64], weights: &[f64], reach: f64) -> Result<Discretisation> {
+        self.discretise_with(nodes, weights, reach, false)
+    }
+
+    /// Whether a grid of sinc step `step` uses the relaxed rule ([`RELAXED_RULE_STEP`]).
+    pub fn relaxed_at(step: f64) -> bool {
+        step >= RELAXED_RULE_STEP
+    }
+
+    /// [`Self::discretise`], with the relaxed rule of the coarse steps if `relaxed`
+    /// ([`RELAXED_RULE_STEP`]).
+    pub fn discretise_with(
+        &self,
+        nodes: &[f64],
+        weights: &[f64],
+        reach: f64,
+        relaxed: bool,
+    ) -> Result<Discretisation> {
         if nodes.len() != weights.len() {
             return Err(Error::Numerical(format!(
                 "axisymmetric layer: {} nodes but {} weights",
@@ -707,7 +752,7 @@ impl AxisymmetricLayer {
             )));
         }
         let largest = nodes.iter().fold(1.0f64, |m, &s| m.max(s));
-        let rule = self.rule(largest.max(reach));
+        let rule = self.rule(largest.max(reach), relaxed);
         let basis = self.basis_table(&rule, nodes);
         let a = basis
             .chunks_exact(rule.q.len().max(1))
@@ -737,14 +782,15 @@ impl AxisymmetricLayer {
     }
 
     /// [`Self::discretise`] on the solver's sinc grid: nodes `r_k = 1 + ξ_k`, trapezoidal
-    /// weights `h X'_k` in the grid's `t` (as [`crate::model::cylinder_layer`] uses them).
+    /// weights `h X'_k` in the grid's `t` (as [`crate::model::cylinder_layer`] uses them); the
+    /// relaxed rule at steps from [`RELAXED_RULE_STEP`] on.
     pub fn on_grid(&self, grid: &Grid) -> Result<Discretisation> {
         let nodes: Vec<f64> = grid.gap.iter().map(|&xi| 1.0 + xi).collect();
         let weights: Vec<f64> = (0..grid.len())
             .map(|k| grid.step * grid.jacobian(k))
             .collect();
         let reach = nodes.iter().fold(1.0f64, |m, &s| m.max(s));
-        self.discretise(&nodes, &weights, reach)
+        self.discretise_with(&nodes, &weights, reach, Self::relaxed_at(grid.step))
     }
 
     /// `n × N` row-major table of the basis at `q_i s_l/T`.
@@ -912,7 +958,7 @@ impl Discretisation {
         if r > self.rule.reach {
             let wider = self
                 .layer
-                .discretise(&self.nodes, &self.weights, r)
+                .discretise_with(&self.nodes, &self.weights, r, self.rule.relaxed)
                 .expect("the nodes were checked");
             return wider.weights_at(r);
         }
@@ -1352,6 +1398,54 @@ mod tests {
             .iter()
             .zip(&row)
             .all(|(&x, &v)| v.to_bits() == j0_with(tables, x).to_bits()));
+    }
+
+    /// The relaxed rule of the coarse steps against the full one, on the node sets of
+    /// `rule_is_converged` and the reach of the solver's longest grids (50 T): its error is
+    /// the tail beyond `q = 16` (~4e-10 of the layer's scale), far below the ~1e-7 of the
+    /// discretisation at the steps that use it.
+    #[test]
+    fn relaxed_rule_is_within_its_tail_of_the_full_one() {
+        let mut worst = 0.0f64;
+        for &(nu, base) in &[
+            (0.0, Base::Bonded),
+            (0.3, Base::Bonded),
+            (0.49, Base::Bonded),
+            (0.5, Base::Bonded),
+            (0.5, Base::Sliding),
+            (0.0, Base::Sliding),
+        ] {
+            for &t in &[0.01, 0.1, 1.0, 10.0, 1000.0] {
+                let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
+                let reach = 1.0 + 50.0 * t;
+                let nodes: Vec<f64> = (0..40)
+                    .map(|i| 1.0 + (reach - 1.0) * (i as f64 / 39.0).powi(2))
+                    .collect();
+                let weights = vec![1.0; nodes.len()];
+                let full = layer.discretise(&nodes, &weights, reach).unwrap();
+                let relaxed = layer
+                    .discretise_with(&nodes, &weights, reach, true)
+                    .unwrap();
+                assert!(relaxed.rule_len() < full.rule_len());
+                let (a, b) = (full.node_weights(), relaxed.node_weights());
+                let scale = a.matrix.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let err = a
+                    .matrix
+                    .iter()
+                    .zip(&b.matrix)
+                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+                worst = worst.max(err / scale);
+                // measured: 1.2e-12 … 1.6e-10 (T = 1000, bonded ν = 0.5)
+                assert!(
+                    err < 1e-9 * scale,
+                    "nu {nu} {base} T {t}: {err:.2e} of {scale:.2e}"
+                );
+            }
+        }
+        assert!(
+            worst > 1e-12,
+            "the rules differ by their tails: {worst:.2e}"
+        );
     }
 
     #[test]

@@ -112,8 +112,9 @@ pub(super) fn scan_points(t_lo: f64, t_hi: f64, per_unit: f64) -> Vec<f64> {
 }
 
 /// The contacts that carry the load `P`: every `ℓ` in the solver's range with `f(ℓ) = P`, found
-/// by a log-spaced scan (5 per e-fold), a Brent refinement of every local extremum of the scan
-/// and Brent root finding in every bracket. Each carries its stability (`df/dℓ > 0` under load
+/// by a log-spaced scan (2 per e-fold), a Brent refinement of every local extremum of the scan
+/// that could hide two roots (a minimum above `P`, a maximum below it) and Brent root finding
+/// in every bracket. Each carries its stability (`df/dℓ > 0` under load
 /// control). Roots to relative 1e-12 in `ℓ`.
 pub fn contact_at_load(
     indenter: Indenter,
@@ -146,12 +147,16 @@ pub fn contact_at_load(
         fine.push(v.is_none());
         v.map_or_else(|| g(t), Ok)
     })?;
-    // refine local extrema of the scan (two roots can hide between two samples)
+    // refine the local extrema of the scan behind which two roots can hide between two
+    // samples: a minimum whose sample is above zero or a maximum whose sample is below (the
+    // true extremum, beyond the sample, may cross zero). A minimum sampled at or below zero
+    // (a maximum at or above) already has every crossing beside it bracketed by the samples:
+    // refining it would add a point, never a root
     let mut extra = Vec::new();
     for w in samples.windows(3) {
         let (a, b, c) = (w[0], w[1], w[2]);
-        let is_min = b.1 <= a.1 && b.1 <= c.1;
-        let is_max = b.1 >= a.1 && b.1 >= c.1;
+        let is_min = b.1 <= a.1 && b.1 <= c.1 && b.1 > 0.0;
+        let is_max = b.1 >= a.1 && b.1 >= c.1 && b.1 < 0.0;
         if is_min || is_max {
             let sign = if is_min { 1.0 } else { -1.0 };
             // located on a Chebyshev interpolant of the window (scan grid) where it resolves

@@ -56,7 +56,7 @@ pub struct PullOff {
 /// bracket gives it), falling back to the solver itself where the interpolant does not
 /// resolve `g`. Under displacement control `force_error` also carries `|df/d ln ℓ|` times the
 /// location tolerance. On the coarse grid of the error estimate (step × 4/3) the search is
-/// repeated from the fine grid's `ln ℓ`: the interpolant over `ln ℓ ± 0.3` with its
+/// repeated from the fine grid's `ln ℓ`: the interpolant over `ln ℓ ± 0.2` with its
 /// minimisation, derivative root and the solver's confirming five-point derivatives (or, where
 /// the interpolant does not resolve `g`, the derivative root from that point); the scan is not
 /// repeated (where this local repeat fails, the whole search is). `force_error` is the
@@ -227,7 +227,8 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
     .ln();
     if let Some(t) = hint {
         if !family.load_value(t.exp(), liquid)?.liquid {
-            if let Some(s) = interpolated(family, control, &mut g, (t - 0.3, t + 0.3), t_ceil)? {
+            let w = HINT_HALF_WIDTH;
+            if let Some(s) = interpolated(family, control, &mut g, (t - w, t + w), t_ceil)? {
                 return Ok(s);
             }
             return refine(family, control, &mut g, t, t_floor, t_ceil);
@@ -326,6 +327,13 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
     let (t_min, _) = brent_min(&mut g, a, c, 1e-9)?;
     refine(family, control, &mut g, t_min, t_floor, t_ceil)
 }
+
+/// Half-width (in `ln ℓ`) of the coarse grid's local repeat around the fine grid's pull-off:
+/// padded, its interpolant spans 0.6, less than the fine search's bracket of two scan steps
+/// (0.5, padded 0.7), so that it resolves `g` as well (over ±0.3 the tail of a bonded film's
+/// sphere exceeded the interpolant's 1e-7 and the repeat fell back to 48 solves of the
+/// derivative root); the coarse minimum lies within ~1e-6 of the fine one.
+const HINT_HALF_WIDTH: f64 = 0.2;
 
 /// Step of the five-point derivative (in `ln ℓ`).
 const ETA: f64 = 2e-3;
