@@ -70,6 +70,8 @@ pub(crate) enum Command {
 }
 
 fn main() {
+    // the solver's n × n temporaries reused from the heap, not mapped again at every solve
+    elastocap::numerics::allocator::tune();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

@@ -24,6 +24,10 @@ use pyo3::prelude::*;
 #[pymodule]
 fn _elastocap(m: &Bound<'_, PyModule>) -> PyResult<()> {
     use elastocap::problem::{ADHESION_RANGE, LOAD_LIMIT, TENSION_RANGE};
+    // the solver's n × n temporaries reused from the heap instead of mapped again at every
+    // solve (glibc's thresholds: `elastocap::numerics::allocator`; the process keeps up to
+    // 64 MiB of freed memory for reuse)
+    elastocap::numerics::allocator::tune();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("TENSION_RANGE", TENSION_RANGE)?;
     m.add("ADHESION_RANGE", ADHESION_RANGE)?;

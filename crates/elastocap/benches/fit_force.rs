@@ -73,5 +73,14 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
+/// The allocator's thresholds of the `elastocap` binary and the Python module
+/// (`elastocap::numerics::allocator::tune`), unless `ELASTOCAP_UNTUNED_ALLOCATOR` is set (to
+/// measure with glibc's defaults, as a library user who does not call it runs).
+fn allocator(_: &mut Criterion) {
+    if std::env::var_os("ELASTOCAP_UNTUNED_ALLOCATOR").is_none() {
+        elastocap::numerics::allocator::tune();
+    }
+}
+
+criterion_group!(benches, allocator, bench);
 criterion_main!(benches);

@@ -209,8 +209,18 @@ fn layer_commands(c: &mut Criterion) {
     group.finish();
 }
 
+/// The allocator's thresholds of the `elastocap` binary and the Python module
+/// (`elastocap::numerics::allocator::tune`), unless `ELASTOCAP_UNTUNED_ALLOCATOR` is set (to
+/// measure with glibc's defaults, as a library user who does not call it runs).
+fn allocator(_: &mut Criterion) {
+    if std::env::var_os("ELASTOCAP_UNTUNED_ALLOCATOR").is_none() {
+        elastocap::numerics::allocator::tune();
+    }
+}
+
 criterion_group!(
     benches,
+    allocator,
     commands,
     fits,
     sweeps,

@@ -165,8 +165,18 @@ fn sphere_layer_solve(c: &mut Criterion) {
     group.finish();
 }
 
+/// The allocator's thresholds of the `elastocap` binary and the Python module
+/// (`elastocap::numerics::allocator::tune`), unless `ELASTOCAP_UNTUNED_ALLOCATOR` is set (to
+/// measure with glibc's defaults, as a library user who does not call it runs).
+fn allocator(_: &mut Criterion) {
+    if std::env::var_os("ELASTOCAP_UNTUNED_ALLOCATOR").is_none() {
+        elastocap::numerics::allocator::tune();
+    }
+}
+
 criterion_group!(
     benches,
+    allocator,
     single_solve,
     sphere_solve,
     layer_solve,

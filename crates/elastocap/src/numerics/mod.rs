@@ -2,8 +2,9 @@
 //! ([`mesh`]), product integration of the singular kernels ([`kernel`]), special functions
 //! ([`special`]: Si, Ci; [`elliptic`]: K, E near `m → 1`), the dense LU ([`linalg`]) and
 //! scalar root finding and minimisation ([`roots`]), and independent work on threads with results in
-//! order ([`parallel`]).
+//! order ([`parallel`]); the allocator's thresholds for the front ends ([`allocator`]).
 
+pub mod allocator;
 pub mod elliptic;
 pub mod kernel;
 pub mod linalg;
