@@ -11,9 +11,9 @@ pub struct PullOff {
     pub control: Control,
     /// The pull-off force (N, or N/m); negative = tensile.
     pub force: f64,
-    /// Estimated absolute error of the force: the fine–coarse difference of the whole
-    /// computation, the round-off floor, the location tolerance and, where used, the bound of
-    /// the liquid asymptote.
+    /// Estimated absolute error of the force: the difference to the coarse grid's pull-off (one
+    /// Newton step from the fine one, or the search repeated: [`pull_off`]), the round-off
+    /// floor, the location tolerance and, where used, the bound of the liquid asymptote.
     pub force_error: f64,
     /// The contact size at pull-off (m); 0 when the pull-off is at a vanishing contact.
     pub contact_size: f64,
@@ -24,7 +24,7 @@ pub struct PullOff {
     pub indentation: Option<f64>,
     /// Estimated absolute error of [`Self::indentation`] (m): the pointwise estimate of `δ` at
     /// the fine grid's pull-off size plus the difference to the coarse grid's `δ` at its own
-    /// pull-off size (the whole computation repeated, as for the force).
+    /// pull-off size (as for the force).
     pub indentation_error: Option<f64>,
     /// `S` at pull-off.
     pub tension_number: f64,
@@ -55,14 +55,19 @@ pub struct PullOff {
 /// derivative must then bracket the root within `±10⁻⁶`, and one secant step across that
 /// bracket gives it), falling back to the solver itself where the interpolant does not
 /// resolve `g`. Under displacement control `force_error` also carries `|df/d ln ℓ|` times the
-/// location tolerance. On the coarse grid of the error estimate (step × 4/3) the search is
-/// repeated from the fine grid's `ln ℓ`: the interpolant over `ln ℓ ± 0.2` with its
-/// minimisation, derivative root and the solver's confirming five-point derivatives (or, where
-/// the interpolant does not resolve `g`, the derivative root from that point); the scan is not
-/// repeated (where this local repeat fails, the whole search is). `force_error` is the
-/// difference plus the round-off floor, `contact_size_error` the difference of the sizes plus
-/// the location tolerance, `indentation_error` the pointwise estimate of `δ` plus the
-/// difference of the two grids' `δ` at their own pull-off sizes. Under load control
+/// location tolerance. On the coarse grid of the error estimate (step × 4/3) the pull-off is
+/// found from the fine grid's `t = ln ℓ` by one Newton step on the coarse grid's five-point
+/// first and second derivatives at `t` ([`coarse_by_newton`]: the coarse optimum to second
+/// order in the step, ~1e-7, whose remainder is bounded and added; 5 factorisations). Where
+/// that step is not possible (`g'' ≤ 0`, a step above 1e-4, the liquid asymptote) the search
+/// is repeated from `t`: the interpolant over `ln ℓ ± 0.2` with its minimisation, derivative
+/// root and confirming five-point derivatives (or the derivative root from that point), and
+/// where that fails the whole search. `force_error` is the difference of the two grids'
+/// forces plus the round-off floor, `contact_size_error` the difference of the sizes plus the
+/// location tolerance and the location's sensitivity to rounding (`1.5·16ε|g|/(η g'')`: large
+/// where the minimum is flat, near the liquid limit), `indentation_error` the pointwise
+/// estimate of `δ` plus the difference of the two grids' `δ` at their own pull-off sizes.
+/// Under load control
 /// the pull-off of a soft cylinder (large ω) lies at `S ≫ 1e6`: `f` is then given by the liquid
 /// asymptote, whose minimum lies at `ln S* ≈ S/(2A) + 1 − c/2` and is `−2(2γW)^{1/2}(1 + 2/S*)`
 /// to relative `O(1/S*²)`; the contact size there is reported (it underflows to 0 when `S*` is
@@ -85,17 +90,41 @@ pub fn pull_off(
     }
     let fine = search(&family, control, None)?;
     let coarse_family = family.coarse();
-    let hint = (fine.contact_size > 0.0).then(|| fine.contact_size.ln());
-    // the coarse repeat from the fine minimum; where that local search fails, the whole search
-    // (scan, bracket, minimisation) on the coarse grid; without it there is no error estimate
-    let coarse = match search(&coarse_family, control, hint) {
-        Ok(c) => c,
-        Err(_) => search(&coarse_family, control, None).map_err(|e| {
-            Error::Numerical(format!(
-                "the pull-off search on the coarse grid of the error estimate failed ({e}): the \
-                 force has no error estimate"
-            ))
-        })?,
+    // the coarse grid's pull-off: one Newton step from the fine one on the coarse grid's
+    // five-point derivatives; where that is not possible (the liquid asymptote, a step that is
+    // not small), the search repeated from the fine minimum, and where that local search fails
+    // the whole search (scan, bracket, minimisation); without it there is no error estimate
+    let newton = if fine.liquid || fine.contact_size <= 0.0 {
+        None
+    } else {
+        coarse_by_newton(&coarse_family, control, fine.contact_size.ln())
+            .ok()
+            .flatten()
+    };
+    let coarse = match newton {
+        Some(c) => c,
+        None => {
+            let hint = (fine.contact_size > 0.0).then(|| fine.contact_size.ln());
+            let c = match search(&coarse_family, control, hint) {
+                Ok(c) => c,
+                Err(_) => search(&coarse_family, control, None).map_err(|e| {
+                    Error::Numerical(format!(
+                        "the pull-off search on the coarse grid of the error estimate failed \
+                         ({e}): the force has no error estimate"
+                    ))
+                })?,
+            };
+            CoarseOptimum {
+                force: c.force,
+                contact_size: c.contact_size,
+                liquid: c.liquid,
+                indentation: None,
+                force_remainder: 0.0,
+                indentation_remainder: 0.0,
+                curvature: 0.0,
+                value: 0.0,
+            }
+        }
     };
     let m = material;
     let l = fine.contact_size;
@@ -104,15 +133,25 @@ pub fn pull_off(
     } else {
         0.0
     };
-    let mut force_error = fine.bound + (coarse.force - fine.force).abs();
-    let size_error = fine.size_tolerance * l + (coarse.contact_size - l).abs();
+    let mut force_error = fine.bound + (coarse.force - fine.force).abs() + coarse.force_remainder;
+    // the location's sensitivity to the rounding of the values: the five-point derivative
+    // moves by up to 1.5 b/η for values rounded by b (16ε of |g| here), its root by that over
+    // g''. Negligible where the minimum is curved (1e-13 on the sphere at JKR-like ω), it is
+    // what limits the location where the minimum is flat (near the liquid limit g''/|g| ~ 1/S:
+    // 3e-8 at S = 1e5, where the grids' optima scatter by ~4e-9)
+    let noise = if coarse.curvature > 0.0 {
+        1.5 * 16.0 * f64::EPSILON * coarse.value / (ETA * coarse.curvature)
+    } else {
+        0.0
+    };
+    let size_error = (fine.size_tolerance + noise) * l + (coarse.contact_size - l).abs();
     if control == Control::Displacement && !fine.liquid && l > 0.0 {
         // the force is not stationary at the minimum of δ: the location tolerance (the
         // rounding of the five-point derivative, ~1e-11 in ln ℓ) enters through df/d ln ℓ
         let eta: f64 = 1e-4;
         let slope = (family.load(l * eta.exp(), false)? - family.load(l * (-eta).exp(), false)?)
             / (2.0 * eta);
-        force_error += slope.abs() * fine.size_tolerance;
+        force_error += slope.abs() * (fine.size_tolerance + noise);
     }
     let (indentation, indentation_error, tension, adhesion, load_number) = if fine.liquid {
         let (s, a) = if l > 0.0 {
@@ -130,7 +169,9 @@ pub fn pull_off(
         let p = family.point(l)?;
         let (d, e) = family.indentation(l, &p);
         let lc = coarse.contact_size;
-        let d_coarse = if coarse.liquid || lc <= 0.0 {
+        let d_coarse = if let Some(d) = coarse.indentation {
+            d
+        } else if coarse.liquid || lc <= 0.0 {
             f64::NAN
         } else {
             let pc = coarse_family.point(lc)?;
@@ -145,7 +186,7 @@ pub fn pull_off(
         }
         (
             Some(d),
-            Some(e + (d - d_coarse).abs()),
+            Some(e + (d - d_coarse).abs() + coarse.indentation_remainder),
             p.tension,
             p.adhesion,
             p.load_number,
@@ -166,6 +207,84 @@ pub fn pull_off(
         jkr_force: m.jkr_pull_off_force(indenter),
         liquid_asymptote: fine.liquid,
     })
+}
+
+/// The pull-off on the coarse grid of the error estimate (physical units).
+#[derive(Clone, Copy, Debug)]
+struct CoarseOptimum {
+    force: f64,
+    contact_size: f64,
+    liquid: bool,
+    /// The indentation there (`None`: to be solved at `contact_size`).
+    indentation: Option<f64>,
+    /// Bounds of the quadratic model's remainder in the force and the indentation.
+    force_remainder: f64,
+    indentation_remainder: f64,
+    /// `|g''|` there (`g = f` or `δ`, per unit of `ln ℓ` squared; 0 where not computed).
+    curvature: f64,
+    /// `|g|` there (with `curvature`: the relative rounding of `g` is that of the force).
+    value: f64,
+}
+
+/// Largest Newton step (in `ln ℓ`) from the fine grid's pull-off that [`coarse_by_newton`]
+/// takes: the two grids' optima differ by ~1e-7 or less (their functions by ~1e-8 relative),
+/// so a larger step means the coarse grid is not resolved and the search is repeated instead.
+const NEWTON_STEP_MAX: f64 = 1e-4;
+
+/// The coarse grid's pull-off from the fine grid's at `t = ln ℓ_f` by one Newton step on the
+/// coarse grid's five-point derivatives there: with `g = f` (load control) or `δ` (displacement
+/// control), `Δ₁ = −g'/g''`, corrected to the root of the quadratic model of `g'`,
+/// `Δ = Δ₁ − g'''Δ₁²/(2g'')` (third order in `Δ₁`), and `t_c = t + Δ`; the force and the
+/// indentation at `t_c` from their cubic models `v + v'Δ + v''Δ²/2 + v'''Δ³/6`, with `|v''|Δ²`
+/// as the bound of their remainders (the quartic term is smaller by `Δ² ≤ 1e-8`). This is the search repeated on the coarse grid to second order in
+/// `Δ`: the same optimum, from five factorisations (`f` and `δ` of each from one) instead of
+/// the ~25 of a search. `None` where `g'' ≤ 0` or `|Δ| >` [`NEWTON_STEP_MAX`].
+fn coarse_by_newton(coarse: &Family, control: Control, t: f64) -> Result<Option<CoarseOptimum>> {
+    let eta = ETA;
+    let values = [-2.0, -1.0, 0.0, 1.0, 2.0]
+        .iter()
+        .map(|&k| coarse.load_and_indentation((t + k * eta).exp()))
+        .collect::<Result<Vec<(f64, f64)>>>()?;
+    let pick = |j: usize| -> [f64; 5] {
+        std::array::from_fn(|i| if j == 0 { values[i].0 } else { values[i].1 })
+    };
+    let first = |v: &[f64; 5]| (v[0] - 8.0 * v[1] + 8.0 * v[3] - v[4]) / (12.0 * eta);
+    let second = |v: &[f64; 5]| {
+        (-v[0] + 16.0 * v[1] - 30.0 * v[2] + 16.0 * v[3] - v[4]) / (12.0 * eta * eta)
+    };
+    let third = |v: &[f64; 5]| (-v[0] + 2.0 * v[1] - 2.0 * v[3] + v[4]) / (2.0 * eta.powi(3));
+    let (f, d) = (pick(0), pick(1));
+    let g = if control == Control::Load { &f } else { &d };
+    let (g1, g2, g3) = (first(g), second(g), third(g));
+    if !(g2 > 0.0 && g1.is_finite() && g3.is_finite()) {
+        return Ok(None);
+    }
+    let newton = -g1 / g2;
+    if newton.abs() > NEWTON_STEP_MAX {
+        return Ok(None);
+    }
+    // the root of the quadratic model of g', g' + g''Δ + g'''Δ²/2 = 0, to third order in the
+    // Newton step (which alone leaves g'''Δ²/(2g''): 3e-10 for a bonded film's cylinder, whose
+    // grids' optima lie 1e-5 apart)
+    let step = newton - 0.5 * g3 * newton * newton / g2;
+    let model = |v: &[f64; 5]| {
+        let (v1, v2, v3) = (first(v), second(v), third(v));
+        (
+            v[2] + v1 * step + 0.5 * v2 * step * step + v3 * step.powi(3) / 6.0,
+            v2.abs() * step * step,
+        )
+    };
+    let ((force, force_remainder), (indentation, indentation_remainder)) = (model(&f), model(&d));
+    Ok(Some(CoarseOptimum {
+        force,
+        contact_size: (t + step).exp(),
+        liquid: false,
+        indentation: Some(indentation),
+        force_remainder,
+        indentation_remainder,
+        curvature: g2,
+        value: g[2].abs(),
+    }))
 }
 
 /// The result of one pull-off search on one grid.
@@ -594,4 +713,70 @@ pub fn pull_off_against_omega_on(
         }),
     };
     pull_off(indenter, &material, control, &options)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The coarse grid's pull-off by one Newton step from the fine one is the coarse grid's
+    /// own optimum found by the search repeated: the same force (to 1e-14 relative under load
+    /// control, plus the round-off floor of a solved value) and the same size to 5 % of its distance to the fine grid's (the size's
+    /// estimate) plus the rounding-limited location, on the half-space's table, on the solver
+    /// (step given) and on a bonded film, under both controls.
+    #[test]
+    fn the_newton_step_finds_the_coarse_search_optimum() {
+        let m = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+        let film = Options {
+            layer: Some(Layer {
+                thickness: 1e-4,
+                base: crate::model::layer::Base::Bonded,
+                poisson: 0.5,
+            }),
+            ..Options::default()
+        };
+        let stepped = Options {
+            step: Some(0.2),
+            ..Options::default()
+        };
+        for (indenter, options) in [
+            (Indenter::Sphere, Options::default()),
+            (Indenter::Sphere, stepped),
+            (Indenter::Sphere, film),
+            (Indenter::Cylinder, film),
+        ] {
+            for control in [Control::Load, Control::Displacement] {
+                let family = Family::new(indenter, &m, &options).unwrap();
+                let fine = search(&family, control, None).unwrap();
+                let coarse = family.coarse();
+                let t = fine.contact_size.ln();
+                let newton = coarse_by_newton(&coarse, control, t).unwrap().unwrap();
+                let repeated = search(&coarse, control, Some(t)).unwrap();
+                let what = format!("{indenter:?} {control:?} {:?}", options.layer);
+                let step = (newton.contact_size / fine.contact_size).ln();
+                assert!(step != 0.0 && step.abs() < 1e-6, "{what}: step {step:e}");
+                let noise = 1.5 * 16.0 * f64::EPSILON * newton.value / (ETA * newton.curvature);
+                // the two coarse optima agree to a small part of their distance to the fine one
+                // (what the size's estimate adds) plus the rounding-limited location: the
+                // layered cylinder's values are smooth in ℓ only to ~1e-9 relative (its grid
+                // changes with T = t/ℓ), and both searches use the same five-point stencil
+                let location = 1e-11 + noise + 0.05 * step.abs();
+                let apart = (newton.contact_size / repeated.contact_size).ln().abs();
+                assert!(apart <= location, "{what}: {apart:e} (noise {noise:e})");
+                // stationary under load control; under displacement control the force moves
+                // with the location, by |df/d ln l| (a few |f|) times it; and each is a solved
+                // value, good to its round-off floor (the search's `bound`, 1.5e-13 of f on the
+                // film's cylinder, whose two values differ by 1.2e-13)
+                let allowed = match control {
+                    Control::Load => 1e-14,
+                    Control::Displacement => 1e-14 + 5.0 * location,
+                };
+                assert!(
+                    (newton.force - repeated.force).abs()
+                        <= allowed * fine.force.abs() + repeated.bound,
+                    "{what}: {newton:?} {repeated:?}"
+                );
+            }
+        }
+    }
 }
