@@ -183,16 +183,9 @@ pub fn contact_at_load(
         .collect();
     samples.sort_by(|p, q| p.0.total_cmp(&q.0));
     samples.dedup_by(|p, q| (p.0 - q.0).abs() < 1e-13);
-    // the ends of every bracket on the solver's grid (the sign is the scan grid's)
-    for i in 0..samples.len().saturating_sub(1) {
-        if samples[i].1 * samples[i + 1].1 < 0.0 {
-            for j in [i, i + 1] {
-                if !samples[j].2 {
-                    samples[j] = (samples[j].0, g(samples[j].0)?, true);
-                }
-            }
-        }
-    }
+    // the ends of every bracket keep their scan-grid values: outside the margin their signs are
+    // the solver's (within it they were solved), and Brent's root finder needs of its
+    // bracket's ends only the signs; its iterates, which locate the root, are the solver's
     let samples: Vec<(f64, f64)> = samples.into_iter().map(|(t, v, _)| (t, v)).collect();
     let mut roots = Vec::new();
     for w in samples.windows(2) {
