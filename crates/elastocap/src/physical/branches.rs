@@ -134,19 +134,17 @@ pub fn contact_at_load(
     let (t_lo, t_hi) = (lo.ln(), hi.ln());
     let mut g = |t: f64| family.load(t.exp().clamp(lo, hi), false).map(|f| f - load);
     // the scan on the cheaper scan grid where its sign is certain (the solver's grid elsewhere):
-    // it only brackets; every bracket end is then valued on the solver's grid
+    // it only brackets. The ends of every bracket keep their scan-grid values: outside the
+    // margin their signs are the solver's (within it they were solved), and Brent's root finder
+    // needs of its bracket's ends only the signs; its iterates, which locate the root, are the
+    // solver's
     let scanner = family.scan_family();
     let cheap = |t: f64| -> Option<f64> {
         let f = scanner.as_ref()?.load(t.exp().clamp(lo, hi), false).ok()?;
         let v = f - load;
         (v.abs() > SCAN_MARGIN * (f.abs() + load.abs())).then_some(v)
     };
-    let mut fine = Vec::new();
-    let samples = scan(t_lo, t_hi, 2.0, &mut |t| {
-        let v = cheap(t);
-        fine.push(v.is_none());
-        v.map_or_else(|| g(t), Ok)
-    })?;
+    let samples = scan(t_lo, t_hi, 2.0, &mut |t| cheap(t).map_or_else(|| g(t), Ok))?;
     // refine the local extrema of the scan behind which two roots can hide between two
     // samples: a minimum whose sample is above zero or a maximum whose sample is below (the
     // true extremum, beyond the sample, may cross zero). A minimum sampled at or below zero
@@ -175,18 +173,9 @@ pub fn contact_at_load(
             }
         }
     }
-    let mut samples: Vec<(f64, f64, bool)> = samples
-        .into_iter()
-        .zip(fine)
-        .map(|((t, v), f)| (t, v, f))
-        .chain(extra.into_iter().map(|(t, v)| (t, v, true)))
-        .collect();
+    let mut samples: Vec<(f64, f64)> = samples.into_iter().chain(extra).collect();
     samples.sort_by(|p, q| p.0.total_cmp(&q.0));
     samples.dedup_by(|p, q| (p.0 - q.0).abs() < 1e-13);
-    // the ends of every bracket keep their scan-grid values: outside the margin their signs are
-    // the solver's (within it they were solved), and Brent's root finder needs of its
-    // bracket's ends only the signs; its iterates, which locate the root, are the solver's
-    let samples: Vec<(f64, f64)> = samples.into_iter().map(|(t, v, _)| (t, v)).collect();
     let mut roots = Vec::new();
     for w in samples.windows(2) {
         let ((ta, ga), (tb, gb)) = (w[0], w[1]);
