@@ -122,8 +122,7 @@ pub fn pull_off(
                 indentation: None,
                 force_remainder: 0.0,
                 indentation_remainder: 0.0,
-                curvature: 0.0,
-                value: 0.0,
+                location_noise: 0.0,
             }
         }
     };
@@ -135,16 +134,7 @@ pub fn pull_off(
         0.0
     };
     let mut force_error = fine.bound + (coarse.force - fine.force).abs() + coarse.force_remainder;
-    // the location's sensitivity to the rounding of the values: the five-point derivative
-    // moves by up to 1.5 b/η for values rounded by b (16ε of |g| here), its root by that over
-    // g''. Negligible where the minimum is curved (1e-13 on the sphere at JKR-like ω), it is
-    // what limits the location where the minimum is flat (near the liquid limit g''/|g| ~ 1/S:
-    // 3e-8 at S = 1e5, where the grids' optima scatter by ~4e-9)
-    let noise = if coarse.curvature > 0.0 {
-        1.5 * 16.0 * f64::EPSILON * coarse.value / (ETA * coarse.curvature)
-    } else {
-        0.0
-    };
+    let noise = coarse.location_noise;
     let size_error = (fine.size_tolerance + noise) * l + (coarse.contact_size - l).abs();
     if control == Control::Displacement && !fine.liquid && l > 0.0 {
         // the force is not stationary at the minimum of δ: the location tolerance (the
@@ -218,13 +208,16 @@ struct CoarseOptimum {
     liquid: bool,
     /// The indentation there (`None`: to be solved at `contact_size`).
     indentation: Option<f64>,
-    /// Bounds of the quadratic model's remainder in the force and the indentation.
+    /// Bounds of the cubic models' remainders in the force and the indentation.
     force_remainder: f64,
     indentation_remainder: f64,
-    /// `|g''|` there (`g = f` or `δ`, per unit of `ln ℓ` squared; 0 where not computed).
-    curvature: f64,
-    /// `|g|` there (with `curvature`: the relative rounding of `g` is that of the force).
-    value: f64,
+    /// The location's sensitivity to the rounding of the values (relative, in `ln ℓ`; 0 where
+    /// not computed): the five-point derivative moves by up to `1.5 b/η` for values rounded by
+    /// `b` (16ε of `|g|` here), its root by that over `g''`. Negligible where the minimum is
+    /// curved (1e-13 on the sphere at JKR-like ω), it is what limits the location where the
+    /// minimum is flat (near the liquid limit `g''/|g| ~ 1/S`: 3e-8 at S = 1e5, where the
+    /// grids' optima scatter by ~4e-9).
+    location_noise: f64,
 }
 
 /// Largest Newton step (in `ln ℓ`) from the fine grid's pull-off that [`coarse_by_newton`]
@@ -237,9 +230,9 @@ const NEWTON_STEP_MAX: f64 = 1e-4;
 /// control), `Δ₁ = −g'/g''`, corrected to the root of the quadratic model of `g'`,
 /// `Δ = Δ₁ − g'''Δ₁²/(2g'')` (third order in `Δ₁`), and `t_c = t + Δ`; the force and the
 /// indentation at `t_c` from their cubic models `v + v'Δ + v''Δ²/2 + v'''Δ³/6`, with `|v''|Δ²`
-/// as the bound of their remainders (the quartic term is smaller by `Δ² ≤ 1e-8`). This is the search repeated on the coarse grid to second order in
-/// `Δ`: the same optimum, from five factorisations (`f` and `δ` of each from one) instead of
-/// the ~25 of a search. `None` where `g'' ≤ 0` or `|Δ| >` [`NEWTON_STEP_MAX`].
+/// as the bound of their remainders (the quartic term is smaller by `Δ² ≤ 1e-8`). This is the
+/// search repeated on the coarse grid to third order in `Δ₁`: the same optimum, from five
+/// factorisations (`f` and `δ` of each from one) instead of the ~25 of a search. `None` where `g'' ≤ 0` or `|Δ| >` [`NEWTON_STEP_MAX`].
 fn coarse_by_newton(coarse: &Family, control: Control, t: f64) -> Result<Option<CoarseOptimum>> {
     let eta = ETA;
     let values = [-2.0, -1.0, 0.0, 1.0, 2.0]
@@ -249,7 +242,7 @@ fn coarse_by_newton(coarse: &Family, control: Control, t: f64) -> Result<Option<
     let pick = |j: usize| -> [f64; 5] {
         std::array::from_fn(|i| if j == 0 { values[i].0 } else { values[i].1 })
     };
-    let first = |v: &[f64; 5]| (v[0] - 8.0 * v[1] + 8.0 * v[3] - v[4]) / (12.0 * eta);
+    let first = |v: &[f64; 5]| five_point(v[0], v[1], v[3], v[4], eta);
     let second = |v: &[f64; 5]| {
         (-v[0] + 16.0 * v[1] - 30.0 * v[2] + 16.0 * v[3] - v[4]) / (12.0 * eta * eta)
     };
@@ -283,8 +276,7 @@ fn coarse_by_newton(coarse: &Family, control: Control, t: f64) -> Result<Option<
         indentation: Some(indentation),
         force_remainder,
         indentation_remainder,
-        curvature: g2,
-        value: g[2].abs(),
+        location_noise: 1.5 * 16.0 * f64::EPSILON * g[2].abs() / (eta * g2),
     }))
 }
 
@@ -300,6 +292,12 @@ struct Search {
     liquid: bool,
 }
 
+/// The five-point derivative `[g(t−2η) − 8g(t−η) + 8g(t+η) − g(t+2η)]/(12η)` from the four
+/// values.
+fn five_point(m2: f64, m1: f64, p1: f64, p2: f64, eta: f64) -> f64 {
+    (m2 - 8.0 * m1 + 8.0 * p1 - p2) / (12.0 * eta)
+}
+
 /// Five-point derivative of `g` at `t`.
 fn derivative(g: &mut dyn FnMut(f64) -> Result<f64>, t: f64, eta: f64) -> Result<f64> {
     let (m2, m1, p1, p2) = (
@@ -308,7 +306,7 @@ fn derivative(g: &mut dyn FnMut(f64) -> Result<f64>, t: f64, eta: f64) -> Result
         g(t + eta)?,
         g(t + 2.0 * eta)?,
     );
-    Ok((m2 - 8.0 * m1 + 8.0 * p1 - p2) / (12.0 * eta))
+    Ok(five_point(m2, m1, p1, p2, eta))
 }
 
 /// One pull-off search; with a `hint` (the fine grid's `ln ℓ`, for the coarse-grid repeat) only
@@ -722,9 +720,10 @@ mod tests {
 
     /// The coarse grid's pull-off by one Newton step from the fine one is the coarse grid's
     /// own optimum found by the search repeated: the same force (to 1e-14 relative under load
-    /// control, plus the round-off floor of a solved value) and the same size to 5 % of its distance to the fine grid's (the size's
-    /// estimate) plus the rounding-limited location, on the half-space's table, on the solver
-    /// (step given) and on a bonded film, under both controls.
+    /// control, plus the round-off floor of a solved value) and the same size to 5 % of its
+    /// distance to the fine grid's (the size's estimate) plus the rounding-limited location,
+    /// on the half-space's table, on the solver (step given) and on a bonded film, under both
+    /// controls.
     #[test]
     fn the_newton_step_finds_the_coarse_search_optimum() {
         let m = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
@@ -756,7 +755,7 @@ mod tests {
                 let what = format!("{indenter:?} {control:?} {:?}", options.layer);
                 let step = (newton.contact_size / fine.contact_size).ln();
                 assert!(step != 0.0 && step.abs() < 1e-6, "{what}: step {step:e}");
-                let noise = 1.5 * 16.0 * f64::EPSILON * newton.value / (ETA * newton.curvature);
+                let noise = newton.location_noise;
                 // the two coarse optima agree to a small part of their distance to the fine one
                 // (what the size's estimate adds) plus the rounding-limited location: the
                 // layered cylinder's values are smooth in ℓ only to ~1e-9 relative (its grid
