@@ -884,6 +884,14 @@ impl Discretisation {
         &self.nodes
     }
 
+    /// The same discretisation (nodes, weights, the full or relaxed rule) with a rule reaching
+    /// `reach` (`O(n N)` Bessel functions: for points beyond [`Self::reach`]).
+    pub fn wider(&self, reach: f64) -> Discretisation {
+        self.layer
+            .discretise_with(&self.nodes, &self.weights, reach, self.rule.relaxed)
+            .expect("the nodes were checked")
+    }
+
     fn scale(&self) -> f64 {
         PI / self.layer.thickness.powi(3)
     }
@@ -956,11 +964,7 @@ impl Discretisation {
     /// discretisation's reach a finer rule is built for this call (`O(n N)` Bessel functions).
     pub fn weights_at(&self, r: f64) -> PointWeights {
         if r > self.rule.reach {
-            let wider = self
-                .layer
-                .discretise_with(&self.nodes, &self.weights, r, self.rule.relaxed)
-                .expect("the nodes were checked");
-            return wider.weights_at(r);
+            return self.wider(r).weights_at(r);
         }
         let t = self.layer.thickness;
         let nq = self.rule_len();

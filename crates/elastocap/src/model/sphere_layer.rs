@@ -322,17 +322,7 @@ impl Geometry for SphereOnLayer {
             return v;
         }
         // beyond the rule's reach: a rule for this radius (costly, O(n N) Bessel functions)
-        let wider = self
-            .layer()
-            .discretise_with(
-                cached.disc.nodes(),
-                &(0..grid.len())
-                    .map(|k| grid.step * grid.jacobian(k))
-                    .collect::<Vec<_>>(),
-                r,
-                AxisymmetricLayer::relaxed_at(grid.step),
-            )
-            .expect("the nodes of a grid are positive and finite");
+        let wider = cached.disc.wider(r);
         let (h1, h1m) = (potentials[4][0], potentials[4][1]);
         let (a, am) = wider.transform(&potentials[2], &potentials[3], h1, h1m);
         wider
