@@ -1404,6 +1404,24 @@ mod tests {
             .all(|(&x, &v)| v.to_bits() == j0_with(tables, x).to_bits()));
     }
 
+    /// 40 radii from 1 to `reach`, denser near 1 (the rule tests' node set).
+    fn spread_nodes(reach: f64) -> Vec<f64> {
+        (0..40)
+            .map(|i| 1.0 + (reach - 1.0) * (i as f64 / 39.0).powi(2))
+            .collect()
+    }
+
+    /// The largest `|a − b|` of two node-weight matrices, and the largest `|a|`.
+    fn largest_difference(a: &NodeWeights, b: &NodeWeights) -> (f64, f64) {
+        let scale = a.matrix.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let err = a
+            .matrix
+            .iter()
+            .zip(&b.matrix)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+        (err, scale)
+    }
+
     /// The relaxed rule of the coarse steps against the full one, on the node sets of
     /// `rule_is_converged` and the reach of the solver's longest grids (50 T): its error is
     /// the tail beyond `q = 16` (~4e-10 of the layer's scale), far below the ~1e-7 of the
@@ -1422,22 +1440,15 @@ mod tests {
             for &t in &[0.01, 0.1, 1.0, 10.0, 1000.0] {
                 let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
                 let reach = 1.0 + 50.0 * t;
-                let nodes: Vec<f64> = (0..40)
-                    .map(|i| 1.0 + (reach - 1.0) * (i as f64 / 39.0).powi(2))
-                    .collect();
+                let nodes = spread_nodes(reach);
                 let weights = vec![1.0; nodes.len()];
                 let full = layer.discretise(&nodes, &weights, reach).unwrap();
                 let relaxed = layer
                     .discretise_with(&nodes, &weights, reach, true)
                     .unwrap();
                 assert!(relaxed.rule_len() < full.rule_len());
-                let (a, b) = (full.node_weights(), relaxed.node_weights());
-                let scale = a.matrix.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                let err = a
-                    .matrix
-                    .iter()
-                    .zip(&b.matrix)
-                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+                let (err, scale) =
+                    largest_difference(&full.node_weights(), &relaxed.node_weights());
                 worst = worst.max(err / scale);
                 // measured: 1.2e-12 … 1.6e-10 (T = 1000, bonded ν = 0.5)
                 assert!(
@@ -1462,9 +1473,7 @@ mod tests {
             for &t in &[0.1, 1.0, 1000.0] {
                 let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
                 let reach = 1.0 + 30.0 * t;
-                let nodes: Vec<f64> = (0..40)
-                    .map(|i| 1.0 + (reach - 1.0) * (i as f64 / 39.0).powi(2))
-                    .collect();
+                let nodes = spread_nodes(reach);
                 let weights = vec![1.0; nodes.len()];
                 let disc = layer.discretise(&nodes, &weights, reach).unwrap();
                 let a = disc.node_weights();
@@ -1472,12 +1481,7 @@ mod tests {
                     .discretise(&nodes, &weights, 1.6 * reach)
                     .unwrap()
                     .node_weights();
-                let scale = a.matrix.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                let err = a
-                    .matrix
-                    .iter()
-                    .zip(&b.matrix)
-                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+                let (err, scale) = largest_difference(&a, &b);
                 // the incompressible layer's sums have terms up to `|W| ~ (3/2)/q` near q = 0:
                 // their rounding, 2e-14 of the largest entry at T = 0.1 whatever the rule
                 // (measured 4.7e-10, 5.3e-10, 5.6e-10 of 2.6e4 with panels of width ≤ 0.5 or 1
