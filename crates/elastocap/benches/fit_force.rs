@@ -9,6 +9,9 @@
 //! the table is precomputed).
 
 use criterion::{criterion_group, criterion_main, Criterion};
+
+mod common;
+use common::allocator;
 use elastocap::fit::ResponseTable;
 use elastocap::fit_force::{
     fit_force, fit_force_in, model_force, CurveSegment, FitForceOptions, ForceData, ForceParameters,
@@ -71,15 +74,6 @@ fn bench(c: &mut Criterion) {
         b.iter(|| fit_force_in(&mut table, 10e-6, black_box(&data), &options).unwrap())
     });
     group.finish();
-}
-
-/// The allocator's thresholds of the `elastocap` binary and the Python module
-/// (`elastocap::numerics::allocator::tune`), unless `ELASTOCAP_UNTUNED_ALLOCATOR` is set (to
-/// measure with glibc's defaults, as a library user who does not call it runs).
-fn allocator(_: &mut Criterion) {
-    if std::env::var_os("ELASTOCAP_UNTUNED_ALLOCATOR").is_none() {
-        elastocap::numerics::allocator::tune();
-    }
 }
 
 criterion_group!(benches, allocator, bench);

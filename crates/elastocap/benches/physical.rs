@@ -10,6 +10,9 @@
 //! and `curve` (50 points), both geometries; `fit` (sphere, 9 points, γ free).
 
 use criterion::{criterion_group, criterion_main, Criterion};
+
+mod common;
+use common::allocator;
 use elastocap::fit::{fit, model_curve, FitData, FitOptions};
 use elastocap::physical::{
     contact_at_load, contact_at_size, force_curve, load_curve, pull_off, pull_off_against_omega,
@@ -207,15 +210,6 @@ fn layer_commands(c: &mut Criterion) {
         b.iter(|| fit(Indenter::Sphere, 1e-3, black_box(&data), &fit_options).unwrap())
     });
     group.finish();
-}
-
-/// The allocator's thresholds of the `elastocap` binary and the Python module
-/// (`elastocap::numerics::allocator::tune`), unless `ELASTOCAP_UNTUNED_ALLOCATOR` is set (to
-/// measure with glibc's defaults, as a library user who does not call it runs).
-fn allocator(_: &mut Criterion) {
-    if std::env::var_os("ELASTOCAP_UNTUNED_ALLOCATOR").is_none() {
-        elastocap::numerics::allocator::tune();
-    }
 }
 
 criterion_group!(

@@ -6,6 +6,9 @@
 //! the sphere on the same layers (`sphere_layer_zero_load_solve`).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+
+mod common;
+use common::allocator;
 use elastocap::{solve, sweep, Condition, Cylinder, Problem, SolverOptions, Sphere};
 use std::hint::black_box;
 use std::time::Duration;
@@ -163,15 +166,6 @@ fn sphere_layer_solve(c: &mut Criterion) {
         }
     }
     group.finish();
-}
-
-/// The allocator's thresholds of the `elastocap` binary and the Python module
-/// (`elastocap::numerics::allocator::tune`), unless `ELASTOCAP_UNTUNED_ALLOCATOR` is set (to
-/// measure with glibc's defaults, as a library user who does not call it runs).
-fn allocator(_: &mut Criterion) {
-    if std::env::var_os("ELASTOCAP_UNTUNED_ALLOCATOR").is_none() {
-        elastocap::numerics::allocator::tune();
-    }
 }
 
 criterion_group!(
