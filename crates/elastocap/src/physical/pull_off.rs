@@ -50,11 +50,15 @@ pub struct PullOff {
 /// steps) on the bracketing triple; then the root of the five-point derivative
 /// `[g(t−2η) − 8g(t−η) + 8g(t+η) − g(t+2η)]/(12η)`, `η = 2·10⁻³`, by Brent's root finder, which
 /// locates the minimum to ~1e-11 in `ln ℓ` (the minimiser alone stops at ~1e-8, where `g` is
-/// flat to rounding). The minimisation and the derivative root run on a local Chebyshev
-/// interpolant of `g` over the scan's bracket (only to locate: the solver's five-point
-/// derivative must then bracket the root within `±10⁻⁶`, and one secant step across that
-/// bracket gives it), falling back to the solver itself where the interpolant does not
-/// resolve `g`. Under displacement control `force_error` also carries `|df/d ln ℓ|` times the
+/// flat to rounding). Where the family has a scan grid (a layer, or a step given), the
+/// minimisation and the derivative root run on the scan grid's Chebyshev interpolant over the
+/// bracket and one third-order Newton step on the solver's five-point derivatives finishes
+/// them ([`scan_located`]: 5 solver factorisations, the step's residual bound added to the
+/// location tolerance). Otherwise, or where that step is not possible, they run on a local
+/// Chebyshev interpolant of the solver's `g` over the scan's bracket (only to locate: the
+/// solver's five-point derivative must then bracket the root within `±10⁻⁶`, and one secant
+/// step across that bracket gives it), falling back to the solver itself where the
+/// interpolant does not resolve `g`. Under displacement control `force_error` also carries `|df/d ln ℓ|` times the
 /// location tolerance. On the coarse grid of the error estimate (step × 4/3) the pull-off is
 /// found from the fine grid's `t = ln ℓ` by one Newton step on the coarse grid's five-point
 /// first and second derivatives at `t`, corrected by the third ([`coarse_by_newton`]: the
@@ -242,27 +246,16 @@ fn coarse_by_newton(coarse: &Family, control: Control, t: f64) -> Result<Option<
     let pick = |j: usize| -> [f64; 5] {
         std::array::from_fn(|i| if j == 0 { values[i].0 } else { values[i].1 })
     };
-    let first = |v: &[f64; 5]| five_point(v[0], v[1], v[3], v[4], eta);
-    let second = |v: &[f64; 5]| {
-        (-v[0] + 16.0 * v[1] - 30.0 * v[2] + 16.0 * v[3] - v[4]) / (12.0 * eta * eta)
-    };
-    let third = |v: &[f64; 5]| (-v[0] + 2.0 * v[1] - 2.0 * v[3] + v[4]) / (2.0 * eta.powi(3));
     let (f, d) = (pick(0), pick(1));
     let g = if control == Control::Load { &f } else { &d };
-    let (g1, g2, g3) = (first(g), second(g), third(g));
-    if !(g2 > 0.0 && g1.is_finite() && g3.is_finite()) {
+    let Some(NewtonStep {
+        step, curvature, ..
+    }) = newton_step(g, eta)
+    else {
         return Ok(None);
-    }
-    let newton = -g1 / g2;
-    if newton.abs() > NEWTON_STEP_MAX {
-        return Ok(None);
-    }
-    // the root of the quadratic model of g', g' + g''Δ + g'''Δ²/2 = 0, to third order in the
-    // Newton step (which alone leaves g'''Δ²/(2g''): 3e-10 for a bonded film's cylinder, whose
-    // grids' optima lie 1e-5 apart)
-    let step = newton - 0.5 * g3 * newton * newton / g2;
+    };
     let model = |v: &[f64; 5]| {
-        let (v1, v2, v3) = (first(v), second(v), third(v));
+        let [v1, v2, v3] = stencil_derivatives(v, eta);
         (
             v[2] + v1 * step + 0.5 * v2 * step * step + v3 * step.powi(3) / 6.0,
             v2.abs() * step * step,
@@ -276,9 +269,126 @@ fn coarse_by_newton(coarse: &Family, control: Control, t: f64) -> Result<Option<
         indentation: Some(indentation),
         force_remainder,
         indentation_remainder,
-        location_noise: 1.5 * 16.0 * f64::EPSILON * g[2].abs() / (eta * g2),
+        location_noise: 1.5 * 16.0 * f64::EPSILON * g[2].abs() / (eta * curvature),
     }))
 }
+
+/// The first, second and third derivatives at the centre of five values `g(t + kη)`,
+/// `k = −2 … 2`, by the five-point stencils (truncation `O(η⁴)`, `O(η⁴)`, `O(η²)`).
+fn stencil_derivatives(v: &[f64; 5], eta: f64) -> [f64; 3] {
+    [
+        five_point(v[0], v[1], v[3], v[4], eta),
+        (-v[0] + 16.0 * v[1] - 30.0 * v[2] + 16.0 * v[3] - v[4]) / (12.0 * eta * eta),
+        (-v[0] + 2.0 * v[1] - 2.0 * v[3] + v[4]) / (2.0 * eta.powi(3)),
+    ]
+}
+
+/// One Newton step towards the minimum of `g` from the centre of five values `g(t + kη)`.
+#[derive(Clone, Copy, Debug)]
+struct NewtonStep {
+    /// The Newton step `Δ₁ = −g'/g''` corrected to the root of the quadratic model of `g'`,
+    /// `g' + g''Δ + g'''Δ²/2 = 0`, to third order: `Δ = Δ₁ − g'''Δ₁²/(2g'')` (the plain step
+    /// alone leaves `g'''Δ₁²/(2g'')`: 3e-10 for a bonded film's cylinder, whose grids' optima
+    /// lie 1e-5 apart).
+    step: f64,
+    /// `g''` at the centre.
+    curvature: f64,
+    /// A bound of the distance from `t + Δ` to the root of the five-point derivative: the
+    /// corrected step's residual is third order, `(g'''²/(2g''²) − g''''/(6g''))Δ₁³`, and
+    /// `g''''` is not known from five values (their fourth difference is rounding, ~1e-3 of
+    /// `|g|` at `η = 2·10⁻³`): bounded by `100(1 + (g'''/g'')²)|Δ₁|³`, a hundredfold margin on
+    /// the first term and on the second for a `g` that varies on scales of `ln ℓ` above ~0.3
+    /// (measured on a bonded film: `g'''/g''` = 1.5 … 5.7, `g` varying over ~1).
+    residual: f64,
+}
+
+/// The Newton step of [`NewtonStep`] from five values `g(t + kη)`; `None` where `g'' ≤ 0` (no
+/// minimum nearby) or `|Δ₁| >` [`NEWTON_STEP_MAX`] (the start is not close enough for the
+/// third-order step).
+fn newton_step(g: &[f64; 5], eta: f64) -> Option<NewtonStep> {
+    let [g1, g2, g3] = stencil_derivatives(g, eta);
+    if !(g2 > 0.0 && g1.is_finite() && g3.is_finite()) {
+        return None;
+    }
+    let newton = -g1 / g2;
+    let ratio = g3 / g2;
+    (newton.abs() <= NEWTON_STEP_MAX).then(|| NewtonStep {
+        step: newton - 0.5 * ratio * newton * newton,
+        curvature: g2,
+        residual: 100.0 * (1.0 + ratio * ratio) * newton.abs().powi(3),
+    })
+}
+
+/// The fine search's minimum located on the scan grid and finished by one Newton step on the
+/// solver's grid. The Chebyshev interpolant of the scan grid's `g` (relative error ~1e-7, ~4×
+/// cheaper) over the padded bracket `(a, c)` locates the minimum as [`interpolated`] does (the
+/// root of its five-point derivative); the solver's `g` at the five points `t_s + kη` gives
+/// the third-order step `Δ` of [`newton_step`] to the root of the solver's five-point
+/// derivative, the minimum that [`interpolated`] and [`refine`] locate; the location tolerance
+/// is [`LOCATION_TOLERANCE`] plus the step's residual bound ([`NewtonStep::residual`]: 1e-11 …
+/// 7e-11 on a bonded film, where `Δ₁` = 3e-7 … 6e-5). Five factorisations of the solver's
+/// grid and twelve of the scan grid's, instead of the twenty of the solver's that
+/// [`interpolated`] takes. `None` (the caller searches on the solver's grid) where the padded
+/// bracket leaves the range, the scan grid's interpolant does not resolve `g` or the Newton
+/// step is not possible.
+fn scan_located(
+    family: &Family,
+    scanner: &Family,
+    control: Control,
+    liquid: bool,
+    g: &mut dyn FnMut(f64) -> Result<f64>,
+    (a, c): (f64, f64),
+    t_ceil: f64,
+) -> Result<Option<Search>> {
+    let (lo, _) = family.size_range();
+    let pad = 0.1;
+    let (ta, tb) = (a - pad, c + pad);
+    if ta < lo.ln() || tb > t_ceil {
+        return Ok(None);
+    }
+    let mut h = |t: f64| -> Result<f64> {
+        let l = t.exp();
+        match control {
+            Control::Load => scanner.load(l, liquid),
+            Control::Displacement => scanner.indentation_at(l),
+        }
+    };
+    let cheb = Chebyshev::new(&mut h, ta, tb, NODES)?;
+    if cheb.tail() > SCAN_TAIL_MAX {
+        return Ok(None);
+    }
+    let mut p = |t: f64| Ok(cheb.eval(t));
+    let (t0, _) = brent_min(&mut p, a, c, 1e-9)?;
+    let Some((t_s, _)) = locate(&mut p, t0, ta, tb)? else {
+        return Ok(None);
+    };
+    let eta = ETA;
+    let mut v = [0.0; 5];
+    for (k, vk) in v.iter_mut().enumerate() {
+        *vk = g(t_s + (k as f64 - 2.0) * eta)?;
+    }
+    let Some(n) = newton_step(&v, eta) else {
+        return Ok(None);
+    };
+    Ok(Some(finish(
+        family,
+        control,
+        t_s + n.step,
+        LOCATION_TOLERANCE + n.residual,
+    )?))
+}
+
+/// The largest tail of the scan grid's interpolant in [`scan_located`]: it only locates (the
+/// Newton step on the solver's grid decides the result and must be small), so it need resolve
+/// only the shape of `g` near its minimum, not its values (whose variation over the bracket is
+/// small: the scan grid's error and the steps of a layer's grid with `T` make tails of ~1e-5 on
+/// a bonded film's cylinder).
+const SCAN_TAIL_MAX: f64 = 1e-3;
+
+/// The location tolerance (relative in `ℓ`) of the root of the solver's five-point derivative
+/// once bracketed within `±10⁻⁶` (its truncation `η⁴g⁽⁵⁾/30` moves it by ~1e-12; the rounding
+/// of the values, where the minimum is flat, is the separate `location_noise`).
+const LOCATION_TOLERANCE: f64 = 1e-11;
 
 /// The result of one pull-off search on one grid.
 #[derive(Clone, Copy, Debug)]
@@ -312,6 +422,17 @@ fn derivative(g: &mut dyn FnMut(f64) -> Result<f64>, t: f64, eta: f64) -> Result
 /// One pull-off search; with a `hint` (the fine grid's `ln ℓ`, for the coarse-grid repeat) only
 /// the derivative refinement around it.
 fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search> {
+    search_with(family, control, hint, true)
+}
+
+/// [`search`], where `scan_location` says whether the minimum may be located on the scan grid
+/// ([`scan_located`]; `false`: always on the solver's grid, the reference of its test).
+fn search_with(
+    family: &Family,
+    control: Control,
+    hint: Option<f64>,
+    scan_location: bool,
+) -> Result<Search> {
     let m = family.material;
     let ind = family.indenter;
     let (lo, hi) = family.size_range();
@@ -439,6 +560,11 @@ fn search(family: &Family, control: Control, hint: Option<f64>) -> Result<Search
         .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
         .expect("non-empty scan");
     let (a, c) = (samples[i - 1].0, samples[i + 1].0);
+    if let Some(scanner) = scanner.as_ref().filter(|_| scan_location) {
+        if let Some(s) = scan_located(family, scanner, control, liquid, &mut g, (a, c), t_ceil)? {
+            return Ok(s);
+        }
+    }
     if let Some(s) = interpolated(family, control, &mut g, (a, c), t_ceil)? {
         return Ok(s);
     }
@@ -493,7 +619,7 @@ fn interpolated(
         return Ok(None);
     }
     let t_star = (t1 - w) - da * (2.0 * w) / (db - da);
-    Ok(Some(finish(family, control, t_star, 1e-11)?))
+    Ok(Some(finish(family, control, t_star, LOCATION_TOLERANCE)?))
 }
 
 /// The root of the five-point derivative of `g` near `t_min` in a bracket of growing width
@@ -778,5 +904,68 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The fine search's minimum located on the scan grid and finished by one Newton step on
+    /// the solver's grid ([`scan_located`]) is the minimum the solver's own search finds (its
+    /// interpolant, the root of the five-point derivative and the bracket that confirms it):
+    /// the same location within the two tolerances, and the same force to the round-off floors
+    /// (plus `|df/d ln ℓ|` times the location under displacement control), on a bonded and a
+    /// sliding film (sphere and cylinder) and on the half-space with a step given, under both
+    /// controls; and the scan-grid location is the one taken.
+    #[test]
+    fn the_scan_grid_location_finds_the_solver_search_minimum() {
+        let m = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+        let film = |base| Options {
+            layer: Some(Layer {
+                thickness: 1e-4,
+                base,
+                poisson: 0.5,
+            }),
+            ..Options::default()
+        };
+        let stepped = Options {
+            step: Some(0.2),
+            ..Options::default()
+        };
+        use crate::model::layer::Base;
+        let mut taken = 0;
+        for (indenter, options) in [
+            (Indenter::Sphere, film(Base::Bonded)),
+            (Indenter::Cylinder, film(Base::Bonded)),
+            (Indenter::Sphere, film(Base::Sliding)),
+            (Indenter::Cylinder, film(Base::Sliding)),
+            (Indenter::Sphere, stepped),
+        ] {
+            for control in [Control::Load, Control::Displacement] {
+                let family = Family::new(indenter, &m, &options).unwrap();
+                let what = format!("{indenter:?} {control:?} {:?}", options.layer);
+                let located = search_with(&family, control, None, true).unwrap();
+                let solver = search_with(&family, control, None, false).unwrap();
+                if located.size_tolerance != LOCATION_TOLERANCE {
+                    taken += 1;
+                }
+                let apart = (located.contact_size / solver.contact_size).ln().abs();
+                let tolerance = located.size_tolerance + solver.size_tolerance;
+                assert!(
+                    apart <= tolerance,
+                    "{what}: {apart:e} apart, tolerance {tolerance:e}"
+                );
+                let slope = match control {
+                    Control::Load => 0.0,
+                    Control::Displacement => 5.0 * tolerance,
+                };
+                assert!(
+                    (located.force - solver.force).abs()
+                        <= slope * solver.force.abs() + located.bound + solver.bound,
+                    "{what}: {located:?} {solver:?}"
+                );
+            }
+        }
+        // every case but those whose Newton start is exact to the tolerance's resolution
+        assert!(
+            taken >= 8,
+            "the scan-grid location was taken {taken} times of 10"
+        );
     }
 }
