@@ -21,6 +21,19 @@
 //! values outside, 1.39×, and 281 above 100×; r = 1.15 14 outside). The test asserts what holds:
 //! none outside, and the widest ratios as measured (1e4 cylinder, 400 sphere).
 //!
+//! A third grid does not mend this pointwise (tried 2026-12-23 on this battery, not kept): with
+//! `d₁`, `d₂` the differences to grids of step `4h/3` and `2h` (tails 4/5 and 3/5, equally spaced
+//! in `1/h` and in reach, so that one exponential source extrapolates geometrically, `e ≈ d₁²/d₂`)
+//! and the estimate `d₁ (d₁/d₂)^θ`, θ = 1 leaves 1539 cylinder and 121 sphere values outside
+//! (worst 113×), θ = 1/2 still 267 cylinder values (worst 17×), and with the reduction floored at
+//! 1/10 still 60 (worst 5.5×): at many points the two differences are not one geometric sequence
+//! (the tails' error grows faster than the step's when the reach is cut, and the error changes
+//! sign). The medians would barely move anyway: 99 % of the sphere's values (and all derived
+//! numbers but three) have true errors below their round-off floors, where the estimate is the
+//! floor, `256 ε` times the magnitudes of the terms; the median estimate/true is that floor's
+//! margin over the actual rounding (e.g. the edge height at S = 1e6, sphere: error 1.9e-10,
+//! floor 2.7e-5, the terms of `H(1)` cancelling by ten orders), not the discretisation estimate's.
+//!
 //! `DUMP_OUTSIDE=1` prints every value outside its estimate.
 
 use elastocap::{

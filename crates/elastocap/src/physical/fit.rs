@@ -76,7 +76,7 @@
 //! they add `−∂/∂ ln T` of the functions, a central difference of the solver in `ln T` (step
 //! 1e-4; two factorisations per point and `S`, cached), computed only when contact-size errors
 //! are given. Every data point needs `T_i ∈ [0.01, 1e4]` (an error names the point, its size,
-//! `t` and the range). The starts are run on a coarse companion table (step × 2, 8 nodes per
+//! `t` and the range). The starts are run on a coarse companion table (step × 2.5, 6 nodes per
 //! panel; kept in the table for its next fit), whose best optimum that is a material (`W ≤ 2γ`)
 //! the fine table refines (every start on the fine table only if that fails). Measured
 //! (`tests/fit_layer.rs`, a 100 µm film under R = 1 mm, μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m²,
@@ -109,11 +109,15 @@ pub(crate) mod statistics;
 /// Chebyshev nodes per one-decade panel of the interpolation table.
 const PANEL_NODES: usize = 16;
 
-/// Chebyshev nodes per one-decade panel of the coarse table of a layered fit's starts.
-const COARSE_PANEL_NODES: usize = 8;
+/// Chebyshev nodes per one-decade panel of the coarse table of a layered fit's starts (its
+/// interpolants only lead the starts into the basin the fine table refines; with step × 2 and
+/// 8 nodes before 2026-12-23: the same optima, now in 0.74× the time of a film's sphere fit).
+const COARSE_PANEL_NODES: usize = 6;
 
-/// The step of the coarse table of a layered fit's starts, in units of the fine table's.
-const COARSE_STEP_RATIO: f64 = 2.0;
+/// The step of the coarse table of a layered fit's starts, in units of the fine table's (0.5 at
+/// the sphere's and the incompressible bonded layer's 0.2, capped at the largest step; its
+/// values are good to ~1e-6 relative, far more than the starts need).
+const COARSE_STEP_RATIO: f64 = 2.5;
 
 /// One Chebyshev panel on `[a, b]` in `λ = ln S`: coefficients of several functions.
 #[derive(Clone, Debug)]
@@ -913,7 +917,7 @@ pub struct FitResult {
     /// the thickness; with the coarse ones of [`Self::coarse_solves`]).
     pub solves: usize,
     /// Of [`Self::solves`], those of the coarse table on which a layered fit runs its starts
-    /// (step × 2, 8 nodes per panel: each about 4× cheaper).
+    /// (step × 2.5, 6 nodes per panel: each about 6× cheaper).
     pub coarse_solves: usize,
 }
 
@@ -1555,7 +1559,7 @@ pub fn fit_in(
     };
     if table.layer().is_some() {
         // On a layer every start costs solves (panels at the S it visits, per data point): the
-        // starts are run on a coarse table (step x 2, 8 nodes per panel: ~1/8 of the cost),
+        // starts are run on a coarse table (step x 2.5, 6 nodes per panel: ~1/16 of the cost),
         // and the fine table refines the best that is a material (W <= 2 gamma); from every
         // start on the fine table only if that fails or ends at W > 2 gamma.
         let mut coarse = table
