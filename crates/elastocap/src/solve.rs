@@ -485,11 +485,77 @@ pub struct ProfileErrorParts {
     pub roundoff: ProfileError,
 }
 
+/// How many responses [`Response::recent`] keeps per thread.
+const RECENT_RESPONSES: usize = 2;
+
+/// The largest grid whose response [`Response::recent`] keeps (its `n × n` integration matrix:
+/// 1.3 MB at 400 nodes).
+const RECENT_NODES_MAX: usize = 400;
+
+thread_local! {
+    /// The responses [`Response::recent`] formed last on this thread, newest first, each with
+    /// its key (geometry, `S`, grid options).
+    static RECENT: std::cell::RefCell<Vec<(String, Box<dyn std::any::Any>)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+impl<G: Geometry + 'static> Response<G> {
+    /// [`Response::new`], or a copy of the same response formed recently on this thread (the
+    /// same geometry, `S` and grid options: bit-identical, a response is a deterministic
+    /// function of them). The searches of [`crate::physical`] solve where they have just
+    /// evaluated: a root's contact after Brent's iterates, the pull-off's point after its
+    /// value. The last [`RECENT_RESPONSES`] grids of at most [`RECENT_NODES_MAX`] nodes are
+    /// kept.
+    pub(crate) fn recent(geometry: G, tension: f64, options: &GridOptions) -> Result<Self> {
+        let key = format!("{:?}|{:x}|{:?}", geometry, tension.to_bits(), options);
+        let hit = RECENT.with(|r| {
+            r.borrow()
+                .iter()
+                .find(|(k, _)| *k == key)
+                .and_then(|(_, v)| v.downcast_ref::<Response<G>>().cloned())
+        });
+        if let Some(response) = hit {
+            return Ok(response);
+        }
+        let response = Response::new(geometry, tension, options)?;
+        if response.unknowns() <= RECENT_NODES_MAX {
+            RECENT.with(|r| {
+                let mut r = r.borrow_mut();
+                r.insert(0, (key, Box::new(response.clone())));
+                r.truncate(RECENT_RESPONSES);
+            });
+        }
+        Ok(response)
+    }
+}
+
 /// Solves a validated problem with the given options.
 pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Result<Solution<G>> {
     let s = problem.tension;
     let fine = Response::new(problem.geometry, s, &options.grid)?;
     let coarse = Response::new(problem.geometry, s, &options.coarse())?;
+    solve_with(problem, fine, coarse)
+}
+
+/// [`solve`] with its two responses from [`Response::recent`] (for the searches of
+/// [`crate::physical`], which revisit points).
+pub(crate) fn solve_recent<G: Geometry + 'static>(
+    problem: &Problem<G>,
+    options: &SolverOptions,
+) -> Result<Solution<G>> {
+    let s = problem.tension;
+    let fine = Response::recent(problem.geometry, s, &options.grid)?;
+    let coarse = Response::recent(problem.geometry, s, &options.coarse())?;
+    solve_with(problem, fine, coarse)
+}
+
+/// [`solve`] from its fine and coarse responses.
+fn solve_with<G: Geometry>(
+    problem: &Problem<G>,
+    fine: Response<G>,
+    coarse: Response<G>,
+) -> Result<Solution<G>> {
+    let s = problem.tension;
     let (adhesion, load, error_estimate, floor) = match problem.condition {
         Condition::Adhesion(a) => {
             let f = fine.load(a);
@@ -538,13 +604,13 @@ pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Resu
 /// The fine-grid solution of a validated problem given `A`, without the coarse solve of the
 /// error estimate (its `error_estimate` is the round-off floor only): the same `F` and fields
 /// as [`solve`], for callers that need only the value (e.g. difference quotients).
-pub(crate) fn solve_fine_at_adhesion<G: Geometry>(
+pub(crate) fn solve_fine_at_adhesion<G: Geometry + 'static>(
     geometry: G,
     tension: f64,
     adhesion: f64,
     options: &SolverOptions,
 ) -> Result<Solution<G>> {
-    let fine = Response::new(geometry, tension, &options.grid)?;
+    let fine = Response::recent(geometry, tension, &options.grid)?;
     let load = fine.load(adhesion);
     let floor = fine.roundoff(adhesion);
     if !(load.is_finite() && floor.is_finite()) {
@@ -1403,4 +1469,48 @@ pub fn sweep<G: Geometry>(
         rows.extend(r?);
     }
     Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Indenter, Model, Substrate};
+
+    fn same<G: Geometry>(a: &Response<G>, b: &Response<G>) -> bool {
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        bits(&a.particular) == bits(&b.particular)
+            && bits(&a.homogeneous) == bits(&b.homogeneous)
+            && bits(&a.integration) == bits(&b.integration)
+            && a.load(0.7).to_bits() == b.load(0.7).to_bits()
+            && a.roundoff(0.7).to_bits() == b.roundoff(0.7).to_bits()
+    }
+
+    /// A response from the memo is the response solved anew, bit for bit; a different `S` or
+    /// grid is not served from it, and it keeps only the last two.
+    #[test]
+    fn recent_responses_are_the_new_ones_bit_for_bit() {
+        let model = Model {
+            indenter: Indenter::Sphere,
+            substrate: Substrate::layer(2.0, crate::model::layer::Base::Sliding, 0.3).unwrap(),
+        };
+        let grid = SolverOptions::for_geometry(&model).grid;
+        let fresh = Response::new(model, 0.1, &grid).unwrap();
+        let first = Response::recent(model, 0.1, &grid).unwrap();
+        let again = Response::recent(model, 0.1, &grid).unwrap();
+        assert!(same(&fresh, &first) && same(&fresh, &again));
+        let held = |s: f64, g: &GridOptions| {
+            let key = format!("{:?}|{:x}|{:?}", model, s.to_bits(), g);
+            RECENT.with(|r| r.borrow().iter().any(|(k, _)| *k == key))
+        };
+        assert!(held(0.1, &grid));
+        // another S (one ulp away) and another grid are solved, not served
+        let next = f64::from_bits(0.1f64.to_bits() + 1);
+        let other = Response::recent(model, next, &grid).unwrap();
+        assert!(same(&other, &Response::new(model, next, &grid).unwrap()));
+        let coarse = SolverOptions::for_geometry(&model).coarse();
+        let c = Response::recent(model, 0.1, &coarse).unwrap();
+        assert!(same(&c, &Response::new(model, 0.1, &coarse).unwrap()));
+        // the memo holds the last two: 0.1 on the fine grid was pushed out
+        assert!(held(0.1, &coarse) && held(next, &grid) && !held(0.1, &grid));
+    }
 }

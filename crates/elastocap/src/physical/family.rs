@@ -313,7 +313,7 @@ impl Family {
         }
         let (s, a) = self.numbers(l);
         let grid = self.options.solver(self.indenter).grid;
-        let r = Response::new(self.model_at(l), s, &grid)?;
+        let r = Response::recent(self.model_at(l), s, &grid)?;
         let (load, roundoff) = (r.load(a), r.roundoff(a));
         Ok(LoadValue {
             load,
@@ -360,7 +360,7 @@ impl Family {
         }
         let (s, a) = self.numbers(l);
         let opts = self.options.solver(self.indenter);
-        let sol = solve(
+        let sol = crate::solve::solve_recent(
             &Problem::new(self.model_at(l), s, Condition::Adhesion(a))?,
             &opts,
         )?;

@@ -53,7 +53,7 @@ use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::numerics::roots::{brent_min, brent_root};
 use crate::problem::{Condition, Geometry, Problem, TENSION_RANGE};
-use crate::solve::{solve, Response, SolverOptions};
+use crate::solve::{Response, SolverOptions};
 use std::f64::consts::PI;
 
 /// `(W/γ)^{1/2}` above which the small-slope theory (paper, footnote 2) is not accurate: a warning.

@@ -94,6 +94,13 @@ pub fn pull_off(
         ));
     }
     let fine = search(&family, control, None)?;
+    // the full solution there before the coarse grid's pull-off: its fine grid is the one just
+    // solved for the search's value (`Response::recent`, not solved again)
+    let fine_point = if fine.liquid {
+        None
+    } else {
+        Some(family.point(fine.contact_size)?)
+    };
     let coarse_family = family.coarse();
     // the coarse grid's pull-off: one Newton step from the fine one on the coarse grid's
     // five-point derivatives; where that is not possible (the liquid asymptote, a step that is
@@ -161,7 +168,7 @@ pub fn pull_off(
         };
         (None, None, s, a, f_num)
     } else {
-        let p = family.point(l)?;
+        let p = fine_point.expect("solved above where not liquid");
         let (d, e) = family.indentation(l, &p);
         let lc = coarse.contact_size;
         let d_coarse = if let Some(d) = coarse.indentation {
