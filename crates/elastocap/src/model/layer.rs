@@ -434,6 +434,29 @@ impl LayerResponse {
     /// lane is that of [`Panel::eval`]: a table shorter than [`PANEL_NODES`] is padded with
     /// leading zeros, which keep its recurrence at exactly 0 until its first coefficient.
     pub fn kernel0_sums(&self, a: &[f64], b: &[f64], out: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked just above)
+            unsafe { self.kernel0_sums_avx2(a, b, out) };
+            return;
+        }
+        self.kernel0_sums_lanes(a, b, out);
+    }
+
+    /// [`Self::kernel0_sums_lanes`] compiled for AVX2 (the same operations, none fused: the
+    /// same values as the baseline build).
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn kernel0_sums_avx2(&self, a: &[f64], b: &[f64], out: &mut [f64]) {
+        self.kernel0_sums_lanes(a, b, out);
+    }
+
+    /// The body of [`Self::kernel0_sums`].
+    #[inline(always)]
+    fn kernel0_sums_lanes(&self, a: &[f64], b: &[f64], out: &mut [f64]) {
         const LANES: usize = 8;
         let m = out.len();
         assert!(a.len() == m && b.len() == m);

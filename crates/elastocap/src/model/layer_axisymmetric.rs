@@ -347,11 +347,12 @@ fn j0_tables() -> &'static J0Tables {
 /// `(cos(x − π/4), sin(x − π/4))` for `20 ≤ x < 2^19`: `x = (2n + 1)π/4 + r`, `|r| ≤ π/4`, and
 /// Taylor polynomials of `cos r`, `sin r` (to `r^18`, `r^17`: the first terms left out are below
 /// 1e-19 at `π/4`).
-#[inline]
+#[inline(always)]
 fn cos_sin_shifted(x: f64) -> (f64, f64) {
-    // n = round(2x/π − 1/2) = ⌊2x/π⌋ (x > 0; the truncating conversion, not libm's `round`)
-    let n = (x * std::f64::consts::FRAC_2_PI) as i64;
-    let m = (2 * n + 1) as f64;
+    // n = round(2x/π − 1/2) = ⌊2x/π⌋ (x > 0), kept in floating point (exact below 2^52, and
+    // without a conversion to an integer, so that lanes of it vectorise)
+    let n = (x * std::f64::consts::FRAC_2_PI).trunc();
+    let m = 2.0 * n + 1.0;
     let r = ((x - m * PIO4_HI) - m * PIO4_MID) - m * PIO4_LO;
     let z = r * r;
     // 1/k! for the even and odd k
@@ -386,12 +387,18 @@ fn cos_sin_shifted(x: f64) -> (f64, f64) {
         s = s * z + k;
     }
     let sin = r + r * z * s;
-    match n & 3 {
-        0 => (cos, sin),
-        1 => (-sin, cos),
-        2 => (-cos, -sin),
-        _ => (sin, -cos),
-    }
+    // the quadrant n mod 4 without branches: (cos, sin), (−sin, cos), (−cos, −sin), (sin, −cos)
+    // (exact selections and sign changes, the same values as a `match`)
+    let quadrant = n - 4.0 * (0.25 * n).trunc();
+    let odd = quadrant == 1.0 || quadrant == 3.0;
+    let (a, b) = if odd { (sin, cos) } else { (cos, sin) };
+    let first = if quadrant == 1.0 || quadrant == 2.0 {
+        -a
+    } else {
+        a
+    };
+    let second = if quadrant >= 2.0 { -b } else { b };
+    (first, second)
 }
 
 /// `J₀(x)` by the tables (the body of [`bessel_j0`]); `x ≥ 0`.
@@ -446,7 +453,7 @@ fn j0_form(x: f64) -> u8 {
 /// one form: the same operations on each argument, interleaved (bit-identical to the scalar
 /// forms; [`LANES`] independent Horner chains keep the floating-point units busy where one chain
 /// waits on its own latency).
-#[inline]
+#[inline(always)]
 fn j0_lanes(tables: &J0Tables, x: &[f64; LANES], minus_one: bool) -> [f64; LANES] {
     let form = j0_form(x[0]);
     if x.iter().any(|&v| j0_form(v) != form) {
@@ -526,6 +533,36 @@ fn j0_lanes(tables: &J0Tables, x: &[f64; LANES], minus_one: bool) -> [f64; LANES
 /// Appends `J₀(q_i s/T)` (or `J₀ − 1`) for every `q_i` to `out`: [`j0_lanes`] on groups of
 /// consecutive arguments, the scalar form on the rest (bit-identical to it throughout).
 fn j0_row(tables: &J0Tables, q: &[f64], s: f64, t: f64, minus_one: bool, out: &mut Vec<f64>) {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above)
+        unsafe { j0_row_avx2(tables, q, s, t, minus_one, out) };
+        return;
+    }
+    j0_row_lanes(tables, q, s, t, minus_one, out);
+}
+
+/// [`j0_row_lanes`] compiled for AVX2 (four-wide lanes; the same operations, none fused, so the
+/// same values as the baseline build).
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn j0_row_avx2(
+    tables: &J0Tables,
+    q: &[f64],
+    s: f64,
+    t: f64,
+    minus_one: bool,
+    out: &mut Vec<f64>,
+) {
+    j0_row_lanes(tables, q, s, t, minus_one, out);
+}
+
+/// The body of [`j0_row`].
+#[inline(always)]
+fn j0_row_lanes(tables: &J0Tables, q: &[f64], s: f64, t: f64, minus_one: bool, out: &mut Vec<f64>) {
     let chunks = q.chunks_exact(LANES);
     let rest = chunks.remainder();
     for c in chunks {
