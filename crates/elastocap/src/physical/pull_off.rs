@@ -45,7 +45,7 @@ pub struct PullOff {
 /// under displacement control the load at the minimum of `δ(ℓ)` (the point where `dδ/dℓ = 0`).
 ///
 /// Method: a log-spaced scan in `ln ℓ` (4 per e-fold, on the cheaper scan grid of step × 2,
-/// which only brackets) around the JKR and liquid estimates,
+/// which only brackets; 2 per e-fold where that grid locates the minimum too, below) around the JKR and liquid estimates,
 /// extended until the minimum is interior; Brent's minimiser (golden section + parabolic
 /// steps) on the bracketing triple; then the root of the five-point derivative
 /// `[g(t−2η) − 8g(t−η) + 8g(t+η) − g(t+2η)]/(12η)`, `η = 2·10⁻³`, by Brent's root finder, which
@@ -499,7 +499,11 @@ fn search_with(
         });
         v.map_or_else(|| g(t), Ok)
     };
-    let mut samples = scan(t_lo, t_hi, 4.0, &mut g_scan)?;
+    // 4 per e-fold; 2 where the scan grid locates the minimum too ([`scan_located`]: its
+    // interpolant over the bracket of two samples resolves the shape of the broad minimum)
+    let located = scan_location && scanner.is_some();
+    let per_unit = if located { 2.0 } else { 4.0 };
+    let mut samples = scan(t_lo, t_hi, per_unit, &mut g_scan)?;
     // extend until the minimum is interior
     loop {
         let (i, _) = samples
@@ -897,16 +901,18 @@ mod tests {
                 let apart = (newton.contact_size / repeated.contact_size).ln().abs();
                 assert!(apart <= location, "{what}: {apart:e} (noise {noise:e})");
                 // stationary under load control; under displacement control the force moves
-                // with the location, by |df/d ln l| (a few |f|) times it; and each is a solved
-                // value, good to its round-off floor (the search's `bound`, 1.5e-13 of f on the
-                // film's cylinder, whose two values differ by 1.2e-13)
+                // with the location, by |df/d ln l| (a few |f|) times it; and each of the two is
+                // a solved value (the Newton model's from the value at its centre), good to its
+                // round-off floor: the search's `bound` for each, 1.5e-13 of f on the film's
+                // cylinder, whose two values differ by 1.2e-13 … 1.7e-13 (with the fine start
+                // moved within its tolerance)
                 let allowed = match control {
                     Control::Load => 1e-14,
                     Control::Displacement => 1e-14 + 5.0 * location,
                 };
                 assert!(
                     (newton.force - repeated.force).abs()
-                        <= allowed * fine.force.abs() + repeated.bound,
+                        <= allowed * fine.force.abs() + 2.0 * repeated.bound,
                     "{what}: {newton:?} {repeated:?}"
                 );
             }
