@@ -84,9 +84,10 @@
 //! μ, W, γ to ≤ 5e-12 relative (cylinder and sphere, bonded and sliding, γ free and fixed, also
 //! with indentations), while the half-space fit of the same data is off by 170–750 % in μ (γ
 //! fixed at the truth; γ free it ends at W > 2γ); the propagated slopes equal the direct
-//! contact's to 1e-7. A fit costs 540–630 factorisations (~80 % of them on the coarse table):
-//! 0.3–2.5 s for the cylinder, 2.4–9 s for the sphere (sliding–bonded) on a shared machine; the
-//! benchmark `physical_layer/fit/sphere` (bonded, 9 points, γ free) 7.9 s.
+//! contact's to 1e-7. A fit costs ~550 factorisations, three quarters of them on the coarse
+//! table (the README's bonded sphere, 9 points, γ free: 144 fine and 408 coarse, 2.0–2.2 s;
+//! 540–630 with ~80 % coarse on the coarser table before 2026-12-24, when the benchmark
+//! `physical_layer/fit/sphere` took 7.9 s on a shared machine).
 //!
 //! **Coverage** (`tests/fit_coverage.rs`): on seeded synthetic data from the model, the true
 //! values lie within ±1σ and ±2σ of the estimates as often as a normal error says, for both
