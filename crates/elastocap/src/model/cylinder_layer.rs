@@ -50,6 +50,19 @@ pub struct CylinderOnLayer {
 impl CylinderOnLayer {
     /// The cylinder on a layer of thickness number `T` with Poisson ratio `ν` and `base`.
     pub fn new(thickness: f64, poisson: f64, base: Base) -> Result<CylinderOnLayer> {
+        let layer = CylinderOnLayer::without_kernel_tables(thickness, poisson, base)?;
+        layer.response.kernel_tables()?;
+        Ok(layer)
+    }
+
+    /// [`Self::new`] without building the tables of the real-space kernels `ℒ_n`
+    /// ([`LayerResponse::kernel_tables`]): for the sphere on a layer, which takes from this only
+    /// its grid, decay rate and checks.
+    pub(crate) fn without_kernel_tables(
+        thickness: f64,
+        poisson: f64,
+        base: Base,
+    ) -> Result<CylinderOnLayer> {
         crate::error::check_range(
             "T (thickness number t/l)",
             thickness,

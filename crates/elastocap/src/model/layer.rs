@@ -322,15 +322,12 @@ pub struct LayerResponse {
     kappa: f64,
     /// `p`: `P ~ p/q²` at `q → 0` (3/2 for the bonded incompressible layer, else 0).
     pole: f64,
-    near: Vec<Panel>,
-    far: Vec<Panel>,
     /// End of the near tables (start of the pole series).
     series_start: f64,
-    /// Beyond this the exponential part of `ℒ_n` is below 1e-17 of its scale.
-    series_end: f64,
     terms: Vec<Term>,
-    /// Integration constants `e_1 … e_4` of `ℒ_n` beyond [`Self::series_start`].
-    constants: [f64; 5],
+    /// The tables of the real-space kernels `ℒ_n` (the cylinder's; the sphere on a layer does
+    /// not use them), built and checked on first use ([`Self::kernel_tables`]).
+    tables: OnceLock<KernelTables>,
     /// Distance from the real axis of the nearest pole of `P`: `ℒ` decays like `e^{−d w}`.
     pub kernel_decay: f64,
     /// Decay rate (in `x/t`) of the surface deflection with no surface tension: the zero of `P`
@@ -340,6 +337,18 @@ pub struct LayerResponse {
     pub stiffness_at_zero: f64,
     /// The quadrature rule in `q` of [`Self::kernel_by_quadrature`], with `f` and `1/sinh² q`.
     rule: OnceLock<Vec<(f64, f64, f64, f64)>>,
+}
+
+/// The tables of `ℒ_n` of one response: near panels by quadrature, far panels of the pole
+/// series, and the integration constants where they meet.
+#[derive(Debug)]
+struct KernelTables {
+    near: Vec<Panel>,
+    far: Vec<Panel>,
+    /// Beyond this the exponential part of `ℒ_n` is below 1e-17 of its scale.
+    series_end: f64,
+    /// Integration constants `e_1 … e_4` of `ℒ_n` beyond [`LayerResponse::series_start`].
+    constants: [f64; 5],
 }
 
 impl LayerResponse {
@@ -520,15 +529,16 @@ impl LayerResponse {
     /// `None` beyond the pole series) and the part `1/(πw²)` beyond the near tables, as in
     /// [`Self::kernel_positive`].
     fn panel0(&self, w: f64) -> (Option<&Panel>, f64) {
+        let t = self.tables();
         if w <= self.series_start {
-            let width = self.series_start / self.near.len() as f64;
-            let i = ((w / width) as usize).min(self.near.len() - 1);
-            return (Some(&self.near[i]), 0.0);
+            let width = self.series_start / t.near.len() as f64;
+            let i = ((w / width) as usize).min(t.near.len() - 1);
+            return (Some(&t.near[i]), 0.0);
         }
         let v = self.algebraic(0, w) + self.polynomial(0, w);
-        if w < self.series_end {
+        if w < t.series_end {
             let i = self.far_panel(w);
-            (Some(&self.far[i]), v)
+            (Some(&t.far[i]), v)
         } else {
             (None, v)
         }
@@ -539,19 +549,22 @@ impl LayerResponse {
     fn far_panel(&self, w: f64) -> usize {
         let r = w / self.series_start;
         let exponent = ((r.to_bits() >> 52) & 0x7ff) as usize;
-        exponent.saturating_sub(1023).min(self.far.len() - 1)
+        exponent
+            .saturating_sub(1023)
+            .min(self.tables().far.len() - 1)
     }
 
     fn kernel_positive(&self, n: usize, w: f64) -> f64 {
+        let t = self.tables();
         if w <= self.series_start {
-            let width = self.series_start / self.near.len() as f64;
-            let i = ((w / width) as usize).min(self.near.len() - 1);
-            return self.near[i].eval(n, w);
+            let width = self.series_start / t.near.len() as f64;
+            let i = ((w / width) as usize).min(t.near.len() - 1);
+            return t.near[i].eval(n, w);
         }
         let mut v = self.algebraic(n, w) + self.polynomial(n, w);
-        if w < self.series_end {
+        if w < t.series_end {
             let i = self.far_panel(w);
-            v += self.far[i].eval(n, w);
+            v += t.far[i].eval(n, w);
         }
         v
     }
@@ -570,7 +583,7 @@ impl LayerResponse {
     /// The polynomial part `R_n` beyond the near tables (integration constants).
     fn polynomial(&self, n: usize, w: f64) -> f64 {
         let u = w - self.series_start;
-        let e = &self.constants;
+        let e = &self.tables().constants;
         match n {
             0 => 0.0,
             1 => e[1],
@@ -659,12 +672,9 @@ impl LayerResponse {
             base,
             kappa,
             pole,
-            near: Vec::new(),
-            far: Vec::new(),
             series_start: 1.5,
-            series_end: 1.5,
             terms: Vec::new(),
-            constants: [0.0; 5],
+            tables: OnceLock::new(),
             kernel_decay: 0.0,
             deflection_decay: 0.0,
             stiffness_at_zero: 0.0,
@@ -686,10 +696,51 @@ impl LayerResponse {
             .map(|t| -t.a.re)
             .fold(f64::INFINITY, f64::min);
         r.deflection_decay = deflection_decay(base, kappa)?;
+        Ok(r)
+    }
+
+    /// The tables of `ℒ_n`, built on first use (a few ms of quadrature) and checked: the near
+    /// tables and the pole series beyond must agree where they meet. The cylinder on a layer
+    /// asks for them when it is made ([`crate::model::cylinder_layer::CylinderOnLayer::new`]),
+    /// so that a failed check is its error; the sphere on a layer never needs them.
+    pub fn kernel_tables(&self) -> Result<()> {
+        if self.tables.get().is_none() {
+            let built = self.build_tables()?;
+            let _ = self.tables.set(built);
+        }
+        Ok(())
+    }
+
+    /// The tables of `ℒ_n` (built here if [`Self::kernel_tables`] was not called first; their
+    /// check then cannot fail the caller, and a failed check makes every kernel value NaN,
+    /// which the solver refuses as a non-finite matrix).
+    fn tables(&self) -> &KernelTables {
+        self.tables.get_or_init(|| {
+            self.build_tables().unwrap_or_else(|_| {
+                let nan = Panel {
+                    a: 0.0,
+                    b: self.series_start,
+                    coef: std::array::from_fn(|_| vec![f64::NAN]),
+                    coef0: [f64::NAN; PANEL_NODES],
+                };
+                KernelTables {
+                    near: vec![nan.clone()],
+                    far: vec![nan],
+                    series_end: f64::INFINITY,
+                    constants: [f64::NAN; 5],
+                }
+            })
+        })
+    }
+
+    /// Builds the tables of [`Self::kernel_tables`].
+    fn build_tables(&self) -> Result<KernelTables> {
+        let r = self;
+        let (poisson, base) = (self.poisson, self.base);
         // near tables: [0, 1.5] in three panels (ℒ is analytic in |Im w| < 2)
         let panels = 3;
         let width = r.series_start / panels as f64;
-        r.near = (0..panels)
+        let near: Vec<Panel> = (0..panels)
             .map(|i| {
                 Panel::new(i as f64 * width, (i + 1) as f64 * width, 22, &|w| {
                     r.kernel_by_quadrature(w)
@@ -702,22 +753,24 @@ impl LayerResponse {
             .iter()
             .map(|t| (t.c.norm() + t.d.norm()) / t.a.norm().min(1.0).powi(5))
             .fold(1.0, f64::max);
-        r.series_end = (scale.ln() + 42.0) / r.kernel_decay;
+        let series_end = (scale.ln() + 42.0) / r.kernel_decay;
         let mut a = r.series_start;
         let mut far = Vec::new();
-        while a < r.series_end {
+        while a < series_end {
             far.push(Panel::new(a, 2.0 * a, 24, &|w| {
                 std::array::from_fn(|n| r.exponential(n, w))
             }));
             a *= 2.0;
         }
-        r.series_end = a;
-        r.far = far;
         let w = r.series_start;
-        let last = &r.near[panels - 1];
-        for m in 1..5 {
-            r.constants[m] = last.eval(m, w) - r.algebraic(m, w) - r.exponential(m, w);
-        }
+        let last = &near[panels - 1];
+        let constants: [f64; 5] = std::array::from_fn(|m| {
+            if m == 0 {
+                0.0
+            } else {
+                last.eval(m, w) - r.algebraic(m, w) - r.exponential(m, w)
+            }
+        });
         let near0 = last.eval(0, w);
         let series0 = r.algebraic(0, w) + r.exponential(0, w);
         if (near0 - series0).abs() > 1e-11 * (1.0 + near0.abs()) {
@@ -726,7 +779,12 @@ impl LayerResponse {
                  quadrature ({near0}) disagree at w = {w}"
             )));
         }
-        Ok(r)
+        Ok(KernelTables {
+            near,
+            far,
+            series_end: a,
+            constants,
+        })
     }
 }
 
@@ -929,7 +987,7 @@ mod tests {
             }
             eprintln!(
                 "nu {nu} {base}: worst {worst:.1e}, decay {:.4}, deflection decay {:.4}, P(0) {:.4}, end {:.1}",
-                r.kernel_decay, r.deflection_decay, r.stiffness_at_zero, r.series_end
+                r.kernel_decay, r.deflection_decay, r.stiffness_at_zero, r.tables().series_end
             );
         }
     }

@@ -49,7 +49,7 @@ impl SphereOnLayer {
     /// The sphere on a layer of thickness number `T` with Poisson ratio `ν` and `base`.
     pub fn new(thickness: f64, poisson: f64, base: Base) -> Result<SphereOnLayer> {
         Ok(SphereOnLayer {
-            plane: CylinderOnLayer::new(thickness, poisson, base)?,
+            plane: CylinderOnLayer::without_kernel_tables(thickness, poisson, base)?,
         })
     }
 

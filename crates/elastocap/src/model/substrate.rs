@@ -49,7 +49,11 @@ impl Substrate {
     /// [`THICKNESS_RANGE`](crate::model::cylinder_layer::THICKNESS_RANGE), `ν` by
     /// [`check_poisson`](crate::model::layer::check_poisson)).
     pub fn layer(thickness: f64, base: Base, poisson: f64) -> Result<Substrate> {
-        crate::model::cylinder_layer::CylinderOnLayer::new(thickness, poisson, base)?;
+        // T and ν only: the cylinder's kernel tables are built (and checked) when a cylinder
+        // on this layer is made (`Geometry::validate` of its model), the sphere needs none
+        crate::model::cylinder_layer::CylinderOnLayer::without_kernel_tables(
+            thickness, poisson, base,
+        )?;
         Ok(Substrate::Layer {
             thickness,
             base,
