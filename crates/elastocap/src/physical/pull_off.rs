@@ -347,12 +347,6 @@ fn scan_located(
     (a, c): (f64, f64),
     t_ceil: f64,
 ) -> Result<Option<Search>> {
-    let (lo, _) = family.size_range();
-    let pad = 0.1;
-    let (ta, tb) = (a - pad, c + pad);
-    if ta < lo.ln() || tb > t_ceil {
-        return Ok(None);
-    }
     let mut h = |t: f64| -> Result<f64> {
         let l = t.exp();
         match control {
@@ -360,13 +354,7 @@ fn scan_located(
             Control::Displacement => scanner.indentation_at(l),
         }
     };
-    let cheb = Chebyshev::new(&mut h, ta, tb, NODES)?;
-    if cheb.tail() > SCAN_TAIL_MAX {
-        return Ok(None);
-    }
-    let mut p = |t: f64| Ok(cheb.eval(t));
-    let (t0, _) = brent_min(&mut p, a, c, 1e-9)?;
-    let Some((t_s, _)) = locate(&mut p, t0, ta, tb)? else {
+    let Some(t_s) = interpolant_minimum(family, &mut h, (a, c), t_ceil, SCAN_TAIL_MAX)? else {
         return Ok(None);
     };
     let eta = ETA;
@@ -609,19 +597,7 @@ fn interpolated(
     (a, c): (f64, f64),
     t_ceil: f64,
 ) -> Result<Option<Search>> {
-    let (lo, _) = family.size_range();
-    let pad = 0.1;
-    let (ta, tb) = (a - pad, c + pad);
-    if ta < lo.ln() || tb > t_ceil {
-        return Ok(None);
-    }
-    let cheb = Chebyshev::new(g, ta, tb, NODES)?;
-    if cheb.tail() > 1e-7 {
-        return Ok(None);
-    }
-    let mut h = |t: f64| Ok(cheb.eval(t));
-    let (t0, _) = brent_min(&mut h, a, c, 1e-9)?;
-    let Some((t1, _)) = locate(&mut h, t0, ta, tb)? else {
+    let Some(t1) = interpolant_minimum(family, g, (a, c), t_ceil, 1e-7)? else {
         return Ok(None);
     };
     let w = 1e-6;
@@ -631,6 +607,32 @@ fn interpolated(
     }
     let t_star = (t1 - w) - da * (2.0 * w) / (db - da);
     Ok(Some(finish(family, control, t_star, LOCATION_TOLERANCE)?))
+}
+
+/// The minimum of the Chebyshev interpolant of `g` over the bracket `(a, c)` padded by 0.1:
+/// Brent's minimiser, then the root of the interpolant's five-point derivative ([`locate`]).
+/// `None` where the padded bracket leaves `[ln ℓ_min, t_ceil]`, the interpolant's tail exceeds
+/// `tail_max` or no root is bracketed.
+fn interpolant_minimum(
+    family: &Family,
+    g: &mut dyn FnMut(f64) -> Result<f64>,
+    (a, c): (f64, f64),
+    t_ceil: f64,
+    tail_max: f64,
+) -> Result<Option<f64>> {
+    let (lo, _) = family.size_range();
+    let pad = 0.1;
+    let (ta, tb) = (a - pad, c + pad);
+    if ta < lo.ln() || tb > t_ceil {
+        return Ok(None);
+    }
+    let cheb = Chebyshev::new(g, ta, tb, NODES)?;
+    if cheb.tail() > tail_max {
+        return Ok(None);
+    }
+    let mut h = |t: f64| Ok(cheb.eval(t));
+    let (t0, _) = brent_min(&mut h, a, c, 1e-9)?;
+    Ok(locate(&mut h, t0, ta, tb)?.map(|(t, _)| t))
 }
 
 /// The root of the five-point derivative of `g` near `t_min` in a bracket of growing width
