@@ -968,6 +968,42 @@ mod tests {
         ]
     }
 
+    /// `kernel0_sums` (eight interleaved lanes, compiled for AVX2 where the CPU has it) is
+    /// `kernel(0, a) + kernel(0, b)` bit for bit: arguments of both signs on the near tables,
+    /// the far panels, beyond the pole series and at the panels' ends, in lengths that leave
+    /// every remainder of a lane group.
+    #[test]
+    fn kernel_sums_are_the_scalar_kernels_bit_for_bit() {
+        for (nu, base) in cases() {
+            let r = LayerResponse::get(nu, base).unwrap();
+            let end = r.tables().series_end;
+            let mut w: Vec<f64> = (0..389)
+                .map(|i| {
+                    let u = (i as f64 * 0.618_033_988_749_895).fract();
+                    let sign = if i % 3 == 0 { -1.0 } else { 1.0 };
+                    sign * (1e-3 * (u * (4.0 * end / 1e-3).ln()).exp())
+                })
+                .collect();
+            w.extend([0.0, 0.5, 1.0, 1.5, 3.0, 6.0, end, 2.0 * end, -1.5]);
+            for m in [w.len(), 1, 7, 8, 9, 17] {
+                let (a, b) = (&w[..m], &w[w.len() - m..]);
+                let mut out = vec![0.0; m];
+                r.kernel0_sums(a, b, &mut out);
+                for i in 0..m {
+                    let scalar = r.kernel(0, a[i]) + r.kernel(0, b[i]);
+                    assert_eq!(
+                        out[i].to_bits(),
+                        scalar.to_bits(),
+                        "nu {nu} {base}: w = {}, {}: {} vs {scalar}",
+                        a[i],
+                        b[i],
+                        out[i]
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn tables_and_pole_series_agree_with_quadrature() {
         for (nu, base) in cases() {
