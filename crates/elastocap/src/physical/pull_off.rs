@@ -53,13 +53,13 @@ pub struct PullOff {
 /// flat to rounding). Where the family has a scan grid (a layer, or a step given), the
 /// minimisation and the derivative root run on the scan grid's Chebyshev interpolant over the
 /// bracket and one third-order Newton step on the solver's five-point derivatives finishes
-/// them ([`scan_located`]: 5 solver factorisations, the step's residual bound added to the
-/// location tolerance). Otherwise, or where that step is not possible, they run on a local
-/// Chebyshev interpolant of the solver's `g` over the scan's bracket (only to locate: the
-/// solver's five-point derivative must then bracket the root within `±10⁻⁶`, and one secant
-/// step across that bracket gives it), falling back to the solver itself where the
-/// interpolant does not resolve `g`. Under displacement control `force_error` also carries `|df/d ln ℓ|` times the
-/// location tolerance. On the coarse grid of the error estimate (step × 4/3) the pull-off is
+/// them (5 solver factorisations, the step's residual bound added to the location tolerance;
+/// docs/physical-units.md). Otherwise, or where that step is not possible, they run on a
+/// local Chebyshev interpolant of the solver's `g` over the scan's bracket (only to locate:
+/// the solver's five-point derivative must then bracket the root within `±10⁻⁶`, and one
+/// secant step across that bracket gives it), falling back to the solver itself where the
+/// interpolant does not resolve `g`. Under displacement control `force_error` also carries
+/// `|df/d ln ℓ|` times the location tolerance. On the coarse grid of the error estimate (step × 4/3) the pull-off is
 /// found from the fine grid's `t = ln ℓ` by one Newton step on the coarse grid's five-point
 /// first and second derivatives at `t`, corrected by the third ([`coarse_by_newton`]: the
 /// coarse optimum to third order in the step, ~1e-7 or less, the models' remainder bounded and
