@@ -440,7 +440,7 @@ impl LayerResponse {
     /// the layer's dense operator needs `ℒ₀` at every pair of nodes. Beyond the pole series
     /// `ℒ₀ = 1/(πw²)` needs no table; the other arguments are gathered eight at a time and
     /// their Clenshaw recurrences (each latency-bound) run interleaved. Every operation of a
-    /// lane is that of [`Panel::eval`]: a table shorter than [`PANEL_NODES`] is padded with
+    /// lane is that of `Panel::eval`: a table shorter than `PANEL_NODES` is padded with
     /// leading zeros, which keep its recurrence at exactly 0 until its first coefficient.
     pub fn kernel0_sums(&self, a: &[f64], b: &[f64], out: &mut [f64]) {
         #[cfg(target_arch = "x86_64")]

@@ -18,8 +18,8 @@
 //! 1-D Fourier transform `2π Ĥ(|k|)`, so every radial multiplier is the cylinder's 1-D operator
 //! conjugated by `A`:
 //!
-//! $$ \Sigma_R = A^{-1}\Big[\pi\!\int\! L(x-y)\,A[H](y)\,dy\Big], \qquad
-//!    A^{-1}[G](r) = -\frac1\pi\int_r^\infty \frac{G'(x)\,dx}{\sqrt{x^2-r^2}}, $$
+//! $$ \Sigma_R = A^{-1}\Big[\pi\!\int\! L(x-y)\,A\lbrack H\rbrack(y)\,dy\Big], \qquad
+//!    A^{-1}\lbrack G\rbrack(r) = -\frac1\pi\int_r^\infty \frac{G'(x)\,dx}{\sqrt{x^2-r^2}}, $$
 //!
 //! with the cylinder's kernel `L(z) = ℒ(z/T)/T²` ([`LayerResponse::kernel`]). For the bonded
 //! incompressible layer (`P ~ (3/2)/q²`), the part `p/sinh² q` of `P − q` (`p = 3/2`) has the
@@ -101,7 +101,7 @@ const PANEL_POINTS: usize = 48;
 const PANEL_PHASE: f64 = 30.0;
 
 /// The step from which a grid's rule is the relaxed one ([`RELAXED_Q_MAX`],
-/// [`RELAXED_PANEL_PHASE`]): at steps ≥ 0.35 the sinc discretisation's own error is ~1e-7 or
+/// `RELAXED_PANEL_PHASE`): at steps ≥ 0.35 the sinc discretisation's own error is ~1e-7 or
 /// more (the scan grid of step × 2 that only brackets, the coarse starts of a layered fit),
 /// and the full rule's 1e-18 would cost three times the Bessel functions for nothing. The
 /// solver's default step (0.2) and the coarse grid of its estimate (0.27) keep the full rule.
@@ -578,7 +578,7 @@ fn j0_row_lanes(tables: &J0Tables, q: &[f64], s: f64, t: f64, minus_one: bool, o
     }));
 }
 
-/// `J₀` at every `q_i s/T` ([`j0_row`]; for the module's tests and benchmarks).
+/// `J₀` at every `q_i s/T` (`j0_row`; for the module's tests and benchmarks).
 pub fn bessel_j0_row(q: &[f64], s: f64, t: f64, minus_one: bool) -> Vec<f64> {
     let mut out = Vec::with_capacity(q.len());
     j0_row(j0_tables(), q, s, t, minus_one, &mut out);
@@ -858,8 +858,8 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
-/// The dense weights of `Σ_R` at the nodes: `Σ_R(r_j) ≈ Σ_k matrix[j n + k] H_k + edge[j] H(1)
-/// + own[j]`.
+/// The dense weights of `Σ_R` at the nodes:
+/// `Σ_R(r_j) ≈ Σ_k matrix[j n + k] H_k + edge[j] H(1) + own[j]`.
 #[derive(Clone, Debug)]
 pub struct NodeWeights {
     /// Number of nodes `n`.
@@ -1070,7 +1070,7 @@ impl Discretisation {
     }
 
     /// The weights of the moment `∫_0^1 Σ_R(r) r dr` (the layer's part of the load of a
-    /// sphere): [`Self::weights_of`] with `∫_0^1 J₀(kr) r dr = J₁(k)/k`.
+    /// sphere): `weights_of` with `∫_0^1 J₀(kr) r dr = J₁(k)/k`.
     pub fn moment_weights(&self) -> PointWeights {
         let t = self.layer.thickness;
         let g: Vec<f64> = self

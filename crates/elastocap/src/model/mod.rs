@@ -3,7 +3,7 @@
 //! [`Problem`](problem::Problem) adds the surface tension number `S` and the
 //! [`Condition`](problem::Condition) (adhesion number `A` or load `F`).
 //!
-//! The numerics see a model only through the [`Geometry`](problem::Geometry) trait (kernel,
+//! The numerics see a model only through the [`Geometry`] trait (kernel,
 //! curvature operator, load functional, surface displacement); the front ends (CLI, Python, the
 //! physical units) see only [`Model`] and [`Indenter`], which carry every geometry-specific
 //! scale and text as data. Adding an indenter or a substrate is one variant here and its physics

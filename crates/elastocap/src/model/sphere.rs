@@ -126,7 +126,7 @@ pub const REMAINDER_NODES: usize = 16;
 #[path = "sphere_remainder_data.rs"]
 mod remainder_data;
 
-/// The Chebyshev coefficients of the contact remainders ([`contact_remainders`]: the stress
+/// The Chebyshev coefficients of the contact remainders (`contact_remainders`: the stress
 /// then the moment) in `τ = ln ξ` on the panels of width [`REMAINDER_PANEL`] over
 /// [`REMAINDER_TABLE_RANGE`], from the direct rule at [`REMAINDER_NODES`] Chebyshev points each.
 /// The same function at every node of every grid (it depends on `ξ` alone), which a solve
@@ -403,7 +403,7 @@ impl Geometry for Sphere {
     }
 
     /// The node-to-node weights, one elliptic split, `ln(T + X)` and log weight per pair
-    /// `{j, k}` (see [`remainder_split`]); the numbers are those of [`Self::kernel_weights`]
+    /// `{j, k}` (see `remainder_split`); the numbers are those of [`Self::kernel_weights`]
     /// (for `k < j` with `s` formed as for `(k, j)`).
     fn node_kernel_weights(&self, grid: &Grid, tables: &SincTables, w: &mut [f64], v: &mut [f64]) {
         let n = grid.len();
@@ -431,7 +431,7 @@ impl Geometry for Sphere {
     }
 
     /// `Σ_c` and the moment at the nodes from the table of their remainders (see
-    /// [`node_contact_stress_and_moment`]).
+    /// `node_contact_stress_and_moment`).
     fn node_contact_terms(&self, tension: f64, grid: &Grid) -> (Vec<f64>, LoadFunctional) {
         let (contact, moments): (Vec<f64>, Vec<f64>) = (0..grid.len())
             .map(|j| node_contact_stress_and_moment(&Abscissa::node(grid, j)))

@@ -21,7 +21,7 @@
 //! uniform (`0.36 T` apart at step 0.3) beyond, cut where the surface has decayed; the decay rate
 //! of the deflection is the same (`K₀(λr)` instead of `e^{−λx}`). The discretisation of `Σ_R` on
 //! a grid (a table of `J₀` at `n × N` points and its `n × n` weights) is the costly part and is
-//! cached for the last few grids ([`discretisation`]).
+//! cached for the last few grids (`discretisation`).
 
 use crate::error::{Error, Result};
 use crate::kernel::{Abscissa, SincTables};

@@ -33,7 +33,7 @@ pub struct LogSplit {
 /// Splits `K(m)` and `E(m)` for `0 ≤ m₁ = 1 − m ≤ 1` (both given, consistent).
 ///
 /// For `m₁ ≤ 0.7` the four parts are power series in `m₁`: summed directly for `m₁ < 0.05`,
-/// re-expanded about the centres of four panels on `[0.05, 0.72]` beyond ([`taylor_panels`]).
+/// re-expanded about the centres of four panels on `[0.05, 0.72]` beyond (`taylor_panels`).
 /// For `m₁ > 0.7` (`m < 0.3`) the same series at `m` give `K(m₁)`, `E(m₁)` (the split with the
 /// roles exchanged) and `K(m) = π b_K(m)`, `E(m) = π(b_K(m) − m b_E(m)/m)` (DLMF 19.12.1–2 with
 /// `b_K(m) = K(m)/π`, `b_E(m) = (K(m) − E(m))/π`), from which the parts at `m₁` follow exactly as

@@ -61,7 +61,7 @@ pub struct PullOff {
 /// interpolant does not resolve `g`. Under displacement control `force_error` also carries
 /// `|df/d ln ℓ|` times the location tolerance. On the coarse grid of the error estimate (step × 4/3) the pull-off is
 /// found from the fine grid's `t = ln ℓ` by one Newton step on the coarse grid's five-point
-/// first and second derivatives at `t`, corrected by the third ([`coarse_by_newton`]: the
+/// first and second derivatives at `t`, corrected by the third (`coarse_by_newton`: the
 /// coarse optimum to third order in the step, ~1e-7 or less, the models' remainder bounded and
 /// added; 5 factorisations). Where
 /// that step is not possible (`g'' ≤ 0`, a step above 1e-4, the liquid asymptote) the search
