@@ -499,6 +499,11 @@ thread_local! {
         const { std::cell::RefCell::new(Vec::new()) };
 }
 
+/// The key of a response in [`RECENT`]: the geometry, the bits of `S` and the grid options.
+fn recent_key<G: Geometry>(geometry: &G, tension: f64, options: &GridOptions) -> String {
+    format!("{:?}|{:x}|{:?}", geometry, tension.to_bits(), options)
+}
+
 impl<G: Geometry + 'static> Response<G> {
     /// [`Response::new`], or a copy of the same response formed recently on this thread (the
     /// same geometry, `S` and grid options: bit-identical, a response is a deterministic
@@ -507,7 +512,7 @@ impl<G: Geometry + 'static> Response<G> {
     /// value. The last [`RECENT_RESPONSES`] grids of at most [`RECENT_NODES_MAX`] nodes are
     /// kept.
     pub(crate) fn recent(geometry: G, tension: f64, options: &GridOptions) -> Result<Self> {
-        let key = format!("{:?}|{:x}|{:?}", geometry, tension.to_bits(), options);
+        let key = recent_key(&geometry, tension, options);
         let hit = RECENT.with(|r| {
             r.borrow()
                 .iter()
@@ -1499,7 +1504,7 @@ mod tests {
         let again = Response::recent(model, 0.1, &grid).unwrap();
         assert!(same(&fresh, &first) && same(&fresh, &again));
         let held = |s: f64, g: &GridOptions| {
-            let key = format!("{:?}|{:x}|{:?}", model, s.to_bits(), g);
+            let key = recent_key(&model, s, g);
             RECENT.with(|r| r.borrow().iter().any(|(k, _)| *k == key))
         };
         assert!(held(0.1, &grid));
