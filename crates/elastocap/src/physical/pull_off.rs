@@ -45,8 +45,8 @@ pub struct PullOff {
 /// under displacement control the load at the minimum of `δ(ℓ)` (the point where `dδ/dℓ = 0`).
 ///
 /// Method: a log-spaced scan in `ln ℓ` (4 per e-fold, on the cheaper scan grid of step × 2,
-/// which only brackets; 2 per e-fold where that grid locates the minimum too, below) around the JKR and liquid estimates,
-/// extended until the minimum is interior; Brent's minimiser (golden section + parabolic
+/// which only brackets; 2 per e-fold where that grid locates the minimum too, below) around
+/// the JKR and liquid estimates, extended until the minimum is interior; Brent's minimiser (golden section + parabolic
 /// steps) on the bracketing triple; then the root of the five-point derivative
 /// `[g(t−2η) − 8g(t−η) + 8g(t+η) − g(t+2η)]/(12η)`, `η = 2·10⁻³`, by Brent's root finder, which
 /// locates the minimum to ~1e-11 in `ln ℓ` (the minimiser alone stops at ~1e-8, where `g` is
@@ -59,12 +59,11 @@ pub struct PullOff {
 /// the solver's five-point derivative must then bracket the root within `±10⁻⁶`, and one
 /// secant step across that bracket gives it), falling back to the solver itself where the
 /// interpolant does not resolve `g`. Under displacement control `force_error` also carries
-/// `|df/d ln ℓ|` times the location tolerance. On the coarse grid of the error estimate (step × 4/3) the pull-off is
-/// found from the fine grid's `t = ln ℓ` by one Newton step on the coarse grid's five-point
-/// first and second derivatives at `t`, corrected by the third (`coarse_by_newton`: the
-/// coarse optimum to third order in the step, ~1e-7 or less, the models' remainder bounded and
-/// added; 5 factorisations). Where
-/// that step is not possible (`g'' ≤ 0`, a step above 1e-4, the liquid asymptote) the search
+/// `|df/d ln ℓ|` times the location tolerance. On the coarse grid of the error estimate (step ×
+/// 4/3) the pull-off is found from the fine grid's `t = ln ℓ` by one Newton step on the coarse
+/// grid's five-point first and second derivatives at `t`, corrected by the third
+/// (`coarse_by_newton`: the coarse optimum to third order in the step, ~1e-7 or less, the
+/// models' remainder bounded and added; 5 factorisations). Where that step is not possible (`g'' ≤ 0`, a step above 1e-4, the liquid asymptote) the search
 /// is repeated from `t`: the interpolant over `ln ℓ ± 0.2` with its minimisation, derivative
 /// root and confirming five-point derivatives (or the derivative root from that point), and
 /// where that fails the whole search. `force_error` is the difference of the two grids'
@@ -243,7 +242,8 @@ const NEWTON_STEP_MAX: f64 = 1e-4;
 /// indentation at `t_c` from their cubic models `v + v'Δ + v''Δ²/2 + v'''Δ³/6`, with `|v''|Δ²`
 /// as the bound of their remainders (the quartic term is smaller by `Δ² ≤ 1e-8`). This is the
 /// search repeated on the coarse grid to third order in `Δ₁`: the same optimum, from five
-/// factorisations (`f` and `δ` of each from one) instead of the ~25 of a search. `None` where `g'' ≤ 0` or `|Δ| >` [`NEWTON_STEP_MAX`].
+/// factorisations (`f` and `δ` of each from one) instead of the ~25 of a search. `None` where
+/// `g'' ≤ 0` or `|Δ| >` [`NEWTON_STEP_MAX`].
 fn coarse_by_newton(coarse: &Family, control: Control, t: f64) -> Result<Option<CoarseOptimum>> {
     let eta = ETA;
     let values = [-2.0, -1.0, 0.0, 1.0, 2.0]
@@ -347,13 +347,7 @@ fn scan_located(
     (a, c): (f64, f64),
     t_ceil: f64,
 ) -> Result<Option<Search>> {
-    let mut h = |t: f64| -> Result<f64> {
-        let l = t.exp();
-        match control {
-            Control::Load => scanner.load(l, liquid),
-            Control::Displacement => scanner.indentation_at(l),
-        }
-    };
+    let mut h = |t: f64| objective(scanner, control, liquid, t);
     let Some(t_s) = interpolant_minimum(family, &mut h, (a, c), t_ceil, SCAN_TAIL_MAX)? else {
         return Ok(None);
     };
@@ -395,6 +389,17 @@ struct Search {
     /// Round-off and asymptote bound of the force.
     bound: f64,
     liquid: bool,
+}
+
+/// The function a search minimises at `t = ln ℓ`: the load `f(ℓ)` under load control (with the
+/// liquid asymptote where `liquid` allows it), the indentation `δ(ℓ)` under displacement
+/// control.
+fn objective(family: &Family, control: Control, liquid: bool, t: f64) -> Result<f64> {
+    let l = t.exp();
+    match control {
+        Control::Load => family.load(l, liquid),
+        Control::Displacement => family.indentation_at(l),
+    }
 }
 
 /// The five-point derivative `[g(t−2η) − 8g(t−η) + 8g(t+η) − g(t+2η)]/(12η)` from the four
@@ -446,13 +451,7 @@ fn search_with(
     } else {
         lo
     };
-    let mut g = |t: f64| -> Result<f64> {
-        let l = t.exp();
-        match control {
-            Control::Load => family.load(l, liquid),
-            Control::Displacement => family.indentation_at(l),
-        }
-    };
+    let mut g = |t: f64| objective(family, control, liquid, t);
     let t_floor = l_floor.ln();
     let t_ceil = match (control, family.options.reference_length) {
         (Control::Displacement, Some(big_l)) => (big_l * REFERENCE_RATIO_MIN.recip()).min(hi),
@@ -477,14 +476,9 @@ fn search_with(
     // the scan (which only brackets the minimum) on the cheaper scan grid where it evaluates
     let scanner = family.scan_family();
     let mut g_scan = |t: f64| -> Result<f64> {
-        let l = t.exp();
-        let v = scanner.as_ref().and_then(|c| {
-            match control {
-                Control::Load => c.load(l, liquid),
-                Control::Displacement => c.indentation_at(l),
-            }
-            .ok()
-        });
+        let v = scanner
+            .as_ref()
+            .and_then(|c| objective(c, control, liquid, t).ok());
         v.map_or_else(|| g(t), Ok)
     };
     // 4 per e-fold; 2 where the scan grid locates the minimum too ([`scan_located`]: its
@@ -856,6 +850,32 @@ pub fn pull_off_against_omega_on(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::layer::Base;
+
+    /// The gel of the tests (R = 1 mm, μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m²).
+    fn gel() -> Material {
+        Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap()
+    }
+
+    /// A 100 µm incompressible film on `base` (the README's).
+    fn film(base: Base) -> Options {
+        Options {
+            layer: Some(Layer {
+                thickness: 1e-4,
+                base,
+                poisson: 0.5,
+            }),
+            ..Options::default()
+        }
+    }
+
+    /// The half-space solved at the step 0.2 (no tables).
+    fn stepped() -> Options {
+        Options {
+            step: Some(0.2),
+            ..Options::default()
+        }
+    }
 
     /// The coarse grid's pull-off by one Newton step from the fine one is the coarse grid's
     /// own optimum found by the search repeated: the same force (to 1e-14 relative under load
@@ -865,24 +885,12 @@ mod tests {
     /// controls.
     #[test]
     fn the_newton_step_finds_the_coarse_search_optimum() {
-        let m = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
-        let film = Options {
-            layer: Some(Layer {
-                thickness: 1e-4,
-                base: crate::model::layer::Base::Bonded,
-                poisson: 0.5,
-            }),
-            ..Options::default()
-        };
-        let stepped = Options {
-            step: Some(0.2),
-            ..Options::default()
-        };
+        let m = gel();
         for (indenter, options) in [
             (Indenter::Sphere, Options::default()),
-            (Indenter::Sphere, stepped),
-            (Indenter::Sphere, film),
-            (Indenter::Cylinder, film),
+            (Indenter::Sphere, stepped()),
+            (Indenter::Sphere, film(Base::Bonded)),
+            (Indenter::Cylinder, film(Base::Bonded)),
         ] {
             for control in [Control::Load, Control::Displacement] {
                 let family = Family::new(indenter, &m, &options).unwrap();
@@ -930,27 +938,14 @@ mod tests {
     /// controls; and the scan-grid location is the one taken.
     #[test]
     fn the_scan_grid_location_finds_the_solver_search_minimum() {
-        let m = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
-        let film = |base| Options {
-            layer: Some(Layer {
-                thickness: 1e-4,
-                base,
-                poisson: 0.5,
-            }),
-            ..Options::default()
-        };
-        let stepped = Options {
-            step: Some(0.2),
-            ..Options::default()
-        };
-        use crate::model::layer::Base;
+        let m = gel();
         let mut taken = 0;
         for (indenter, options) in [
             (Indenter::Sphere, film(Base::Bonded)),
             (Indenter::Cylinder, film(Base::Bonded)),
             (Indenter::Sphere, film(Base::Sliding)),
             (Indenter::Cylinder, film(Base::Sliding)),
-            (Indenter::Sphere, stepped),
+            (Indenter::Sphere, stepped()),
         ] {
             for control in [Control::Load, Control::Displacement] {
                 let family = Family::new(indenter, &m, &options).unwrap();
