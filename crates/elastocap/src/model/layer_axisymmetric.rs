@@ -388,7 +388,8 @@ fn cos_sin_shifted(x: f64) -> (f64, f64) {
     }
     let sin = r + r * z * s;
     // the quadrant n mod 4 without branches: (cos, sin), (−sin, cos), (−cos, −sin), (sin, −cos)
-    // (exact selections and sign changes, the same values as a `match`)
+    // (exact selections and sign changes, the same values as a `match`, which keeps the lanes
+    // of `j0_row` from vectorising: 15.3 against 12.0 ns per entry with AVX2)
     let quadrant = n - 4.0 * (0.25 * n).trunc();
     let odd = quadrant == 1.0 || quadrant == 3.0;
     let (a, b) = if odd { (sin, cos) } else { (cos, sin) };
