@@ -35,7 +35,7 @@ pub struct CollapseArgs {
     #[arg(long, value_name = "N", default_value_t = 121, allow_hyphen_values = true,
           value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     points: u32,
-    /// Write the CSV here (default: standard output).
+    /// Write the CSV here (default, or `-`: standard output).
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
     /// Overwrite an existing output file.
@@ -97,7 +97,9 @@ pub fn similarity(args: SimilarityArgs) -> Result<()> {
 }
 
 /// `collapse`: the scaled solution against ζ as CSV (or a JSON summary).
-pub fn collapse(args: CollapseArgs) -> Result<()> {
+pub fn collapse(mut args: CollapseArgs) -> Result<()> {
+    // `--out -`: standard output, as without the flag
+    args.out = crate::output::stdout_dash("--out", args.out.take(), args.json)?;
     let outputs = Outputs::plan(&[("--out", args.out.as_deref())], args.force)?;
     let options = elastocap::CollapseOptions {
         condition: Condition::Load(args.load),

@@ -63,7 +63,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "N", allow_hyphen_values = true,
           value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     points: u32,
-    /// Write the CSV here (default: standard output).
+    /// Write the CSV here (default, or `-`: standard output).
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
     /// Overwrite an existing output file.
@@ -196,7 +196,9 @@ fn profile_csv<G: Geometry>(sol: &Solution<G>, points: usize) -> Result<Vec<u8>>
 }
 
 /// `sweep cylinder` / `sweep sphere`: the solutions over log-spaced S as CSV.
-pub fn sweep(indenter: Indenter, args: SweepArgs) -> Result<()> {
+pub fn sweep(indenter: Indenter, mut args: SweepArgs) -> Result<()> {
+    // `--out -`: standard output, as without the flag
+    args.out = crate::output::stdout_dash("--out", args.out.take(), false)?;
     let geometry = Model {
         indenter,
         substrate: args.layer.substrate()?,

@@ -236,10 +236,39 @@ fn parent_dir(path: &Path) -> PathBuf {
     }
 }
 
+/// The path `-`: standard output by the usual convention, never a file of that name.
+pub fn is_dash(path: &Path) -> bool {
+    path.as_os_str() == "-"
+}
+
+/// An `--out` whose default is standard output: `-` names standard output, as leaving the
+/// flag out does (`None`). Where standard output carries the JSON report instead (`json`),
+/// `-` is refused with a message that says so.
+pub fn stdout_dash(flag: &str, out: Option<PathBuf>, json: bool) -> Result<Option<PathBuf>> {
+    match out {
+        Some(path) if is_dash(&path) => {
+            if json {
+                bail!(
+                    "invalid {flag} -: standard output carries the JSON report (--json); give \
+                     the CSV a file name"
+                );
+            }
+            Ok(None)
+        }
+        out => Ok(out),
+    }
+}
+
 /// The checks of [`Outputs::plan`] for one file.
 fn check_file(flag: &str, path: &Path, force: bool) -> Result<()> {
     if path.as_os_str().is_empty() {
         bail!("invalid {flag}: the path is empty");
+    }
+    if is_dash(path) {
+        bail!(
+            "invalid {flag} -: this output is not written to standard output (which carries the \
+             command's report); give a file name (./- for a file named '-')"
+        );
     }
     if path.is_dir() {
         bail!("invalid {flag} {}: is a directory", path.display());

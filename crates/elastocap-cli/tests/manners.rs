@@ -360,6 +360,65 @@ fn existing_files_need_force_for_every_flag() {
     assert!(dir.path("taken.png").exists());
 }
 
+/// `--out -` is standard output, as leaving the flag out is, for every flag whose default is
+/// standard output; every other output flag refuses `-` (its report owns standard output), and
+/// no file named `-` is ever written.
+#[test]
+fn a_dash_is_standard_output_or_refused() {
+    let dir = TempDir::new("dash");
+    let in_dir = |args: &[&str]| {
+        Command::new(BIN)
+            .args(args)
+            .current_dir(&dir.0)
+            .output()
+            .expect("run elastocap")
+    };
+    let sweep = [
+        "sweep",
+        "cylinder",
+        "--tension-min",
+        "0.1",
+        "--tension-max",
+        "1",
+        "--adhesion",
+        "1",
+        "--points",
+        "3",
+    ];
+    let collapse = ["collapse", "-S", "0.1"];
+    let curve = with(&["curve"], &with(CYLINDER, &["--points", "10"]));
+    for head in [&sweep[..], &collapse[..], &curve[..]] {
+        let plain = in_dir(head);
+        let dash = in_dir(&with(head, &["--out", "-"]));
+        assert!(plain.status.success() && dash.status.success(), "{head:?}");
+        assert!(!plain.stdout.is_empty(), "{head:?}");
+        assert_eq!(
+            plain.stdout, dash.stdout,
+            "{head:?}: --out - is not standard output"
+        );
+    }
+    let refused = [
+        (
+            vec!["collapse", "-S", "0.1", "--json", "--out", "-"],
+            "invalid --out -: standard output carries the JSON report",
+        ),
+        (
+            vec!["cylinder", "-S", "1", "-A", "1", "--profile", "-"],
+            "invalid --profile -: this output is not written to standard output",
+        ),
+    ];
+    for (args, needle) in refused {
+        let out = in_dir(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success() && err.contains(needle),
+            "{args:?}: {err}"
+        );
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    }
+    assert!(!dir.path("-").exists(), "a file named '-' was written");
+}
+
 #[test]
 fn each_geometry_states_its_own_scales() {
     let help = |args: &[&str]| String::from_utf8(ok(args).stdout).unwrap();

@@ -18,7 +18,7 @@ pub struct CurveArgs {
     material: MaterialArgs,
     #[command(flatten)]
     options: PhysicalOptionsArgs,
-    /// Write the CSV here (default: standard output).
+    /// Write the CSV here (default, or `-`: standard output).
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
     /// Overwrite an existing output file.
@@ -47,7 +47,9 @@ pub struct CurveArgs {
 }
 
 /// `curve`.
-pub fn curve(args: CurveArgs) -> Result<()> {
+pub fn curve(mut args: CurveArgs) -> Result<()> {
+    // `--out -`: standard output, as without the flag
+    args.out = crate::output::stdout_dash("--out", args.out.take(), false)?;
     // every output checked before the work
     let plot = PlotTarget::new(args.plot.as_deref())?;
     let [svg, png] = plot_files(&plot);

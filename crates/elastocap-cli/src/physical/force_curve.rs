@@ -53,7 +53,7 @@ pub struct ForceCurveArgs {
     #[arg(long, value_name = "N", default_value_t = 101, allow_hyphen_values = true,
           value_parser = clap::value_parser!(u32).range(2..=100_000))]
     points: u32,
-    /// Write the CSV here (default: standard output, unless --json).
+    /// Write the CSV here (default, or `-`: standard output, unless --json).
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
     /// Overwrite existing output files.
@@ -94,7 +94,9 @@ pub const HEADER: [&str; 16] = [
 ];
 
 /// `force-curve`.
-pub fn force_curve_command(args: ForceCurveArgs) -> Result<()> {
+pub fn force_curve_command(mut args: ForceCurveArgs) -> Result<()> {
+    // `--out -`: standard output, as without the flag
+    args.out = crate::output::stdout_dash("--out", args.out.take(), args.json)?;
     // every output checked before the work
     let plot = PlotTarget::new(args.plot.as_deref())?;
     let [svg, png] = plot_files(&plot);

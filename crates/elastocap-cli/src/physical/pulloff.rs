@@ -78,7 +78,7 @@ pub struct SweepArgs {
     #[arg(long = "step", value_name = "H", allow_hyphen_values = true,
           value_parser = parse_step)]
     step: Option<f64>,
-    /// Write the CSV here (default: standard output).
+    /// Write the CSV here (default, or `-`: standard output).
     #[arg(long, value_name = "FILE.csv")]
     out: Option<PathBuf>,
     /// Overwrite existing output files.
@@ -167,7 +167,9 @@ pub fn pulloff(args: PulloffArgs) -> Result<()> {
 }
 
 /// `pulloff-sweep`.
-pub fn sweep(args: SweepArgs) -> Result<()> {
+pub fn sweep(mut args: SweepArgs) -> Result<()> {
+    // `--out -`: standard output, as without the flag
+    args.out = crate::output::stdout_dash("--out", args.out.take(), false)?;
     let (lo, hi) = elastocap::physical::OMEGA_RANGE;
     for (flag, w) in [
         ("--omega-min", args.omega_min),
