@@ -48,11 +48,15 @@
 //! a product `B D Bᵀ` of an `n × N` table of `J₀` ([`bessel_j0`]). This is what is implemented;
 //! the Abel form (with `ℒ` and no Bessel function) is the independent check of the tests
 //! (`tests/layer_axisymmetric.rs`), together with Hankel quadrature of analytic transforms.
-//! The rule has `N = 48⌈q_max R/(30T)⌉ ≈ 45 R/T` nodes (at least 1344; `R` the largest radius,
-//! `q_max` = 28 where `q⁴e^{−2q}` is below 2e-18): the integrand oscillates with frequency
-//! `(r + s)/T`, and 48-point panels take a phase of 60 each. Building the weights costs `n N`
-//! Bessel functions and `n² N/2` multiply-adds (module tests: ~50 ms for `n = 250` on the grid
-//! of a layer, `R/T ≈ 35`).
+//! The rule has `N = 48⌈q_max R/(45T)⌉ ≈ 27 R/T` nodes (at least 1200; `R` the largest radius,
+//! `q_max` = 25 where `q⁴e^{−2q}` is below 1e-16): the integrand oscillates with frequency
+//! `(r + s)/T`, and 48-point panels take a phase of 90 each. Building the weights costs `n N`
+//! Bessel functions and `n² N/2` multiply-adds (module tests: ~10 ms for `n = 250` on the grid
+//! of a layer, `R/T ≈ 35`). Both constants keep a margin that was measured: the pair kernel at
+//! 5400 pairs (six layers, T = 0.1, 1, 10, radii to 60T, the rule sized to the pair, the
+//! tightest case) is the same as with half phases of 20 and `q_max` = 34 to the rounding of the
+//! sums (≤ 5e-14 of the largest value on the incompressible layer, 4e-15 on the others) for half
+//! phases up to 55 and `q_max` down to 22; it departs at 65 (1e-11) and at 20 (1e-14).
 //!
 //! **Accuracy** (`tests/layer_axisymmetric.rs`): against Hankel quadrature of closed-form
 //! transforms and against the Abel form, 1e-15 … 5e-13 of `max|Σ_R|` for T ∈ {0.1, 1, 10, 1000}
@@ -87,18 +91,18 @@ use crate::model::layer::{gauss_legendre, Base, LayerResponse};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-/// Upper end of the rule in `q = kT`: `P(q) − q` decays like `q³e^{−2q}` (below 1e-18 of its
-/// scale here, `q⁴e^{−2q}` below 2e-18).
-pub const Q_MAX: f64 = 28.0;
+/// Upper end of the rule in `q = kT`: `P(q) − q` decays like `q³e^{−2q}` (`q⁴e^{−2q}` is below
+/// 1e-16 here; measured: the kernel is unchanged to rounding from 22 on, module docs).
+pub const Q_MAX: f64 = 25.0;
 
 /// Gauss–Legendre points per panel of the rule in `q`.
 const PANEL_POINTS: usize = 48;
 
 /// The half phase `(r + s) Δq/(2T)` of the oscillation on one panel of the rule in `q`: 48-point
-/// Gauss–Legendre integrates `cos(ω x)` on `[−1, 1]` with an error `~J₉₆(ω)`, below 1e-26 for
-/// `ω ≤ 40` (Debye: `J_ν(ν sech α) ~ e^{−ν(α − tanh α)}`); 30 leaves a margin for the smooth
-/// factor.
-const PANEL_PHASE: f64 = 30.0;
+/// Gauss–Legendre integrates `cos(ω x)` on `[−1, 1]` with an error `~J₉₆(ω)`, about 1e-21 at
+/// `ω = 45` (Debye: `J_ν(ν sech α) ~ e^{−ν(α − tanh α)}`), which leaves a margin for the smooth
+/// factor (measured: the kernel is unchanged to rounding up to 55, module docs).
+const PANEL_PHASE: f64 = 45.0;
 
 /// The step from which a grid's rule is the relaxed one ([`RELAXED_Q_MAX`],
 /// `RELAXED_PANEL_PHASE`): at steps ≥ 0.35 the sinc discretisation's own error is ~1e-7 or
@@ -701,12 +705,20 @@ impl AxisymmetricLayer {
     /// The rule in `q` for radii (of nodes and of evaluation points) up to `reach`; `relaxed`:
     /// the cheaper rule of the coarse steps ([`RELAXED_RULE_STEP`]).
     fn rule(&self, reach: f64, relaxed: bool) -> Rule {
-        let reach = reach.max(1.0);
         let (q_max, phase) = if relaxed {
             (RELAXED_Q_MAX, RELAXED_PANEL_PHASE)
         } else {
             (Q_MAX, PANEL_PHASE)
         };
+        let mut rule = self.rule_with(reach, q_max, phase);
+        rule.relaxed = relaxed;
+        rule
+    }
+
+    /// The rule up to `q_max` with half phases `phase` per panel (panels no wider than
+    /// [`PANEL_MAX`]), for radii up to `reach`.
+    fn rule_with(&self, reach: f64, q_max: f64, phase: f64) -> Rule {
+        let reach = reach.max(1.0);
         let width = (phase * self.thickness / reach).min(PANEL_MAX);
         let panels = (q_max / width).ceil() as usize;
         let h = q_max / panels as f64;
@@ -724,7 +736,7 @@ impl AxisymmetricLayer {
             q,
             w,
             reach,
-            relaxed,
+            relaxed: false,
         }
     }
 
@@ -790,7 +802,11 @@ impl AxisymmetricLayer {
             )));
         }
         let largest = nodes.iter().fold(1.0f64, |m, &s| m.max(s));
-        let rule = self.rule(largest.max(reach), relaxed);
+        Ok(self.discretise_on(nodes, weights, self.rule(largest.max(reach), relaxed)))
+    }
+
+    /// [`Self::discretise_with`] on a given rule (nodes and weights checked by the caller).
+    fn discretise_on(&self, nodes: &[f64], weights: &[f64], rule: Rule) -> Discretisation {
         let basis = self.basis_table(&rule, nodes);
         let a = basis
             .chunks_exact(rule.q.len().max(1))
@@ -808,7 +824,7 @@ impl AxisymmetricLayer {
                 }
             })
             .collect();
-        Ok(Discretisation {
+        Discretisation {
             layer: *self,
             rule,
             nodes: nodes.to_vec(),
@@ -816,7 +832,7 @@ impl AxisymmetricLayer {
             basis,
             a,
             contact,
-        })
+        }
     }
 
     /// [`Self::discretise`] on the solver's sinc grid: nodes `r_k = 1 + ξ_k`, trapezoidal
@@ -1501,6 +1517,51 @@ mod tests {
         );
     }
 
+    /// The rule's two constants against a finer rule (half phases of 20 instead of
+    /// [`PANEL_PHASE`], `q_max` = 34 instead of [`Q_MAX`]): the same operator to the rounding of
+    /// its sums, on six layers from T = 0.01 to 1000 with nodes reaching 50T. Fails with half
+    /// phases of 65 (checked: 1e-11 of the largest pair kernel) or `q_max` = 20.
+    #[test]
+    fn rule_is_the_finer_rule_to_rounding() {
+        let mut worst = 0.0f64;
+        for &(nu, base) in &[
+            (0.0, Base::Bonded),
+            (0.3, Base::Bonded),
+            (0.49, Base::Bonded),
+            (0.5, Base::Bonded),
+            (0.5, Base::Sliding),
+            (0.0, Base::Sliding),
+        ] {
+            for &t in &[0.01, 0.1, 1.0, 10.0, 1000.0] {
+                let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
+                let reach = 1.0 + 50.0 * t;
+                let nodes = spread_nodes(reach);
+                let weights = vec![1.0; nodes.len()];
+                let ours = layer.discretise(&nodes, &weights, reach).unwrap();
+                let finer =
+                    layer.discretise_on(&nodes, &weights, layer.rule_with(reach, 34.0, 20.0));
+                assert!(ours.rule_len() < finer.rule_len());
+                let (err, scale) = largest_difference(&ours.node_weights(), &finer.node_weights());
+                // the rounding of two sums of different lengths: measured up to 1.3e-14 of the
+                // largest entry (9.8e-14 on the incompressible layer at T = 0.01, see
+                // `rule_is_converged`), the same with the earlier constants (half phases of 30,
+                // q_max = 28: 1.2e-14 and 9.8e-14); half phases of 65 give 2.5e-11, q_max = 20
+                // gives 2e-14 … 1.3e-13
+                let tol = if layer.conserves_volume() {
+                    2e-13
+                } else {
+                    2e-14
+                };
+                worst = worst.max(err / scale);
+                assert!(
+                    err < tol * scale,
+                    "nu {nu} {base} T {t}: {err:.2e} of {scale:.2e}"
+                );
+            }
+        }
+        eprintln!("rule against the finer rule: worst {worst:.2e} of the largest entry");
+    }
+
     #[test]
     fn rule_is_converged() {
         for &(nu, base) in &[
@@ -1523,11 +1584,16 @@ mod tests {
                 // the incompressible layer's sums have terms up to `|W| ~ (3/2)/q` near q = 0:
                 // their rounding, 2e-14 of the largest entry at T = 0.1 whatever the rule
                 // (measured 4.7e-10, 5.3e-10, 5.6e-10 of 2.6e4 with panels of width ≤ 0.5 or 1
-                // and half phases 15 or 30), is the floor there
+                // and half phases 15 or 30), is the floor there. On the other layers the two
+                // rules' sums round differently by up to 6.4e-15 of the largest entry with half
+                // phases of 30 and q_max = 28, 1.1e-14 with the present 45 and 25 (T = 1000;
+                // 2.3e-14 incompressible with either): the rounding, not the rule, since either
+                // set of constants is ~1.3e-14 from a much finer rule
+                // (`rule_is_the_finer_rule_to_rounding`); the bound keeps a margin of 2
                 let tol = if layer.conserves_volume() {
                     5e-14
                 } else {
-                    1e-14
+                    2e-14
                 };
                 assert!(
                     err < tol * scale,
