@@ -231,6 +231,31 @@ const SERIES_LEN: usize = 14;
 /// first term left out, `a_{10}/130^{10}`, is 8e-20.
 const HANKEL_LEN: usize = 5;
 
+/// Terms of Hankel's `P₀`, `Q₀` kept by the rows of the rule ([`j0_row_panels`]) on panels
+/// whose arguments start at [`HANKEL_PANEL_START`] or beyond: the error of the series to `k`
+/// terms of each, against mpmath's `J₀` and `Y₀`, is below 3e-17 of the envelope for
+/// `x ≥ 25, 30, 40, 60, 130` with `k = 9, 8, 7, 6, 5` ([`hankel_terms`]).
+const HANKEL_PANEL_LEN: usize = 9;
+
+/// The smallest argument of a panel that takes Hankel's expansion in [`j0_row_panels`].
+const HANKEL_PANEL_START: f64 = 25.0;
+
+/// Terms of Hankel's expansion for arguments from `x` on (`x ≥` [`HANKEL_PANEL_START`]; see
+/// [`HANKEL_PANEL_LEN`]).
+fn hankel_terms(x: f64) -> usize {
+    if x > CHEBYSHEV_END {
+        HANKEL_LEN
+    } else if x >= 60.0 {
+        6
+    } else if x >= 40.0 {
+        7
+    } else if x >= 30.0 {
+        8
+    } else {
+        HANKEL_PANEL_LEN
+    }
+}
+
 /// `π/4` in three parts of 33, 33 and 53 bits (`π/4 − Σ ≈ −5e-38`): `m·PIO4_HI` and `m·PIO4_MID`
 /// are exact for integers `m < 2^20`, so `x − m π/4` is reduced without cancellation error.
 const PIO4_HI: f64 = 0.785_398_163_367_062_8; // 0x3fe921fb54400000
@@ -246,6 +271,8 @@ struct J0Tables {
     chebyshev: Vec<[f64; CHEBYSHEV_LEN]>,
     /// `(−1)^k a_{2k}` and `−(−1)^k a_{2k+1}`: `P₀ = Σ p_k y^k`, `Q₀ = Σ q_k y^k / x`, `y = x^{−2}`.
     hankel: ([f64; HANKEL_LEN], [f64; HANKEL_LEN]),
+    /// The same to [`HANKEL_PANEL_LEN`] terms ([`j0_row_panels`] from `x ≥ 25`).
+    hankel_panel: ([f64; HANKEL_PANEL_LEN], [f64; HANKEL_PANEL_LEN]),
 }
 
 /// Sample points per Chebyshev piece: four times the coefficients kept, so that the discrete
@@ -326,9 +353,9 @@ fn j0_tables() -> &'static J0Tables {
                 monomial
             })
             .collect();
-        let (mut p, mut q) = ([0.0; HANKEL_LEN], [0.0; HANKEL_LEN]);
+        let (mut p, mut q) = ([0.0; HANKEL_PANEL_LEN], [0.0; HANKEL_PANEL_LEN]);
         let mut a = 1.0f64;
-        for k in 0..2 * HANKEL_LEN {
+        for k in 0..2 * HANKEL_PANEL_LEN {
             if k > 0 {
                 let odd = (2 * k - 1) as f64;
                 a *= odd * odd / (8.0 * k as f64);
@@ -340,10 +367,13 @@ fn j0_tables() -> &'static J0Tables {
                 q[k / 2] = -sign * a;
             }
         }
+        let first =
+            |c: &[f64; HANKEL_PANEL_LEN]| -> [f64; HANKEL_LEN] { std::array::from_fn(|k| c[k]) };
         J0Tables {
             series,
             chebyshev,
-            hankel: (p, q),
+            hankel: (first(&p), first(&q)),
+            hankel_panel: (p, q),
         }
     })
 }
@@ -583,6 +613,111 @@ fn j0_row_lanes(tables: &J0Tables, q: &[f64], s: f64, t: f64, minus_one: bool, o
     }));
 }
 
+/// Appends `J₀(q_i s/T)` (or `J₀ − 1`) at the nodes of `rule` to `out`. A panel whose
+/// arguments all lie beyond [`HANKEL_PANEL_START`] takes Hankel's expansion (to
+/// [`hankel_terms`] terms, 5 beyond 130 as [`bessel_j0`], up to 9 from 25) with its phase by
+/// angle addition: on panel `p` the arguments are `x = A_p + B g_k` (`g_k` the Gauss–Legendre nodes
+/// on `[−1, 1]`, `B = h s/(2T)` the row's half panel phase, `A_p` the panel's centre times
+/// `s/T`), so `cos(x − π/4)` and `sin(x − π/4)` are `cos(A_p − π/4)`, `sin(A_p − π/4)` (one
+/// reduction per panel) rotated by `cos(B g_k)`, `sin(B g_k)` (48 per row), and `1/x`,
+/// `√(2/(πx))` are the rule's `1/q_i`, `√(2/(π q_i))` times `T/s`, `√(T/s)`: no reduction,
+/// division or square root per entry. The values differ from [`j0_with`] at `x` by the
+/// rounding of the phase, `~ε x` times the envelope, as `x = q_i s/T` itself is rounded, and
+/// below 130 by the error of `j0_with`'s Chebyshev pieces (`panel_rows_match_the_scalar_forms`).
+/// The other panels are [`j0_row`]'s lanes, bit for bit.
+fn j0_row_panels(
+    tables: &J0Tables,
+    rule: &Rule,
+    s: f64,
+    t: f64,
+    minus_one: bool,
+    out: &mut Vec<f64>,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above)
+        unsafe { j0_row_panels_avx2(tables, rule, s, t, minus_one, out) };
+        return;
+    }
+    j0_row_panels_body(tables, rule, s, t, minus_one, out);
+}
+
+/// [`j0_row_panels_body`] compiled for AVX2 (none fused: the baseline build's values).
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn j0_row_panels_avx2(
+    tables: &J0Tables,
+    rule: &Rule,
+    s: f64,
+    t: f64,
+    minus_one: bool,
+    out: &mut Vec<f64>,
+) {
+    j0_row_panels_body(tables, rule, s, t, minus_one, out);
+}
+
+/// The body of [`j0_row_panels`].
+#[inline(always)]
+fn j0_row_panels_body(
+    tables: &J0Tables,
+    rule: &Rule,
+    s: f64,
+    t: f64,
+    minus_one: bool,
+    out: &mut Vec<f64>,
+) {
+    let nodes = panel_rule();
+    let half_phase = 0.5 * rule.width * s / t;
+    let (ratio, root) = (t / s, (t / s).sqrt());
+    // cos(B g_k), sin(B g_k), formed for the first Hankel panel of the row
+    let mut rotation: Option<[(f64, f64); PANEL_POINTS]> = None;
+    for (p, q) in rule.q.chunks_exact(PANEL_POINTS).enumerate() {
+        // the panel's smallest argument (the Gauss–Legendre nodes run from +1 to −1)
+        let start = q[0].min(q[PANEL_POINTS - 1]) * s / t;
+        if start < HANKEL_PANEL_START {
+            j0_row_lanes(tables, q, s, t, minus_one, out);
+            continue;
+        }
+        let terms = hankel_terms(start);
+        let (hp, hq) = (
+            &tables.hankel_panel.0[..terms],
+            &tables.hankel_panel.1[..terms],
+        );
+        let turn = rotation.get_or_insert_with(|| {
+            std::array::from_fn(|k| {
+                let (sin, cos) = (half_phase * nodes[k].0).sin_cos();
+                (cos, sin)
+            })
+        });
+        let centre = (p as f64 + 0.5) * rule.width * s / t;
+        let (ca, sa) = cos_sin_shifted(centre);
+        let range = p * PANEL_POINTS..(p + 1) * PANEL_POINTS;
+        let (inverse, amplitude) = (&rule.inverse[range.clone()], &rule.amplitude[range]);
+        let inv: [f64; PANEL_POINTS] = std::array::from_fn(|k| inverse[k] * ratio);
+        let y: [f64; PANEL_POINTS] = std::array::from_fn(|k| inv[k] * inv[k]);
+        // Horner term by term across the panel (the inner loop over the 48 entries vectorises)
+        let (mut pk, mut qk) = ([hp[terms - 1]; PANEL_POINTS], [hq[terms - 1]; PANEL_POINTS]);
+        for j in (0..terms - 1).rev() {
+            for k in 0..PANEL_POINTS {
+                pk[k] = pk[k] * y[k] + hp[j];
+                qk[k] = qk[k] * y[k] + hq[j];
+            }
+        }
+        let mut values = [0.0; PANEL_POINTS];
+        for k in 0..PANEL_POINTS {
+            let (cb, sb) = turn[k];
+            let c = ca * cb - sa * sb;
+            let sn = sa * cb + ca * sb;
+            let v = amplitude[k] * root * (pk[k] * c - qk[k] * inv[k] * sn);
+            values[k] = if minus_one { v - 1.0 } else { v };
+        }
+        out.extend_from_slice(&values);
+    }
+}
+
 /// `J₀` at every `q_i s/T` (`j0_row`; for the module's tests and benchmarks).
 pub fn bessel_j0_row(q: &[f64], s: f64, t: f64, minus_one: bool) -> Vec<f64> {
     let mut out = Vec::with_capacity(q.len());
@@ -665,6 +800,12 @@ pub fn gauss_legendre_panels(a: f64, b: f64, width: f64) -> (Vec<f64>, Vec<f64>)
 struct Rule {
     q: Vec<f64>,
     w: Vec<f64>,
+    /// The width of its panels (`PANEL_POINTS` nodes each, from `q = 0`).
+    width: f64,
+    /// `1/q_i` and `√(2/(π q_i))`: Hankel's expansion at `x = q_i r/T` from per-row factors
+    /// ([`j0_row_panels`]).
+    inverse: Vec<f64>,
+    amplitude: Vec<f64>,
     reach: f64,
     /// The relaxed rule ([`RELAXED_RULE_STEP`]).
     relaxed: bool,
@@ -732,9 +873,17 @@ impl AxisymmetricLayer {
                 w.push(0.5 * h * wt * self.response.stiffness_excess(qi) * qi);
             }
         }
+        let inverse = q.iter().map(|&qi| 1.0 / qi).collect();
+        let amplitude = q
+            .iter()
+            .map(|&qi| (std::f64::consts::FRAC_2_PI / qi).sqrt())
+            .collect();
         Rule {
             q,
             w,
+            width: h,
+            inverse,
+            amplitude,
             reach,
             relaxed: false,
         }
@@ -812,18 +961,18 @@ impl AxisymmetricLayer {
             .chunks_exact(rule.q.len().max(1))
             .map(|row| dot(row, &rule.w))
             .collect();
-        let contact = rule
+        let (contact, moment) = rule
             .q
             .iter()
             .map(|&q| {
                 let [j1x, j2x2, j1x_m, j2x2_m] = bessel_contact_factors(q / self.thickness);
                 if self.conserves_volume() {
-                    (j1x_m, j2x2_m)
+                    ((j1x_m, j2x2_m), j1x)
                 } else {
-                    (j1x, j2x2)
+                    ((j1x, j2x2), j1x)
                 }
             })
-            .collect();
+            .unzip();
         Discretisation {
             layer: *self,
             rule,
@@ -832,6 +981,7 @@ impl AxisymmetricLayer {
             basis,
             a,
             contact,
+            moment,
         }
     }
 
@@ -853,7 +1003,7 @@ impl AxisymmetricLayer {
         let tables = j0_tables();
         let mut table = Vec::with_capacity(radii.len() * rule.q.len());
         for &s in radii {
-            j0_row(tables, &rule.q, s, t, self.conserves_volume(), &mut table);
+            j0_row_panels(tables, rule, s, t, self.conserves_volume(), &mut table);
         }
         table
     }
@@ -915,6 +1065,8 @@ pub struct Discretisation {
     /// (`J₁(k)/k`, `J₂(k)/k²`, less `1/2`, `1/8` on the incompressible layer, where the kernel
     /// acts on `Ĥ − V`).
     contact: Vec<(f64, f64)>,
+    /// `J₁(k)/k` at each node of the rule (`∫_0^1 J₀(kr) r dr`, [`Self::moment_weights`]).
+    moment: Vec<f64>,
 }
 
 impl Discretisation {
@@ -1022,12 +1174,16 @@ impl Discretisation {
         }
         let t = self.layer.thickness;
         let nq = self.rule_len();
-        let b: Vec<f64> = self
-            .rule
-            .q
-            .iter()
-            .map(|&q| self.layer.basis(q * r / t))
-            .collect();
+        // the same form of the basis as the nodes' rows (`basis_table`)
+        let mut b = Vec::with_capacity(nq);
+        j0_row_panels(
+            j0_tables(),
+            &self.rule,
+            r,
+            t,
+            self.layer.conserves_volume(),
+            &mut b,
+        );
         let scaled: Vec<f64> = b.iter().zip(&self.rule.w).map(|(b, w)| b * w).collect();
         let inc = self.layer.conserves_volume();
         let scale = self.scale();
@@ -1089,14 +1245,7 @@ impl Discretisation {
     /// The weights of the moment `∫_0^1 Σ_R(r) r dr` (the layer's part of the load of a
     /// sphere): `weights_of` with `∫_0^1 J₀(kr) r dr = J₁(k)/k`.
     pub fn moment_weights(&self) -> PointWeights {
-        let t = self.layer.thickness;
-        let g: Vec<f64> = self
-            .rule
-            .q
-            .iter()
-            .map(|&q| bessel_contact_factors(q / t)[0])
-            .collect();
-        self.weights_of(&g)
+        self.weights_of(&self.moment)
     }
 
     /// The transform of a displacement on the rule, premultiplied by the weights:
@@ -1456,6 +1605,64 @@ mod tests {
             .iter()
             .zip(&row)
             .all(|(&x, &v)| v.to_bits() == j0_with(tables, x).to_bits()));
+    }
+
+    /// The rows of the rule ([`j0_row_panels`]) against the scalar forms at `x = q_i s/T`: bit
+    /// for bit on the panels below [`CHEBYSHEV_END`], within the rounding of the phase beyond
+    /// (`ε x` times the envelope `√(2/(πx))`, as `x` itself is rounded), for rules of both
+    /// kinds and every reach, rows from inside the contact to the reach.
+    #[test]
+    fn panel_rows_match_the_scalar_forms() {
+        let tables = j0_tables();
+        let (mut worst, mut worst_fit, mut hankel) = (0.0f64, 0.0f64, 0usize);
+        for &t in &[0.01, 0.1, 1.0, 10.0, 1000.0] {
+            let layer = AxisymmetricLayer::new(t, 0.3, Base::Bonded).unwrap();
+            for &(reach, relaxed) in &[
+                (1.0 + 50.0 * t, false),
+                (1.0 + 50.0 * t, true),
+                (3.0, false),
+            ] {
+                let rule = layer.rule(reach, relaxed);
+                for i in 0..=40 {
+                    let s = 0.05 + (reach - 0.05) * (i as f64 / 40.0).powi(2);
+                    for minus_one in [false, true] {
+                        let mut row = Vec::new();
+                        j0_row_panels(tables, &rule, s, t, minus_one, &mut row);
+                        assert_eq!(row.len(), rule.q.len());
+                        for (k, (&q, &v)) in rule.q.iter().zip(&row).enumerate() {
+                            let x = q * s / t;
+                            let w = if minus_one {
+                                j0_minus_1_with(tables, x)
+                            } else {
+                                j0_with(tables, x)
+                            };
+                            let panel = k - k % PANEL_POINTS;
+                            let first = rule.q[panel].min(rule.q[panel + PANEL_POINTS - 1]) * s / t;
+                            if first < HANKEL_PANEL_START {
+                                assert_eq!(v.to_bits(), w.to_bits(), "x = {x}");
+                            } else {
+                                hankel += 1;
+                                let envelope = (std::f64::consts::FRAC_2_PI / x).sqrt();
+                                // the phase's rounding, and where `j0_with` takes the Chebyshev
+                                // pieces (x ≤ 130) their fit's error, ≲ 2e-16 of the envelope
+                                let fit = if x <= CHEBYSHEV_END { 4e-16 } else { 0.0 };
+                                let r = (v - w).abs() / ((f64::EPSILON * x + fit) * envelope);
+                                worst = worst.max(r);
+                                if x <= CHEBYSHEV_END {
+                                    worst_fit = worst_fit.max((v - w).abs() / envelope);
+                                }
+                                assert!(r <= 4.0, "x = {x}: {v:e} against {w:e} ({r:.2})");
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        eprintln!(
+            "panel rows: {hankel} Hankel entries, worst {worst:.3} of (ε x + fit) times the \
+             envelope; against the Chebyshev pieces {worst_fit:.2e} of the envelope"
+        );
+        assert!(hankel > 100_000, "{hankel}");
     }
 
     /// 40 radii from 1 to `reach`, denser near 1 (the rule tests' node set).
