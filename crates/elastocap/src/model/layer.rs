@@ -26,6 +26,7 @@
 //! `w = 0` from the Fourier integral and given by the pole series beyond.
 
 use crate::error::{Error, Result};
+use crate::numerics::avx2_dispatch;
 use num_complex::Complex64;
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -311,6 +312,16 @@ pub(crate) fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
+avx2_dispatch! {
+    /// [`LayerResponse::kernel0_sums`] (AVX2 where the CPU has it, the baseline build's values).
+    fn kernel0_sums(
+        response: &LayerResponse,
+        a: &[f64],
+        b: &[f64],
+        out: &mut [f64],
+    ) => LayerResponse::kernel0_sums_lanes
+}
+
 /// The surface response of a layer on a rigid base, for one `(ν, base)`: the multiplier and the
 /// kernels `ℒ_n`, built once per `(ν, base)` ([`LayerResponse::get`]).
 #[derive(Debug)]
@@ -443,24 +454,7 @@ impl LayerResponse {
     /// lane is that of `Panel::eval`: a table shorter than `PANEL_NODES` is padded with
     /// leading zeros, which keep its recurrence at exactly 0 until its first coefficient.
     pub fn kernel0_sums(&self, a: &[f64], b: &[f64], out: &mut [f64]) {
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (checked just above)
-            unsafe { self.kernel0_sums_avx2(a, b, out) };
-            return;
-        }
-        self.kernel0_sums_lanes(a, b, out);
-    }
-
-    /// [`Self::kernel0_sums_lanes`] compiled for AVX2 (the same operations, none fused: the
-    /// same values as the baseline build).
-    ///
-    /// # Safety
-    /// The CPU must support AVX2.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn kernel0_sums_avx2(&self, a: &[f64], b: &[f64], out: &mut [f64]) {
-        self.kernel0_sums_lanes(a, b, out);
+        kernel0_sums(self, a, b, out);
     }
 
     /// The body of [`Self::kernel0_sums`].

@@ -88,6 +88,7 @@
 use crate::error::{Error, Result};
 use crate::mesh::Grid;
 use crate::model::layer::{gauss_legendre, Base, LayerResponse};
+use crate::numerics::avx2_dispatch;
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
@@ -565,34 +566,17 @@ fn j0_lanes(tables: &J0Tables, x: &[f64; LANES], minus_one: bool) -> [f64; LANES
     }
 }
 
-/// Appends `J₀(q_i s/T)` (or `J₀ − 1`) for every `q_i` to `out`: [`j0_lanes`] on groups of
-/// consecutive arguments, the scalar form on the rest (bit-identical to it throughout).
-fn j0_row(tables: &J0Tables, q: &[f64], s: f64, t: f64, minus_one: bool, out: &mut Vec<f64>) {
-    #[cfg(target_arch = "x86_64")]
-    if std::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2 (checked just above)
-        unsafe { j0_row_avx2(tables, q, s, t, minus_one, out) };
-        return;
-    }
-    j0_row_lanes(tables, q, s, t, minus_one, out);
-}
-
-/// [`j0_row_lanes`] compiled for AVX2 (four-wide lanes; the same operations, none fused, so the
-/// same values as the baseline build).
-///
-/// # Safety
-/// The CPU must support AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn j0_row_avx2(
-    tables: &J0Tables,
-    q: &[f64],
-    s: f64,
-    t: f64,
-    minus_one: bool,
-    out: &mut Vec<f64>,
-) {
-    j0_row_lanes(tables, q, s, t, minus_one, out);
+avx2_dispatch! {
+    /// Appends `J₀(q_i s/T)` (or `J₀ − 1`) for every `q_i` to `out`: [`j0_lanes`] on groups of
+    /// consecutive arguments, the scalar form on the rest (bit-identical to it throughout).
+    fn j0_row(
+        tables: &J0Tables,
+        q: &[f64],
+        s: f64,
+        t: f64,
+        minus_one: bool,
+        out: &mut Vec<f64>,
+    ) => j0_row_lanes
 }
 
 /// The body of [`j0_row`].
@@ -613,50 +597,27 @@ fn j0_row_lanes(tables: &J0Tables, q: &[f64], s: f64, t: f64, minus_one: bool, o
     }));
 }
 
-/// Appends `J₀(q_i s/T)` (or `J₀ − 1`) at the nodes of `rule` to `out`. A panel whose
-/// arguments all lie beyond [`HANKEL_PANEL_START`] takes Hankel's expansion (to
-/// [`hankel_terms`] terms, 5 beyond 130 as [`bessel_j0`], up to 9 from 25) with its phase by
-/// angle addition: on panel `p` the arguments are `x = A_p + B g_k` (`g_k` the Gauss–Legendre nodes
-/// on `[−1, 1]`, `B = h s/(2T)` the row's half panel phase, `A_p` the panel's centre times
-/// `s/T`), so `cos(x − π/4)` and `sin(x − π/4)` are `cos(A_p − π/4)`, `sin(A_p − π/4)` (one
-/// reduction per panel) rotated by `cos(B g_k)`, `sin(B g_k)` (48 per row), and `1/x`,
-/// `√(2/(πx))` are the rule's `1/q_i`, `√(2/(π q_i))` times `T/s`, `√(T/s)`: no reduction,
-/// division or square root per entry. The values differ from [`j0_with`] at `x` by the
-/// rounding of the phase, `~ε x` times the envelope, as `x = q_i s/T` itself is rounded, and
-/// below 130 by the error of `j0_with`'s Chebyshev pieces (`panel_rows_match_the_scalar_forms`).
-/// The other panels are [`j0_row`]'s lanes, bit for bit.
-fn j0_row_panels(
-    tables: &J0Tables,
-    rule: &Rule,
-    s: f64,
-    t: f64,
-    minus_one: bool,
-    out: &mut Vec<f64>,
-) {
-    #[cfg(target_arch = "x86_64")]
-    if std::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2 (checked just above)
-        unsafe { j0_row_panels_avx2(tables, rule, s, t, minus_one, out) };
-        return;
-    }
-    j0_row_panels_body(tables, rule, s, t, minus_one, out);
-}
-
-/// [`j0_row_panels_body`] compiled for AVX2 (none fused: the baseline build's values).
-///
-/// # Safety
-/// The CPU must support AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn j0_row_panels_avx2(
-    tables: &J0Tables,
-    rule: &Rule,
-    s: f64,
-    t: f64,
-    minus_one: bool,
-    out: &mut Vec<f64>,
-) {
-    j0_row_panels_body(tables, rule, s, t, minus_one, out);
+avx2_dispatch! {
+    /// Appends `J₀(q_i s/T)` (or `J₀ − 1`) at the nodes of `rule` to `out`. A panel whose
+    /// arguments all lie beyond [`HANKEL_PANEL_START`] takes Hankel's expansion (to
+    /// [`hankel_terms`] terms, 5 beyond 130 as [`bessel_j0`], up to 9 from 25) with its phase by
+    /// angle addition: on panel `p` the arguments are `x = A_p + B g_k` (`g_k` the Gauss–Legendre nodes
+    /// on `[−1, 1]`, `B = h s/(2T)` the row's half panel phase, `A_p` the panel's centre times
+    /// `s/T`), so `cos(x − π/4)` and `sin(x − π/4)` are `cos(A_p − π/4)`, `sin(A_p − π/4)` (one
+    /// reduction per panel) rotated by `cos(B g_k)`, `sin(B g_k)` (48 per row), and `1/x`,
+    /// `√(2/(πx))` are the rule's `1/q_i`, `√(2/(π q_i))` times `T/s`, `√(T/s)`: no reduction,
+    /// division or square root per entry. The values differ from [`j0_with`] at `x` by the
+    /// rounding of the phase, `~ε x` times the envelope, as `x = q_i s/T` itself is rounded, and
+    /// below 130 by the error of `j0_with`'s Chebyshev pieces (`panel_rows_match_the_scalar_forms`).
+    /// The other panels are [`j0_row`]'s lanes, bit for bit.
+    fn j0_row_panels(
+        tables: &J0Tables,
+        rule: &Rule,
+        s: f64,
+        t: f64,
+        minus_one: bool,
+        out: &mut Vec<f64>,
+    ) => j0_row_panels_body
 }
 
 /// The body of [`j0_row_panels`].

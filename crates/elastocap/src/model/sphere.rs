@@ -26,6 +26,7 @@
 use crate::elliptic::{log_split, LogSplit};
 use crate::kernel::{log_gap_weight, sum_and_difference, Abscissa, SincTables};
 use crate::mesh::Grid;
+use crate::numerics::avx2_dispatch;
 use crate::problem::{Geometry, LoadFunctional, SurfaceDisplacement};
 use std::f64::consts::PI;
 
@@ -406,28 +407,7 @@ impl Geometry for Sphere {
     /// `{j, k}` (see `remainder_split`); the numbers are those of [`Self::kernel_weights`]
     /// (for `k < j` with `s` formed as for `(k, j)`).
     fn node_kernel_weights(&self, grid: &Grid, tables: &SincTables, w: &mut [f64], v: &mut [f64]) {
-        let n = grid.len();
-        let h = grid.step;
-        for j in 0..n {
-            let at = Abscissa::node(grid, j);
-            let x = 1.0 + grid.gap[j];
-            for k in j..n {
-                let (s, d) = sum_and_difference(grid, &at, k); // T_k + X_j, T_k − X_j
-                let ln_s = s.ln();
-                let t = 1.0 + grid.gap[k];
-                let split = remainder_split(x, t, -d, s);
-                let g = log_gap_weight(grid, tables, &at, k);
-                let wk = g + h * ln_s;
-                let (a, b) = remainder_from_split(&split, -d, s, ln_s);
-                w[j * n + k] = wk;
-                v[j * n + k] = (a * g + h * b) * grid.jacobian(k);
-                if k != j {
-                    let (a, b) = remainder_from_split(&split, d, s, ln_s);
-                    w[k * n + j] = wk;
-                    v[k * n + j] = (a * g + h * b) * grid.jacobian(j);
-                }
-            }
-        }
+        node_kernel_weights(grid, tables, w, v);
     }
 
     /// `Σ_c` and the moment at the nodes from the table of their remainders (see
@@ -453,6 +433,44 @@ impl Geometry for Sphere {
     /// `F = (3π/4) lim X² u(X)`.
     fn load_from_far_field(&self, x: f64, slope: f64) -> f64 {
         0.75 * PI * x * x * slope
+    }
+}
+
+avx2_dispatch! {
+    /// The body of [`Sphere`]'s `node_kernel_weights` (AVX2 where the CPU has it: its elliptic
+    /// splits run four-wide, bit for bit the baseline build's).
+    fn node_kernel_weights(
+        grid: &Grid,
+        tables: &SincTables,
+        w: &mut [f64],
+        v: &mut [f64],
+    ) => node_kernel_weights_body
+}
+
+/// The body of [`node_kernel_weights`].
+#[inline(always)]
+fn node_kernel_weights_body(grid: &Grid, tables: &SincTables, w: &mut [f64], v: &mut [f64]) {
+    let n = grid.len();
+    let h = grid.step;
+    for j in 0..n {
+        let at = Abscissa::node(grid, j);
+        let x = 1.0 + grid.gap[j];
+        for k in j..n {
+            let (s, d) = sum_and_difference(grid, &at, k); // T_k + X_j, T_k − X_j
+            let ln_s = s.ln();
+            let t = 1.0 + grid.gap[k];
+            let split = remainder_split(x, t, -d, s);
+            let g = log_gap_weight(grid, tables, &at, k);
+            let wk = g + h * ln_s;
+            let (a, b) = remainder_from_split(&split, -d, s, ln_s);
+            w[j * n + k] = wk;
+            v[j * n + k] = (a * g + h * b) * grid.jacobian(k);
+            if k != j {
+                let (a, b) = remainder_from_split(&split, d, s, ln_s);
+                w[k * n + j] = wk;
+                v[k * n + j] = (a * g + h * b) * grid.jacobian(j);
+            }
+        }
     }
 }
 
@@ -514,6 +532,45 @@ impl SurfaceDisplacement for Sphere {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The node-to-node weights (AVX2 where the CPU has it, their pairs' work shared) are
+    /// [`Geometry::kernel_weights`] (the baseline build, one pair at a time): bit for bit on
+    /// and above the diagonal, and below it within the rounding of `T_k + X_j` formed as
+    /// `T_j + X_k` (1e-14 of the column's largest weight), on the grids of five S.
+    #[test]
+    fn node_weights_are_the_pairwise_weights() {
+        for s in [1e-6, 1e-3, 1.0, 1e3, 1e6] {
+            let grid = Sphere.grid(s, &crate::mesh::GridOptions::default());
+            let n = grid.len();
+            let tables = SincTables::new(n);
+            let (mut w, mut v) = (vec![0.0; n * n], vec![0.0; n * n]);
+            Sphere.node_kernel_weights(&grid, &tables, &mut w, &mut v);
+            // below the diagonal: the rounding of `s`, amplified where `a g + h b` cancels,
+            // so relative to the largest weight of the column
+            let column =
+                |k: usize, m: &[f64]| (0..n).fold(0.0f64, |c, j| c.max(m[j * n + k].abs()));
+            for j in 0..n {
+                let at = Abscissa::node(&grid, j);
+                for k in 0..n {
+                    let (wk, vk) = Sphere.kernel_weights(&grid, &tables, &at, k);
+                    let (a, b) = (w[j * n + k], v[j * n + k]);
+                    if k >= j {
+                        assert_eq!(
+                            (a.to_bits(), b.to_bits()),
+                            (wk.to_bits(), vk.to_bits()),
+                            "S {s}: ({j}, {k})"
+                        );
+                    } else {
+                        let (cw, cv) = (column(k, &w), column(k, &v));
+                        assert!(
+                            (a - wk).abs() <= 1e-14 * cw && (b - vk).abs() <= 1e-14 * cv,
+                            "S {s}: ({j}, {k}) {a:e} {wk:e} {b:e} {vk:e}"
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn remainder_table_is_generated_and_matches_the_direct_rule() {

@@ -38,6 +38,7 @@ pub struct LogSplit {
 /// roles exchanged) and `K(m) = π b_K(m)`, `E(m) = π(b_K(m) − m b_E(m)/m)` (DLMF 19.12.1–2 with
 /// `b_K(m) = K(m)/π`, `b_E(m) = (K(m) − E(m))/π`), from which the parts at `m₁` follow exactly as
 /// from `K` and `E` themselves.
+#[inline]
 pub fn log_split(m: f64, m1: f64) -> LogSplit {
     if m1 <= 0.7 {
         return series(m1);
@@ -50,6 +51,7 @@ pub fn log_split(m: f64, m1: f64) -> LogSplit {
 
 /// `(K(m₁), E(m₁))` from the split `c` at `m` (the roles of `m` and `m₁` exchanged), for
 /// `m → 0` where `m₁ = 1 − m` rounds to 1 and `K(1) = ∞`.
+#[inline]
 fn complementary(c: &LogSplit, m: f64) -> (f64, f64) {
     let l = (16.0 / m).ln();
     (c.bk * l + c.ak, 1.0 + m * (c.be_over_m1 * l + c.ae_over_m1))
@@ -57,6 +59,7 @@ fn complementary(c: &LogSplit, m: f64) -> (f64, f64) {
 
 /// The split at `m₁` from `K(m)`, `E(m)` and `(K(m₁), E(m₁))`: `b_K = K(m₁)/π`,
 /// `b_E = (K(m₁) − E(m₁))/π`, and the analytic parts by subtraction.
+#[inline]
 fn from_complete(k: f64, e: f64, (kc, ec): (f64, f64), m1: f64) -> LogSplit {
     let l = (16.0 / m1).ln();
     let bk = kc / PI;
@@ -125,6 +128,7 @@ fn series_coefficients() -> &'static SeriesCoefficients {
 
 /// The series of the split at `0 ≤ x ≤ 0.72`: summed directly below [`DIRECT_MAX`], from the
 /// panel of [`taylor_panels`] that holds `x` beyond.
+#[inline]
 fn series(x: f64) -> LogSplit {
     if x < DIRECT_MAX {
         return series_direct(x);
@@ -164,6 +168,7 @@ struct TaylorPanel {
 }
 
 impl TaylorPanel {
+    #[inline]
     fn eval(&self, x: f64) -> LogSplit {
         let u = x - self.c;
         let mut acc = [0.0f64; 4];
@@ -241,6 +246,7 @@ fn power_series_coefficients() -> [Vec<f64>; 4] {
 }
 
 /// The series of the split, for `m₁ < 0.3`, summed term by term up to `m₁ⁿ < 1e-19`.
+#[inline]
 fn series_direct(m1: f64) -> LogSplit {
     let c = series_coefficients();
     let (mut bk, mut ak, mut be, mut ae) = (0.5, 0.0, 0.25, -0.25);

@@ -12,3 +12,33 @@ pub mod mesh;
 pub mod parallel;
 pub mod roots;
 pub mod special;
+
+/// `avx2_dispatch!(fn name(args…) => body)`: defines `name`, which runs `body` (an
+/// `#[inline(always)]` function of the same arguments) compiled for AVX2 where the CPU has it,
+/// chosen at run time, and the baseline build elsewhere. `target_feature` neither fuses nor
+/// reorders operations, so both builds give the same values bit for bit; the tests of each
+/// user check it on this machine's path.
+macro_rules! avx2_dispatch {
+    ($(#[$meta:meta])* $vis:vis fn $name:ident($($arg:ident: $ty:ty),* $(,)?) => $body:path) => {
+        $(#[$meta])*
+        $vis fn $name($($arg: $ty),*) {
+            #[cfg(target_arch = "x86_64")]
+            {
+                /// `body` compiled for AVX2.
+                ///
+                /// # Safety
+                /// The CPU must support AVX2.
+                #[target_feature(enable = "avx2")]
+                unsafe fn avx2($($arg: $ty),*) {
+                    $body($($arg),*)
+                }
+                if std::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the CPU has AVX2 (checked just above)
+                    return unsafe { avx2($($arg),*) };
+                }
+            }
+            $body($($arg),*)
+        }
+    };
+}
+pub(crate) use avx2_dispatch;
