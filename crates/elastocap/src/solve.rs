@@ -176,26 +176,45 @@ impl<G: Geometry> Response<G> {
             slope[j * n + j] += tension * kappa;
             any_slope |= kappa != 0.0;
         }
+        // the slope's edge terms Σ_k C_jk e_k, formed before the product scales the slope
+        let slope_edge: Vec<f64> = (0..n)
+            .map(|j| {
+                if any_slope {
+                    slope[j * n..(j + 1) * n]
+                        .iter()
+                        .zip(&edge_indicator)
+                        .map(|(c, e)| c * e)
+                        .sum()
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         if any_slope {
             // a dense product (faer). The far tails' entries are subnormal (below 2.2e-308),
             // which slows a blocked kernel down by orders of magnitude: both operands are scaled
-            // by powers of two (exact) so that their largest entries are ~2^500, the product is
-            // formed in the normal range and scaled back once
-            let scaled = |v: &[f64]| -> (Vec<f64>, i32) {
+            // in place by powers of two (exact) so that their largest entries are ~2^500, the
+            // product is formed in the normal range and scaled back once. The slope is not
+            // needed after; the integration matrix is scaled back (exact, as its exponent is
+            // never negative: its entries are weights of order h)
+            let scale = |v: &mut [f64], floor: i32| -> i32 {
                 let max = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
                 let e = if max > 0.0 {
-                    500 - max.log2().ceil() as i32
+                    (500 - max.log2().ceil() as i32).max(floor)
                 } else {
                     0
                 };
                 let f = 2f64.powi(e);
-                (v.iter().map(|x| x * f).collect(), e)
+                v.iter_mut().for_each(|x| *x *= f);
+                e
             };
-            let ((a, ea), (b, eb)) = (scaled(&slope), scaled(&integration));
+            let ea = scale(&mut slope, i32::MIN);
+            let eb = scale(&mut integration, 0);
             let mut product = vec![0.0; n * n];
-            crate::linalg::matmul_add(n, &mut product, &a, &b);
+            crate::linalg::matmul_add(n, &mut product, &slope, &integration);
             // 2^-(ea+eb) in two factors (each representable)
             let (fa, fb) = (2f64.powi(-ea), 2f64.powi(-eb));
+            integration.iter_mut().for_each(|x| *x *= fb);
             matrix
                 .iter_mut()
                 .zip(&product)
@@ -207,15 +226,7 @@ impl<G: Geometry> Response<G> {
         for j in 0..n {
             let at = &Abscissa::node(&grid, j);
             let row = &mut matrix[j * n..(j + 1) * n];
-            let slope_edge: f64 = if any_slope {
-                slope[j * n..(j + 1) * n]
-                    .iter()
-                    .zip(&edge_indicator)
-                    .map(|(c, e)| c * e)
-                    .sum()
-            } else {
-                0.0
-            };
+            let slope_edge = slope_edge[j];
             row[j] += tension / grid.jacobian(j);
             let contact = contact_stresses[j];
             let edge = geometry.edge_stress(at);
