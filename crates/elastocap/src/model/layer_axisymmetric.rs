@@ -1644,13 +1644,10 @@ mod tests {
         (err, scale)
     }
 
-    /// The relaxed rule of the coarse steps against the full one, on the node sets of
-    /// `rule_is_converged` and the reach of the solver's longest grids (50 T): its error is
-    /// the tail beyond `q = 16` (~4e-10 of the layer's scale), far below the ~1e-7 of the
-    /// discretisation at the steps that use it.
-    #[test]
-    fn relaxed_rule_is_within_its_tail_of_the_full_one() {
-        let mut worst = 0.0f64;
+    /// Runs `check(layer, nodes, weights, reach)` on six layers (ν = 0, 0.3, 0.49, 0.5 bonded,
+    /// both sliding) × T = 0.01 … 1000, with [`spread_nodes`] to the reach of the solver's
+    /// longest grids, `1 + 50 T`.
+    fn for_rule_cases(mut check: impl FnMut(&AxisymmetricLayer, &[f64], &[f64], f64)) {
         for &(nu, base) in &[
             (0.0, Base::Bonded),
             (0.3, Base::Bonded),
@@ -1664,21 +1661,33 @@ mod tests {
                 let reach = 1.0 + 50.0 * t;
                 let nodes = spread_nodes(reach);
                 let weights = vec![1.0; nodes.len()];
-                let full = layer.discretise(&nodes, &weights, reach).unwrap();
-                let relaxed = layer
-                    .discretise_with(&nodes, &weights, reach, true)
-                    .unwrap();
-                assert!(relaxed.rule_len() < full.rule_len());
-                let (err, scale) =
-                    largest_difference(&full.node_weights(), &relaxed.node_weights());
-                worst = worst.max(err / scale);
-                // measured: 1.2e-12 … 1.6e-10 (T = 1000, bonded ν = 0.5)
-                assert!(
-                    err < 1e-9 * scale,
-                    "nu {nu} {base} T {t}: {err:.2e} of {scale:.2e}"
-                );
+                check(&layer, &nodes, &weights, reach);
             }
         }
+    }
+
+    /// The relaxed rule of the coarse steps against the full one, on the node sets of
+    /// `rule_is_converged` and the reach of the solver's longest grids (50 T): its error is
+    /// the tail beyond `q = 16` (~4e-10 of the layer's scale), far below the ~1e-7 of the
+    /// discretisation at the steps that use it.
+    #[test]
+    fn relaxed_rule_is_within_its_tail_of_the_full_one() {
+        let mut worst = 0.0f64;
+        for_rule_cases(|layer, nodes, weights, reach| {
+            let full = layer.discretise(nodes, weights, reach).unwrap();
+            let relaxed = layer.discretise_with(nodes, weights, reach, true).unwrap();
+            assert!(relaxed.rule_len() < full.rule_len());
+            let (err, scale) = largest_difference(&full.node_weights(), &relaxed.node_weights());
+            worst = worst.max(err / scale);
+            // measured: 1.2e-12 … 1.6e-10 (T = 1000, bonded ν = 0.5)
+            assert!(
+                err < 1e-9 * scale,
+                "nu {} {} T {}: {err:.2e} of {scale:.2e}",
+                layer.response.poisson,
+                layer.response.base,
+                layer.thickness
+            );
+        });
         assert!(
             worst > 1e-12,
             "the rules differ by their tails: {worst:.2e}"
@@ -1692,41 +1701,29 @@ mod tests {
     #[test]
     fn rule_is_the_finer_rule_to_rounding() {
         let mut worst = 0.0f64;
-        for &(nu, base) in &[
-            (0.0, Base::Bonded),
-            (0.3, Base::Bonded),
-            (0.49, Base::Bonded),
-            (0.5, Base::Bonded),
-            (0.5, Base::Sliding),
-            (0.0, Base::Sliding),
-        ] {
-            for &t in &[0.01, 0.1, 1.0, 10.0, 1000.0] {
-                let layer = AxisymmetricLayer::new(t, nu, base).unwrap();
-                let reach = 1.0 + 50.0 * t;
-                let nodes = spread_nodes(reach);
-                let weights = vec![1.0; nodes.len()];
-                let ours = layer.discretise(&nodes, &weights, reach).unwrap();
-                let finer =
-                    layer.discretise_on(&nodes, &weights, layer.rule_with(reach, 34.0, 20.0));
-                assert!(ours.rule_len() < finer.rule_len());
-                let (err, scale) = largest_difference(&ours.node_weights(), &finer.node_weights());
-                // the rounding of two sums of different lengths: measured up to 1.3e-14 of the
-                // largest entry (9.8e-14 on the incompressible layer at T = 0.01, see
-                // `rule_is_converged`), the same with the earlier constants (half phases of 30,
-                // q_max = 28: 1.2e-14 and 9.8e-14); half phases of 65 give 2.5e-11, q_max = 20
-                // gives 2e-14 … 1.3e-13
-                let tol = if layer.conserves_volume() {
-                    2e-13
-                } else {
-                    2e-14
-                };
-                worst = worst.max(err / scale);
-                assert!(
-                    err < tol * scale,
-                    "nu {nu} {base} T {t}: {err:.2e} of {scale:.2e}"
-                );
-            }
-        }
+        for_rule_cases(|layer, nodes, weights, reach| {
+            let ours = layer.discretise(nodes, weights, reach).unwrap();
+            let finer = layer.discretise_on(nodes, weights, layer.rule_with(reach, 34.0, 20.0));
+            assert!(ours.rule_len() < finer.rule_len());
+            let (err, scale) = largest_difference(&ours.node_weights(), &finer.node_weights());
+            // the rounding of two sums of different lengths: measured up to 1.3e-14 of the
+            // largest entry (9.8e-14 on the incompressible layer at T = 0.01), the same with
+            // the earlier constants (half phases of 30, q_max = 28: 1.2e-14 and 9.8e-14); half
+            // phases of 65 give 2.5e-11, q_max = 20 gives 2e-14 … 1.3e-13
+            let tol = if layer.conserves_volume() {
+                2e-13
+            } else {
+                2e-14
+            };
+            worst = worst.max(err / scale);
+            assert!(
+                err < tol * scale,
+                "nu {} {} T {}: {err:.2e} of {scale:.2e}",
+                layer.response.poisson,
+                layer.response.base,
+                layer.thickness
+            );
+        });
         eprintln!("rule against the finer rule: worst {worst:.2e} of the largest entry");
     }
 
