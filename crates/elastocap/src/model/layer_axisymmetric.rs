@@ -470,6 +470,22 @@ fn j0_with(tables: &J0Tables, x: f64) -> f64 {
     (std::f64::consts::FRAC_2_PI * inv).sqrt() * (p * c - q * inv * s)
 }
 
+/// Hankel's `P₀`, `Q₀·x` at `y = x^{−2}` for `L` arguments with the coefficients `hp`, `hq`
+/// (one length): Horner term by term across the lanes, so that the inner loop over the lanes
+/// vectorises and the `L` chains overlap.
+#[inline(always)]
+fn hankel_pq_lanes<const L: usize>(y: &[f64; L], hp: &[f64], hq: &[f64]) -> ([f64; L], [f64; L]) {
+    let terms = hp.len();
+    let (mut p, mut q) = ([hp[terms - 1]; L], [hq[terms - 1]; L]);
+    for k in (0..terms - 1).rev() {
+        for l in 0..L {
+            p[l] = p[l] * y[l] + hp[k];
+            q[l] = q[l] * y[l] + hq[k];
+        }
+    }
+    (p, q)
+}
+
 /// Lanes of [`j0_row`]: independent evaluations interleaved, so that their Horner chains overlap.
 const LANES: usize = 8;
 
@@ -544,14 +560,7 @@ fn j0_lanes(tables: &J0Tables, x: &[f64; LANES], minus_one: bool) -> [f64; LANES
         _ => {
             let inv = x.map(|v| 1.0 / v);
             let y = inv.map(|v| v * v);
-            let (hp, hq) = &tables.hankel;
-            let (mut p, mut q) = ([hp[HANKEL_LEN - 1]; LANES], [hq[HANKEL_LEN - 1]; LANES]);
-            for k in (0..HANKEL_LEN - 1).rev() {
-                for l in 0..LANES {
-                    p[l] = p[l] * y[l] + hp[k];
-                    q[l] = q[l] * y[l] + hq[k];
-                }
-            }
+            let (p, q) = hankel_pq_lanes(&y, &tables.hankel.0, &tables.hankel.1);
             let mut out = [0.0; LANES];
             for l in 0..LANES {
                 let (c, s) = cos_sin_shifted(x[l]);
@@ -659,14 +668,7 @@ fn j0_row_panels_body(
         let (inverse, amplitude) = (&rule.inverse[range.clone()], &rule.amplitude[range]);
         let inv: [f64; PANEL_POINTS] = std::array::from_fn(|k| inverse[k] * ratio);
         let y: [f64; PANEL_POINTS] = std::array::from_fn(|k| inv[k] * inv[k]);
-        // Horner term by term across the panel (the inner loop over the 48 entries vectorises)
-        let (mut pk, mut qk) = ([hp[terms - 1]; PANEL_POINTS], [hq[terms - 1]; PANEL_POINTS]);
-        for j in (0..terms - 1).rev() {
-            for k in 0..PANEL_POINTS {
-                pk[k] = pk[k] * y[k] + hp[j];
-                qk[k] = qk[k] * y[k] + hq[j];
-            }
-        }
+        let (pk, qk) = hankel_pq_lanes(&y, hp, hq);
         let mut values = [0.0; PANEL_POINTS];
         for k in 0..PANEL_POINTS {
             let (cb, sb) = turn[k];
