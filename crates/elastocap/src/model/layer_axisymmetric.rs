@@ -920,10 +920,15 @@ impl AxisymmetricLayer {
     /// [`Self::discretise_with`] on a given rule (nodes and weights checked by the caller).
     fn discretise_on(&self, nodes: &[f64], weights: &[f64], rule: Rule) -> Discretisation {
         let basis = self.basis_table(&rule, nodes);
-        let a = basis
-            .chunks_exact(rule.q.len().max(1))
-            .map(|row| dot(row, &rule.w))
-            .collect();
+        // the column sums, which only the incompressible layer's kernel takes
+        let a = if self.conserves_volume() {
+            basis
+                .chunks_exact(rule.q.len().max(1))
+                .map(|row| dot(row, &rule.w))
+                .collect()
+        } else {
+            Vec::new()
+        };
         let (contact, moment) = rule
             .q
             .iter()
@@ -1022,7 +1027,8 @@ pub struct Discretisation {
     nodes: Vec<f64>,
     weights: Vec<f64>,
     basis: Vec<f64>,
-    /// `a_l = Σ_i W_i (J₀ − 1)(q_i s_l/T)` (used on the incompressible layer).
+    /// `a_l = Σ_i W_i (J₀ − 1)(q_i s_l/T)` on the incompressible layer (empty on the others,
+    /// which do not use it).
     a: Vec<f64>,
     /// `(f₁, f₂)` of the contact region at each node of the rule: `Ĥ_c = H(1) f₁ − f₂`
     /// (`J₁(k)/k`, `J₂(k)/k²`, less `1/2`, `1/8` on the incompressible layer, where the kernel
@@ -1090,12 +1096,11 @@ impl Discretisation {
         let scale = self.scale();
         let inc = self.layer.conserves_volume();
         // (B D) Bᵀ by one dense product (faer), scaled by π/T³
-        let mut scaled = self.basis.clone();
-        for row in scaled.chunks_exact_mut(nq.max(1)) {
-            for (s, &w) in row.iter_mut().zip(&self.rule.w) {
-                *s *= scale * w;
-            }
-        }
+        let scaled: Vec<f64> = self
+            .basis
+            .chunks_exact(nq.max(1))
+            .flat_map(|row| row.iter().zip(&self.rule.w).map(|(&b, &w)| b * (scale * w)))
+            .collect();
         let mut kernel = vec![0.0; n * n];
         // one triangle (half the multiply-adds), mirrored: exactly symmetric
         crate::linalg::matmul_transpose_upper_add(n, nq, &mut kernel, &scaled, &self.basis);
