@@ -270,10 +270,10 @@ struct J0Tables {
     /// Chebyshev coefficients `c_k` of `J₀(3 + 2i + t) = Σ_k c_k T_k(t)`, `t ∈ [−1, 1]`, with `c_0`
     /// already halved.
     chebyshev: Vec<[f64; CHEBYSHEV_LEN]>,
-    /// `(−1)^k a_{2k}` and `−(−1)^k a_{2k+1}`: `P₀ = Σ p_k y^k`, `Q₀ = Σ q_k y^k / x`, `y = x^{−2}`.
-    hankel: ([f64; HANKEL_LEN], [f64; HANKEL_LEN]),
-    /// The same to [`HANKEL_PANEL_LEN`] terms ([`j0_row_panels`] from `x ≥ 25`).
-    hankel_panel: ([f64; HANKEL_PANEL_LEN], [f64; HANKEL_PANEL_LEN]),
+    /// `(−1)^k a_{2k}` and `−(−1)^k a_{2k+1}`: `P₀ = Σ p_k y^k`, `Q₀ = Σ q_k y^k / x`,
+    /// `y = x^{−2}`, to [`HANKEL_PANEL_LEN`] terms ([`j0_row_panels`] from `x ≥ 25`), of which
+    /// [`bessel_j0`] beyond 130 takes the first [`HANKEL_LEN`].
+    hankel: ([f64; HANKEL_PANEL_LEN], [f64; HANKEL_PANEL_LEN]),
 }
 
 /// Sample points per Chebyshev piece: four times the coefficients kept, so that the discrete
@@ -368,13 +368,10 @@ fn j0_tables() -> &'static J0Tables {
                 q[k / 2] = -sign * a;
             }
         }
-        let first =
-            |c: &[f64; HANKEL_PANEL_LEN]| -> [f64; HANKEL_LEN] { std::array::from_fn(|k| c[k]) };
         J0Tables {
             series,
             chebyshev,
-            hankel: (first(&p), first(&q)),
-            hankel_panel: (p, q),
+            hankel: (p, q),
         }
     })
 }
@@ -460,7 +457,10 @@ fn j0_with(tables: &J0Tables, x: f64) -> f64 {
     }
     let inv = 1.0 / x;
     let y = inv * inv;
-    let (hp, hq) = &tables.hankel;
+    let (hp, hq) = (
+        &tables.hankel.0[..HANKEL_LEN],
+        &tables.hankel.1[..HANKEL_LEN],
+    );
     let (mut p, mut q) = (hp[HANKEL_LEN - 1], hq[HANKEL_LEN - 1]);
     for k in (0..HANKEL_LEN - 1).rev() {
         p = p * y + hp[k];
@@ -560,7 +560,11 @@ fn j0_lanes(tables: &J0Tables, x: &[f64; LANES], minus_one: bool) -> [f64; LANES
         _ => {
             let inv = x.map(|v| 1.0 / v);
             let y = inv.map(|v| v * v);
-            let (p, q) = hankel_pq_lanes(&y, &tables.hankel.0, &tables.hankel.1);
+            let (p, q) = hankel_pq_lanes(
+                &y,
+                &tables.hankel.0[..HANKEL_LEN],
+                &tables.hankel.1[..HANKEL_LEN],
+            );
             let mut out = [0.0; LANES];
             for l in 0..LANES {
                 let (c, s) = cos_sin_shifted(x[l]);
@@ -652,10 +656,7 @@ fn j0_row_panels_body(
             continue;
         }
         let terms = hankel_terms(start);
-        let (hp, hq) = (
-            &tables.hankel_panel.0[..terms],
-            &tables.hankel_panel.1[..terms],
-        );
+        let (hp, hq) = (&tables.hankel.0[..terms], &tables.hankel.1[..terms]);
         let turn = rotation.get_or_insert_with(|| {
             std::array::from_fn(|k| {
                 let (sin, cos) = (half_phase * nodes[k].0).sin_cos();
