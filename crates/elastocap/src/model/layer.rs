@@ -319,7 +319,9 @@ avx2_dispatch! {
         a: &[f64],
         b: &[f64],
         out: &mut [f64],
-    ) => LayerResponse::kernel0_sums_lanes
+    ) {
+        response.kernel0_sums_lanes(a, b, out)
+    }
 }
 
 /// The surface response of a layer on a rigid base, for one `(ν, base)`: the multiplier and the

@@ -589,7 +589,9 @@ avx2_dispatch! {
         t: f64,
         minus_one: bool,
         out: &mut Vec<f64>,
-    ) => j0_row_lanes
+    ) {
+        j0_row_lanes(tables, q, s, t, minus_one, out)
+    }
 }
 
 /// The body of [`j0_row`].
@@ -614,15 +616,17 @@ avx2_dispatch! {
     /// Appends `J₀(q_i s/T)` (or `J₀ − 1`) at the nodes of `rule` to `out`. A panel whose
     /// arguments all lie beyond [`HANKEL_PANEL_START`] takes Hankel's expansion (to
     /// [`hankel_terms`] terms, 5 beyond 130 as [`bessel_j0`], up to 9 from 25) with its phase by
-    /// angle addition: on panel `p` the arguments are `x = A_p + B g_k` (`g_k` the Gauss–Legendre nodes
-    /// on `[−1, 1]`, `B = h s/(2T)` the row's half panel phase, `A_p` the panel's centre times
+    /// angle addition: on panel `p` the arguments are `x = A_p + B g_k` (`g_k` the
+    /// Gauss–Legendre nodes on `[−1, 1]`, `B = h s/(2T)` the row's half panel phase, `A_p` the
+    /// panel's centre times
     /// `s/T`), so `cos(x − π/4)` and `sin(x − π/4)` are `cos(A_p − π/4)`, `sin(A_p − π/4)` (one
     /// reduction per panel) rotated by `cos(B g_k)`, `sin(B g_k)` (48 per row), and `1/x`,
     /// `√(2/(πx))` are the rule's `1/q_i`, `√(2/(π q_i))` times `T/s`, `√(T/s)`: no reduction,
     /// division or square root per entry. The values differ from [`j0_with`] at `x` by the
     /// rounding of the phase, `~ε x` times the envelope, as `x = q_i s/T` itself is rounded, and
-    /// below 130 by the error of `j0_with`'s Chebyshev pieces (`panel_rows_match_the_scalar_forms`).
-    /// The other panels are [`j0_row`]'s lanes, bit for bit.
+    /// below 130 by the error of `j0_with`'s Chebyshev pieces
+    /// (`panel_rows_match_the_scalar_forms`). The other panels are [`j0_row`]'s lanes, bit for
+    /// bit.
     fn j0_row_panels(
         tables: &J0Tables,
         rule: &Rule,
@@ -630,55 +634,44 @@ avx2_dispatch! {
         t: f64,
         minus_one: bool,
         out: &mut Vec<f64>,
-    ) => j0_row_panels_body
-}
-
-/// The body of [`j0_row_panels`].
-#[inline(always)]
-fn j0_row_panels_body(
-    tables: &J0Tables,
-    rule: &Rule,
-    s: f64,
-    t: f64,
-    minus_one: bool,
-    out: &mut Vec<f64>,
-) {
-    let nodes = panel_rule();
-    let half_phase = 0.5 * rule.width * s / t;
-    let (ratio, root) = (t / s, (t / s).sqrt());
-    // cos(B g_k), sin(B g_k), formed for the first Hankel panel of the row
-    let mut rotation: Option<[(f64, f64); PANEL_POINTS]> = None;
-    for (p, q) in rule.q.chunks_exact(PANEL_POINTS).enumerate() {
-        // the panel's smallest argument (the Gauss–Legendre nodes run from +1 to −1)
-        let start = q[0].min(q[PANEL_POINTS - 1]) * s / t;
-        if start < HANKEL_PANEL_START {
-            j0_row_lanes(tables, q, s, t, minus_one, out);
-            continue;
+    ) {
+        let nodes = panel_rule();
+        let half_phase = 0.5 * rule.width * s / t;
+        let (ratio, root) = (t / s, (t / s).sqrt());
+        // cos(B g_k), sin(B g_k), formed for the first Hankel panel of the row
+        let mut rotation: Option<[(f64, f64); PANEL_POINTS]> = None;
+        for (p, q) in rule.q.chunks_exact(PANEL_POINTS).enumerate() {
+            // the panel's smallest argument (the Gauss–Legendre nodes run from +1 to −1)
+            let start = q[0].min(q[PANEL_POINTS - 1]) * s / t;
+            if start < HANKEL_PANEL_START {
+                j0_row_lanes(tables, q, s, t, minus_one, out);
+                continue;
+            }
+            let terms = hankel_terms(start);
+            let (hp, hq) = (&tables.hankel.0[..terms], &tables.hankel.1[..terms]);
+            let turn = rotation.get_or_insert_with(|| {
+                std::array::from_fn(|k| {
+                    let (sin, cos) = (half_phase * nodes[k].0).sin_cos();
+                    (cos, sin)
+                })
+            });
+            let centre = (p as f64 + 0.5) * rule.width * s / t;
+            let (ca, sa) = cos_sin_shifted(centre);
+            let range = p * PANEL_POINTS..(p + 1) * PANEL_POINTS;
+            let (inverse, amplitude) = (&rule.inverse[range.clone()], &rule.amplitude[range]);
+            let inv: [f64; PANEL_POINTS] = std::array::from_fn(|k| inverse[k] * ratio);
+            let y: [f64; PANEL_POINTS] = std::array::from_fn(|k| inv[k] * inv[k]);
+            let (pk, qk) = hankel_pq_lanes(&y, hp, hq);
+            let mut values = [0.0; PANEL_POINTS];
+            for k in 0..PANEL_POINTS {
+                let (cb, sb) = turn[k];
+                let c = ca * cb - sa * sb;
+                let sn = sa * cb + ca * sb;
+                let v = amplitude[k] * root * (pk[k] * c - qk[k] * inv[k] * sn);
+                values[k] = if minus_one { v - 1.0 } else { v };
+            }
+            out.extend_from_slice(&values);
         }
-        let terms = hankel_terms(start);
-        let (hp, hq) = (&tables.hankel.0[..terms], &tables.hankel.1[..terms]);
-        let turn = rotation.get_or_insert_with(|| {
-            std::array::from_fn(|k| {
-                let (sin, cos) = (half_phase * nodes[k].0).sin_cos();
-                (cos, sin)
-            })
-        });
-        let centre = (p as f64 + 0.5) * rule.width * s / t;
-        let (ca, sa) = cos_sin_shifted(centre);
-        let range = p * PANEL_POINTS..(p + 1) * PANEL_POINTS;
-        let (inverse, amplitude) = (&rule.inverse[range.clone()], &rule.amplitude[range]);
-        let inv: [f64; PANEL_POINTS] = std::array::from_fn(|k| inverse[k] * ratio);
-        let y: [f64; PANEL_POINTS] = std::array::from_fn(|k| inv[k] * inv[k]);
-        let (pk, qk) = hankel_pq_lanes(&y, hp, hq);
-        let mut values = [0.0; PANEL_POINTS];
-        for k in 0..PANEL_POINTS {
-            let (cb, sb) = turn[k];
-            let c = ca * cb - sa * sb;
-            let sn = sa * cb + ca * sb;
-            let v = amplitude[k] * root * (pk[k] * c - qk[k] * inv[k] * sn);
-            values[k] = if minus_one { v - 1.0 } else { v };
-        }
-        out.extend_from_slice(&values);
     }
 }
 

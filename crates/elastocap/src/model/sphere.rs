@@ -437,38 +437,29 @@ impl Geometry for Sphere {
 }
 
 avx2_dispatch! {
-    /// The body of [`Sphere`]'s `node_kernel_weights` (AVX2 where the CPU has it: its elliptic
-    /// splits run four-wide, bit for bit the baseline build's).
-    fn node_kernel_weights(
-        grid: &Grid,
-        tables: &SincTables,
-        w: &mut [f64],
-        v: &mut [f64],
-    ) => node_kernel_weights_body
-}
-
-/// The body of [`node_kernel_weights`].
-#[inline(always)]
-fn node_kernel_weights_body(grid: &Grid, tables: &SincTables, w: &mut [f64], v: &mut [f64]) {
-    let n = grid.len();
-    let h = grid.step;
-    for j in 0..n {
-        let at = Abscissa::node(grid, j);
-        let x = 1.0 + grid.gap[j];
-        for k in j..n {
-            let (s, d) = sum_and_difference(grid, &at, k); // T_k + X_j, T_k − X_j
-            let ln_s = s.ln();
-            let t = 1.0 + grid.gap[k];
-            let split = remainder_split(x, t, -d, s);
-            let g = log_gap_weight(grid, tables, &at, k);
-            let wk = g + h * ln_s;
-            let (a, b) = remainder_from_split(&split, -d, s, ln_s);
-            w[j * n + k] = wk;
-            v[j * n + k] = (a * g + h * b) * grid.jacobian(k);
-            if k != j {
-                let (a, b) = remainder_from_split(&split, d, s, ln_s);
-                w[k * n + j] = wk;
-                v[k * n + j] = (a * g + h * b) * grid.jacobian(j);
+    /// The node-to-node weights of [`Sphere`]'s `node_kernel_weights` (AVX2 where the CPU has
+    /// it: its elliptic splits run four-wide, bit for bit the baseline build's).
+    fn node_kernel_weights(grid: &Grid, tables: &SincTables, w: &mut [f64], v: &mut [f64]) {
+        let n = grid.len();
+        let h = grid.step;
+        for j in 0..n {
+            let at = Abscissa::node(grid, j);
+            let x = 1.0 + grid.gap[j];
+            for k in j..n {
+                let (s, d) = sum_and_difference(grid, &at, k); // T_k + X_j, T_k − X_j
+                let ln_s = s.ln();
+                let t = 1.0 + grid.gap[k];
+                let split = remainder_split(x, t, -d, s);
+                let g = log_gap_weight(grid, tables, &at, k);
+                let wk = g + h * ln_s;
+                let (a, b) = remainder_from_split(&split, -d, s, ln_s);
+                w[j * n + k] = wk;
+                v[j * n + k] = (a * g + h * b) * grid.jacobian(k);
+                if k != j {
+                    let (a, b) = remainder_from_split(&split, d, s, ln_s);
+                    w[k * n + j] = wk;
+                    v[k * n + j] = (a * g + h * b) * grid.jacobian(j);
+                }
             }
         }
     }
