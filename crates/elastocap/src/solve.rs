@@ -177,19 +177,14 @@ impl<G: Geometry> Response<G> {
             any_slope |= kappa != 0.0;
         }
         // the slope's edge terms Σ_k C_jk e_k, formed before the product scales the slope
-        let slope_edge: Vec<f64> = (0..n)
-            .map(|j| {
-                if any_slope {
-                    slope[j * n..(j + 1) * n]
-                        .iter()
-                        .zip(&edge_indicator)
-                        .map(|(c, e)| c * e)
-                        .sum()
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let slope_edge: Vec<f64> = if any_slope {
+            slope
+                .chunks_exact(n)
+                .map(|row| row.iter().zip(&edge_indicator).map(|(c, e)| c * e).sum())
+                .collect()
+        } else {
+            vec![0.0; n]
+        };
         if any_slope {
             // a dense product (faer). The far tails' entries are subnormal (below 2.2e-308),
             // which slows a blocked kernel down by orders of magnitude: both operands are scaled
