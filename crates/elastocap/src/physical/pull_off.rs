@@ -94,23 +94,51 @@ pub fn pull_off(
     }
     let fine = search(&family, control, None)?;
     // the full solution there before the coarse grid's pull-off: its fine grid is the one just
-    // solved for the search's value (`Response::recent`, not solved again)
+    // solved for the search's value (`Response::recent`, not solved again); where the search
+    // kept its stencil, the values at the minimum from the stencil
     let fine_point = if fine.liquid {
         None
     } else {
-        Some(family.point(fine.contact_size)?)
+        Some(match &fine.stencil {
+            Some(stencil) => stencil_point(&family, &fine, stencil)?,
+            None => {
+                let p = family.point(fine.contact_size)?;
+                let (d, e) = family.indentation(fine.contact_size, &p);
+                FinePoint {
+                    indentation: d,
+                    indentation_error: e,
+                    tension: p.tension,
+                    adhesion: p.adhesion,
+                    load_number: p.load_number,
+                }
+            }
+        })
     };
     let coarse_family = family.coarse();
-    // the coarse grid's pull-off: one Newton step from the fine one on the coarse grid's
+    // the coarse grid's pull-off: one Newton step from the fine one, on the coarse grid's
+    // differences to the fine stencil where there is one, otherwise on the coarse grid's
     // five-point derivatives; where that is not possible (the liquid asymptote, a step that is
     // not small), the search repeated from the fine minimum, and where that local search fails
     // the whole search (scan, bracket, minimisation); without it there is no error estimate
     let newton = if fine.liquid || fine.contact_size <= 0.0 {
         None
     } else {
-        coarse_by_newton(&coarse_family, control, fine.contact_size.ln())
+        let by_difference = match (&fine.stencil, &fine_point) {
+            (Some(stencil), Some(p)) => coarse_by_difference(
+                &coarse_family,
+                control,
+                stencil,
+                (fine.force, p.indentation),
+            )
             .ok()
-            .flatten()
+            .flatten(),
+            _ => None,
+        };
+        by_difference.or_else(|| {
+            coarse_by_newton(&coarse_family, control, fine.contact_size.ln())
+                .ok()
+                .flatten()
+        })
     };
     let coarse = match newton {
         Some(c) => c,
@@ -149,9 +177,14 @@ pub fn pull_off(
     if control == Control::Displacement && !fine.liquid && l > 0.0 {
         // the force is not stationary at the minimum of δ: the location tolerance (the
         // rounding of the five-point derivative, ~1e-11 in ln ℓ) enters through df/d ln ℓ
-        let eta: f64 = 1e-4;
-        let slope = (family.load(l * eta.exp(), false)? - family.load(l * (-eta).exp(), false)?)
-            / (2.0 * eta);
+        let slope = match &fine.stencil {
+            Some(stencil) => stencil.derivatives_at_minimum(&stencil.load)[0],
+            None => {
+                let eta: f64 = 1e-4;
+                (family.load(l * eta.exp(), false)? - family.load(l * (-eta).exp(), false)?)
+                    / (2.0 * eta)
+            }
+        };
         force_error += slope.abs() * (fine.size_tolerance + noise);
     }
     let (indentation, indentation_error, tension, adhesion, load_number) = if fine.liquid {
@@ -168,7 +201,7 @@ pub fn pull_off(
         (None, None, s, a, f_num)
     } else {
         let p = fine_point.expect("solved above where not liquid");
-        let (d, e) = family.indentation(l, &p);
+        let (d, e) = (p.indentation, p.indentation_error);
         let lc = coarse.contact_size;
         let d_coarse = if let Some(d) = coarse.indentation {
             d
@@ -207,6 +240,40 @@ pub fn pull_off(
         omega: omega(indenter, material),
         jkr_force: m.jkr_pull_off_force(indenter),
         liquid_asymptote: fine.liquid,
+    })
+}
+
+/// The fine grid's numbers at its pull-off: the indentation (m) with its pointwise estimate,
+/// and `S`, `A`, `F` there.
+#[derive(Clone, Copy, Debug)]
+struct FinePoint {
+    indentation: f64,
+    indentation_error: f64,
+    tension: f64,
+    adhesion: f64,
+    load_number: f64,
+}
+
+/// [`FinePoint`] from a search's [`Stencil`]: the indentation at the minimum is the quartic
+/// through the stencil's five values (with its remainder), and its pointwise estimate is the
+/// full solution's at the stencil's centre `ℓ_s` (the fine grid there is the one solved last,
+/// not solved again; the coarse grid of [`crate::solve::solve`] is solved there), scaled by
+/// `e^{3|Δ|}` for the change of the unit `ℓ²/R` (and of the cylinder's logarithm) over the
+/// distance `|Δ| ≤ 1e-4` to the minimum: both grids at `ℓ_s` are those at `ℓ_f` moved by
+/// `|Δ|` in `ln ℓ`, whose difference changes by as little.
+fn stencil_point(family: &Family, fine: &Search, stencil: &Stencil) -> Result<FinePoint> {
+    let centre = stencil.centre.exp();
+    let p = family.point(centre)?;
+    let (_, e) = family.indentation(centre, &p);
+    let (d, remainder) = stencil.at_minimum(&stencil.indentation);
+    let l = fine.contact_size;
+    let (tension, adhesion) = family.numbers(l);
+    Ok(FinePoint {
+        indentation: d,
+        indentation_error: e * (3.0 * stencil.step.abs()).exp() + remainder,
+        tension,
+        adhesion,
+        load_number: fine.force / family.material.load_scale(family.indenter, l),
     })
 }
 
@@ -280,6 +347,91 @@ fn coarse_by_newton(coarse: &Family, control: Control, t: f64) -> Result<Option<
     }))
 }
 
+/// The coarse grid's pull-off from the fine grid's [`Stencil`]: the coarse grid's `f` and `δ`
+/// at the stencil's three inner points `t_s + kη` (`k = −1, 0, 1`), whose differences `D` to
+/// the fine grid's values are small and smooth; their quadratic gives `D`, `D'` and `D''` at
+/// the fine minimum `t_f = t_s + Δ`, where the coarse grid's derivatives are the fine grid's
+/// ([`Stencil::derivatives_at_minimum`]) plus those of `D`. One Newton step from `t_f` on
+/// them, corrected to third order as in [`coarse_by_newton`], gives the coarse optimum
+/// `t_c = t_f + δt`, and the values there are the cubic models
+/// `v_c + v_c'δt + v_c''δt²/2 + v'''δt³/6`, with `v_c` the fine value at the minimum (`fine`:
+/// the force and the indentation) plus `D`. Bounds: `|v_c''|δt²` for each model's remainder
+/// (as [`coarse_by_newton`]'s); in the location, the rounding of the values (16ε of `|g|`
+/// each, through the fine five-point derivative and the coarse central difference:
+/// `3.5·16ε|g|/(η g'')`) and the quadratic's error in `D'` (`|D'''|η²/6`, with
+/// `|D'''| ≤ 100 max|D|/`[`VARIATION_SCALE`]`³`, over `g''`). Three factorisations of the
+/// coarse grid instead of [`coarse_by_newton`]'s five. `None` where the coarse `g'' ≤ 0` or
+/// the step exceeds [`NEWTON_STEP_MAX`].
+fn coarse_by_difference(
+    coarse: &Family,
+    control: Control,
+    stencil: &Stencil,
+    fine: (f64, f64),
+) -> Result<Option<CoarseOptimum>> {
+    let eta = ETA;
+    let mut values = [(0.0, 0.0); 3];
+    for (i, v) in values.iter_mut().enumerate() {
+        *v = coarse.load_and_indentation((stencil.centre + (i as f64 - 1.0) * eta).exp())?;
+    }
+    let x = stencil.offset();
+    // D, D', D'' at the fine minimum from the differences at k = −1, 0, 1
+    let difference = |fine: &[f64; 5], pick: fn(&(f64, f64)) -> f64| {
+        let d: [f64; 3] = std::array::from_fn(|i| pick(&values[i]) - fine[i + 1]);
+        let (first, second) = (0.5 * (d[2] - d[0]), d[2] - 2.0 * d[1] + d[0]);
+        let largest = d.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        (
+            [
+                d[1] + x * first + 0.5 * x * x * second,
+                (first + x * second) / eta,
+                second / (eta * eta),
+            ],
+            largest,
+        )
+    };
+    let (load_difference, load_largest) = difference(&stencil.load, |v| v.0);
+    let (indentation_difference, indentation_largest) = difference(&stencil.indentation, |v| v.1);
+    let coarse_derivatives = |v: &[f64; 5], d: &[f64; 3]| {
+        let [v1, v2, v3] = stencil.derivatives_at_minimum(v);
+        [v1 + d[1], v2 + d[2], v3]
+    };
+    let load = coarse_derivatives(&stencil.load, &load_difference);
+    let indentation = coarse_derivatives(&stencil.indentation, &indentation_difference);
+    let (g, g_values, g_largest) = if control == Control::Load {
+        (&load, &stencil.load, load_largest)
+    } else {
+        (&indentation, &stencil.indentation, indentation_largest)
+    };
+    let [g1, g2, g3] = *g;
+    if !(g2 > 0.0 && g1.is_finite() && g3.is_finite()) {
+        return Ok(None);
+    }
+    let newton = -g1 / g2;
+    if newton.abs() > NEWTON_STEP_MAX {
+        return Ok(None);
+    }
+    let step = newton - 0.5 * (g3 / g2) * newton * newton;
+    let model = |value: f64, d: &[f64; 3], [v1, v2, v3]: [f64; 3]| {
+        (
+            value + d[0] + v1 * step + 0.5 * v2 * step * step + v3 * step.powi(3) / 6.0,
+            v2.abs() * step * step,
+        )
+    };
+    let (force, force_remainder) = model(fine.0, &load_difference, load);
+    let (indentation_value, indentation_remainder) =
+        model(fine.1, &indentation_difference, indentation);
+    let rounding = 3.5 * 16.0 * f64::EPSILON * g_values[2].abs() / (eta * g2);
+    let interpolation = 100.0 * g_largest / VARIATION_SCALE.powi(3) * eta * eta / 6.0 / g2;
+    Ok(Some(CoarseOptimum {
+        force,
+        contact_size: (stencil.centre + stencil.step + step).exp(),
+        liquid: false,
+        indentation: Some(indentation_value),
+        force_remainder,
+        indentation_remainder,
+        location_noise: rounding + interpolation,
+    }))
+}
+
 /// The first, second and third derivatives at the centre of five values `g(t + kη)`,
 /// `k = −2 … 2`, by the five-point stencils (truncation `O(η⁴)`, `O(η⁴)`, `O(η²)`).
 fn stencil_derivatives(v: &[f64; 5], eta: f64) -> [f64; 3] {
@@ -333,17 +485,18 @@ fn newton_step(g: &[f64; 5], eta: f64) -> Option<NewtonStep> {
 /// the third-order step `Δ` of [`newton_step`] to the root of the solver's five-point
 /// derivative, the minimum that [`interpolated`] and [`refine`] locate; the location tolerance
 /// is [`LOCATION_TOLERANCE`] plus the step's residual bound ([`NewtonStep::residual`]: 1e-11 …
-/// 7e-11 on a bonded film, where `Δ₁` = 3e-7 … 6e-5). Five factorisations of the solver's
-/// grid and twelve of the scan grid's, instead of the twenty of the solver's that
-/// [`interpolated`] takes. `None` (the caller searches on the solver's grid) where the padded
-/// bracket leaves the range, the scan grid's interpolant does not resolve `g` or the Newton
-/// step is not possible.
+/// 7e-11 on a bonded film, where `Δ₁` = 3e-7 … 6e-5). The force at the minimum is the quartic
+/// through the five values ([`Stencil::at_minimum`]), which are kept ([`Search::stencil`]).
+/// Five factorisations of the solver's grid and twelve of the scan grid's, instead of the
+/// twenty of the solver's that [`interpolated`] takes and the one more at the minimum.
+/// `None` (the caller searches on the solver's grid) where the padded bracket leaves the
+/// range, the scan grid's interpolant does not resolve `g`, a point lies outside the solver's
+/// range or the Newton step is not possible.
 fn scan_located(
     family: &Family,
     scanner: &Family,
     control: Control,
     liquid: bool,
-    g: &mut dyn FnMut(f64) -> Result<f64>,
     (a, c): (f64, f64),
     t_ceil: f64,
 ) -> Result<Option<Search>> {
@@ -352,19 +505,50 @@ fn scan_located(
         return Ok(None);
     };
     let eta = ETA;
-    let mut v = [0.0; 5];
-    for (k, vk) in v.iter_mut().enumerate() {
-        *vk = g(t_s + (k as f64 - 2.0) * eta)?;
+    // the load and the indentation of each point from one factorisation (the values `g`
+    // gives), the centre last: its response is then the most recent, for the point at the
+    // minimum ([`pull_off`]); outside the solver's range (the liquid asymptote) the search
+    // runs on the solver's grid instead
+    let (mut load, mut indentation) = ([0.0; 5], [0.0; 5]);
+    for k in [0, 1, 3, 4, 2] {
+        let l = (t_s + (k as f64 - 2.0) * eta).exp();
+        if control == Control::Displacement {
+            family.check_reference(l)?;
+        }
+        let Ok((f, d)) = family.load_and_indentation(l) else {
+            return Ok(None);
+        };
+        (load[k], indentation[k]) = (f, d);
     }
-    let Some(n) = newton_step(&v, eta) else {
+    let v = if control == Control::Load {
+        &load
+    } else {
+        &indentation
+    };
+    let Some(n) = newton_step(v, eta) else {
         return Ok(None);
     };
-    Ok(Some(finish(
-        family,
-        control,
-        t_s + n.step,
-        LOCATION_TOLERANCE + n.residual,
-    )?))
+    let stencil = Stencil {
+        centre: t_s,
+        step: n.step,
+        load,
+        indentation,
+    };
+    // the force at the minimum from the five values (not solved again): their quartic, its
+    // remainder and the round-off floor of the values (the centre's; the interpolation weights
+    // sum to at most 1.12 in magnitude for |Δ| ≤ 1e-4, i.e. |Δ/η| ≤ 0.05)
+    let (force, remainder) = stencil.at_minimum(&load);
+    let centre = t_s.exp();
+    let floor = family.load_value(centre, false)?.bound
+        * family.material.load_scale(family.indenter, centre);
+    Ok(Some(Search {
+        force,
+        contact_size: (t_s + n.step).exp(),
+        size_tolerance: LOCATION_TOLERANCE + n.residual,
+        bound: 1.5 * floor + remainder,
+        liquid: false,
+        stencil: Some(stencil),
+    }))
 }
 
 /// The largest tail of the scan grid's interpolant in [`scan_located`]: it only locates (the
@@ -389,6 +573,65 @@ struct Search {
     /// Round-off and asymptote bound of the force.
     bound: f64,
     liquid: bool,
+    /// The solver's values around the minimum, where a Newton step on them located it
+    /// ([`scan_located`]; `None` otherwise).
+    stencil: Option<Stencil>,
+}
+
+/// The solver's load `f` and indentation `δ` at the five points `t_s + kη` (`k = −2 … 2`,
+/// `η` = [`ETA`]) of the Newton step that located a fine search's minimum at `t_s + Δ`
+/// ([`scan_located`]). They give the values at the minimum by quartic interpolation, the slope
+/// `df/d ln ℓ` there, and the fine grid's side of the coarse grid's Newton step
+/// ([`coarse_by_difference`]), so that neither the minimum nor its neighbours are solved again.
+#[derive(Clone, Copy, Debug)]
+struct Stencil {
+    /// `t_s`.
+    centre: f64,
+    /// `Δ`.
+    step: f64,
+    load: [f64; 5],
+    indentation: [f64; 5],
+}
+
+/// The shortest scale (in `ln ℓ`) on which a pull-off's `f` and `δ` vary, for the bounds of
+/// the interpolation remainders of [`Stencil`] (as [`NewtonStep::residual`]'s: measured
+/// `g'''/g''` = 1.5 … 5.7 on a bonded film).
+const VARIATION_SCALE: f64 = 0.3;
+
+impl Stencil {
+    /// `x = Δ/η`, the minimum's offset from the centre in stencil steps.
+    fn offset(&self) -> f64 {
+        self.step / ETA
+    }
+
+    /// The quartic through the five values at the minimum, and a bound of its remainder
+    /// `|v⁽⁵⁾| η⁵ |Π_k (x − k)|/120`, with `|v⁽⁵⁾| ≤ 100 max|v_k| /` [`VARIATION_SCALE`]`⁵`.
+    fn at_minimum(&self, v: &[f64; 5]) -> (f64, f64) {
+        let x = self.offset();
+        let mut value = 0.0;
+        for (k, vk) in v.iter().enumerate() {
+            let mut w = 1.0;
+            for j in 0..5 {
+                if j != k {
+                    w *= (x - (j as f64 - 2.0)) / (k as f64 - j as f64);
+                }
+            }
+            value += w * vk;
+        }
+        let product: f64 = (0..5).map(|j| x - (j as f64 - 2.0)).product();
+        let largest = v.iter().fold(0.0_f64, |m, vk| m.max(vk.abs()));
+        let remainder = 100.0 * (ETA / VARIATION_SCALE).powi(5) * product.abs() / 120.0 * largest;
+        (value, remainder)
+    }
+
+    /// The first and second derivatives in `ln ℓ` at the minimum, from the five-point
+    /// derivatives at the centre carried by `Δ` (`v' + v''Δ + v'''Δ²/2`, `v'' + v'''Δ`), and the
+    /// third at the centre.
+    fn derivatives_at_minimum(&self, v: &[f64; 5]) -> [f64; 3] {
+        let [v1, v2, v3] = stencil_derivatives(v, ETA);
+        let d = self.step;
+        [v1 + v2 * d + 0.5 * v3 * d * d, v2 + v3 * d, v3]
+    }
 }
 
 /// The function a search minimises at `t = ln ℓ`: the load `f(ℓ)` under load control (with the
@@ -554,7 +797,7 @@ fn search_with(
         .expect("non-empty scan");
     let (a, c) = (samples[i - 1].0, samples[i + 1].0);
     if let Some(scanner) = scanner.as_ref().filter(|_| scan_location) {
-        if let Some(s) = scan_located(family, scanner, control, liquid, &mut g, (a, c), t_ceil)? {
+        if let Some(s) = scan_located(family, scanner, control, liquid, (a, c), t_ceil)? {
             return Ok(s);
         }
     }
@@ -668,6 +911,7 @@ fn finish(family: &Family, control: Control, t_star: f64, tolerance: f64) -> Res
         size_tolerance: tolerance,
         bound: v.bound * scale(l),
         liquid: v.liquid,
+        stencil: None,
     })
 }
 
@@ -767,6 +1011,7 @@ fn cylinder_liquid_pull_off(family: &Family) -> Result<Search> {
         size_tolerance,
         bound,
         liquid: true,
+        stencil: None,
     })
 }
 
@@ -977,5 +1222,85 @@ mod tests {
             taken >= 8,
             "the scan-grid location was taken {taken} times of 10"
         );
+    }
+
+    /// Where the fine search kept its [`Stencil`], the values at the minimum from it are the
+    /// solver's there: the force (the quartic through the stencil's loads) within its `bound`
+    /// plus the solved value's round-off floor, the indentation within 1e-13 relative (the
+    /// rounding of the values; the quartic's remainder bound is far below), the slope
+    /// `df/d ln ℓ` within 1e-6 relative of a central difference of two solves (whose own
+    /// truncation is ~1e-8); and the coarse grid's optimum from its differences to the stencil
+    /// ([`coarse_by_difference`]) is the coarse grid's own, found by the search repeated, as in
+    /// [`the_newton_step_finds_the_coarse_search_optimum`]. On four films and the half-space
+    /// with a step, under both controls.
+    #[test]
+    fn the_stencil_gives_the_solved_values_and_the_coarse_optimum() {
+        let m = gel();
+        let mut kept = 0;
+        for (indenter, options) in [
+            (Indenter::Sphere, film(Base::Bonded)),
+            (Indenter::Cylinder, film(Base::Bonded)),
+            (Indenter::Sphere, film(Base::Sliding)),
+            (Indenter::Cylinder, film(Base::Sliding)),
+            (Indenter::Sphere, stepped()),
+        ] {
+            for control in [Control::Load, Control::Displacement] {
+                let family = Family::new(indenter, &m, &options).unwrap();
+                let what = format!("{indenter:?} {control:?} {:?}", options.layer);
+                let fine = search(&family, control, None).unwrap();
+                let Some(stencil) = fine.stencil else {
+                    continue;
+                };
+                kept += 1;
+                let l = fine.contact_size;
+                let solved = finish(&family, control, l.ln(), 0.0).unwrap();
+                assert!(
+                    (fine.force - solved.force).abs() <= fine.bound + solved.bound,
+                    "{what}: {fine:?} {solved:?}"
+                );
+                let (_, d) = family.load_and_indentation(l).unwrap();
+                let (d_stencil, _) = stencil.at_minimum(&stencil.indentation);
+                assert!(
+                    (d_stencil - d).abs() <= 1e-13 * d.abs(),
+                    "{what}: {d_stencil:e} {d:e}"
+                );
+                let eta: f64 = 1e-4;
+                let central = (family.load(l * eta.exp(), false).unwrap()
+                    - family.load(l * (-eta).exp(), false).unwrap())
+                    / (2.0 * eta);
+                let slope = stencil.derivatives_at_minimum(&stencil.load)[0];
+                assert!(
+                    (slope - central).abs() <= 1e-6 * fine.force.abs(),
+                    "{what}: {slope:e} {central:e}"
+                );
+                let coarse = family.coarse();
+                let by_difference =
+                    coarse_by_difference(&coarse, control, &stencil, (fine.force, d))
+                        .unwrap()
+                        .unwrap();
+                let repeated = search(&coarse, control, Some(l.ln())).unwrap();
+                let step = (by_difference.contact_size / l).ln();
+                assert!(step != 0.0 && step.abs() < 1e-6, "{what}: step {step:e}");
+                let noise = by_difference.location_noise;
+                let location = 1e-11 + noise + 0.05 * step.abs();
+                let apart = (by_difference.contact_size / repeated.contact_size)
+                    .ln()
+                    .abs();
+                assert!(apart <= location, "{what}: {apart:e} (noise {noise:e})");
+                // the force as in that test, but built from more rounded values: the fine force
+                // (within its `bound`) plus the difference of a coarse and a fine value (each
+                // within its floor), against the repeated search's solved value
+                let allowed = match control {
+                    Control::Load => 1e-14,
+                    Control::Displacement => 1e-14 + 5.0 * location,
+                };
+                assert!(
+                    (by_difference.force - repeated.force).abs()
+                        <= allowed * fine.force.abs() + 2.0 * (fine.bound + repeated.bound),
+                    "{what}: {by_difference:?} {repeated:?}"
+                );
+            }
+        }
+        assert!(kept >= 8, "the stencil was kept {kept} times of 10");
     }
 }
