@@ -1082,21 +1082,27 @@ impl Discretisation {
         (self.scale() * c, self.scale() * d)
     }
 
-    /// [`Self::contact_terms`] of every node's row of the basis, four rows at a time: each
-    /// row's two sums in the same order as [`Self::contact_terms`] (bit for bit), the four rows'
-    /// eight sums interleaved so that they do not wait on one another.
-    fn node_contact_terms(&self) -> (Vec<f64>, Vec<f64>) {
+    /// The basis scaled by the rule's weights times `scale` ([`Self::scale`]; the left factor
+    /// `B D` of [`Self::node_weights`]: the same products `b (scale w)` as element by element) and
+    /// [`Self::contact_terms`] of every node's row, in one pass over the basis, four rows at a
+    /// time: each row's two sums in the same order as [`Self::contact_terms`] (bit for bit), the
+    /// four rows' eight sums interleaved so that they do not wait on one another.
+    fn scaled_rows_and_contact_terms(&self, scale: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         const ROWS: usize = 4;
         let (n, nq) = (self.len(), self.rule_len());
         let (mut edge, mut own) = (vec![0.0; n], vec![0.0; n]);
         if nq == 0 {
-            return (edge, own);
+            return (Vec::new(), edge, own);
         }
+        let weights: Vec<f64> = self.rule.w.iter().map(|&w| scale * w).collect();
+        let mut scaled = Vec::with_capacity(self.basis.len());
         let inc = self.layer.conserves_volume();
-        let scale = self.scale();
         let mut blocks = self.basis.chunks_exact(ROWS * nq);
         for (k, block) in blocks.by_ref().enumerate() {
             let rows: [&[f64]; ROWS] = std::array::from_fn(|r| &block[r * nq..(r + 1) * nq]);
+            for row in rows {
+                scaled.extend(row.iter().zip(&weights).map(|(&b, &w)| b * w));
+            }
             let (mut c, mut d) = ([0.0; ROWS], [0.0; ROWS]);
             for (i, (&w, &(f1, f2))) in self.rule.w.iter().zip(&self.contact).enumerate() {
                 for r in 0..ROWS {
@@ -1116,9 +1122,10 @@ impl Discretisation {
         }
         let done = n - blocks.remainder().len() / nq;
         for (j, row) in blocks.remainder().chunks_exact(nq).enumerate() {
+            scaled.extend(row.iter().zip(&weights).map(|(&b, &w)| b * w));
             (edge[done + j], own[done + j]) = self.contact_terms(row);
         }
-        (edge, own)
+        (scaled, edge, own)
     }
 
     /// The dense weights at the nodes themselves (the nodes are also the evaluation points):
@@ -1128,18 +1135,9 @@ impl Discretisation {
         let nq = self.rule_len();
         let scale = self.scale();
         let inc = self.layer.conserves_volume();
-        // (B D) Bᵀ by one dense product (faer), scaled by π/T³ (row by row into one table: the
-        // same products `b (scale w)` as element by element, in a loop that vectorises)
-        let weights: Vec<f64> = self.rule.w.iter().map(|&w| scale * w).collect();
-        let mut scaled = vec![0.0; self.basis.len()];
-        for (out, row) in scaled
-            .chunks_exact_mut(nq.max(1))
-            .zip(self.basis.chunks_exact(nq.max(1)))
-        {
-            for ((o, &b), &w) in out.iter_mut().zip(row).zip(&weights) {
-                *o = b * w;
-            }
-        }
+        // (B D) Bᵀ by one dense product (faer), scaled by π/T³; the scaled rows and the contact
+        // terms in one pass over the basis
+        let (scaled, edge, own) = self.scaled_rows_and_contact_terms(scale);
         let mut kernel = vec![0.0; n * n];
         // one triangle (half the multiply-adds), mirrored: exactly symmetric
         crate::linalg::matmul_transpose_upper_add(n, nq, &mut kernel, &scaled, &self.basis);
@@ -1162,7 +1160,6 @@ impl Discretisation {
                 *m *= w * s;
             }
         }
-        let (edge, own) = self.node_contact_terms();
         NodeWeights {
             n,
             matrix,
