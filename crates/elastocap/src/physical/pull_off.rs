@@ -54,16 +54,21 @@ pub struct PullOff {
 /// minimisation and the derivative root run on the scan grid's Chebyshev interpolant over the
 /// bracket and one third-order Newton step on the solver's five-point derivatives finishes
 /// them (5 solver factorisations, the step's residual bound added to the location tolerance;
-/// docs/physical-units.md). Otherwise, or where that step is not possible, they run on a
+/// docs/physical-units.md); the five values (load and indentation of each) are kept, and give
+/// the force and the indentation at the minimum by quartic interpolation, the slope
+/// `df/d ln ℓ` there, and the coarse grid's optimum below, without solving the minimum or its
+/// neighbours again. Otherwise, or where that step is not possible, they run on a
 /// local Chebyshev interpolant of the solver's `g` over the scan's bracket (only to locate:
 /// the solver's five-point derivative must then bracket the root within `±10⁻⁶`, and one
 /// secant step across that bracket gives it), falling back to the solver itself where the
 /// interpolant does not resolve `g`. Under displacement control `force_error` also carries
 /// `|df/d ln ℓ|` times the location tolerance. On the coarse grid of the error estimate (step ×
-/// 4/3) the pull-off is found from the fine grid's `t = ln ℓ` by one Newton step on the coarse
-/// grid's five-point first and second derivatives at `t`, corrected by the third
-/// (`coarse_by_newton`: the coarse optimum to third order in the step, ~1e-7 or less, the
-/// models' remainder bounded and added; 5 factorisations). Where that step is not possible (`g'' ≤ 0`, a step above 1e-4, the liquid asymptote) the search
+/// 4/3) the pull-off is found from the fine grid's `t = ln ℓ` by one Newton step, corrected by
+/// the third derivative (the coarse optimum to third order in the step, ~1e-7 or less, the
+/// models' remainder bounded and added): where the fine search kept its five values, on the
+/// coarse grid's differences to them at the three inner points (`coarse_by_difference`, 3
+/// factorisations), otherwise on the coarse grid's five-point derivatives at `t`
+/// (`coarse_by_newton`, 5 factorisations). Where that step is not possible (`g'' ≤ 0`, a step above 1e-4, the liquid asymptote) the search
 /// is repeated from `t`: the interpolant over `ln ℓ ± 0.2` with its minimisation, derivative
 /// root and confirming five-point derivatives (or the derivative root from that point), and
 /// where that fails the whole search. `force_error` is the difference of the two grids'
