@@ -1127,6 +1127,38 @@ mod tests {
         }
     }
 
+    /// A coarse optimum found by a Newton step from the fine one (`candidate`) is the coarse
+    /// grid's own, found by the search repeated (`repeated`): a step from the fine one that is
+    /// not zero and below 1e-6; the same size to a small part of that step (what the size's
+    /// estimate adds) plus the rounding-limited location (the layered cylinder's values are
+    /// smooth in ℓ only to ~1e-9 relative: its grid changes with T = t/ℓ; both searches use
+    /// the same five-point stencil); and the same force, stationary under load control, under
+    /// displacement control moving with the location by |df/d ln l| (a few |f|) times it, each
+    /// of the two good to the round-off floors `floors` of the values it is made of.
+    fn assert_same_coarse_optimum(
+        what: &str,
+        control: Control,
+        fine: &Search,
+        candidate: &CoarseOptimum,
+        repeated: &Search,
+        floors: f64,
+    ) {
+        let step = (candidate.contact_size / fine.contact_size).ln();
+        assert!(step != 0.0 && step.abs() < 1e-6, "{what}: step {step:e}");
+        let noise = candidate.location_noise;
+        let location = 1e-11 + noise + 0.05 * step.abs();
+        let apart = (candidate.contact_size / repeated.contact_size).ln().abs();
+        assert!(apart <= location, "{what}: {apart:e} (noise {noise:e})");
+        let allowed = match control {
+            Control::Load => 1e-14,
+            Control::Displacement => 1e-14 + 5.0 * location,
+        };
+        assert!(
+            (candidate.force - repeated.force).abs() <= allowed * fine.force.abs() + floors,
+            "{what}: {candidate:?} {repeated:?}"
+        );
+    }
+
     /// The coarse grid's pull-off by one Newton step from the fine one is the coarse grid's
     /// own optimum found by the search repeated: the same force (to 1e-14 relative under load
     /// control, plus the round-off floor of a solved value) and the same size to 5 % of its
@@ -1150,31 +1182,37 @@ mod tests {
                 let newton = coarse_by_newton(&coarse, control, t).unwrap().unwrap();
                 let repeated = search(&coarse, control, Some(t)).unwrap();
                 let what = format!("{indenter:?} {control:?} {:?}", options.layer);
-                let step = (newton.contact_size / fine.contact_size).ln();
-                assert!(step != 0.0 && step.abs() < 1e-6, "{what}: step {step:e}");
-                let noise = newton.location_noise;
-                // the two coarse optima agree to a small part of their distance to the fine one
-                // (what the size's estimate adds) plus the rounding-limited location: the
-                // layered cylinder's values are smooth in ℓ only to ~1e-9 relative (its grid
-                // changes with T = t/ℓ), and both searches use the same five-point stencil
-                let location = 1e-11 + noise + 0.05 * step.abs();
-                let apart = (newton.contact_size / repeated.contact_size).ln().abs();
-                assert!(apart <= location, "{what}: {apart:e} (noise {noise:e})");
-                // stationary under load control; under displacement control the force moves
-                // with the location, by |df/d ln l| (a few |f|) times it; and each of the two is
-                // a solved value (the Newton model's from the value at its centre), good to its
-                // round-off floor: the search's `bound` for each, 1.5e-13 of f on the film's
-                // cylinder, whose two values differ by 1.2e-13 … 1.7e-13 (with the fine start
-                // moved within its tolerance)
-                let allowed = match control {
-                    Control::Load => 1e-14,
-                    Control::Displacement => 1e-14 + 5.0 * location,
-                };
-                assert!(
-                    (newton.force - repeated.force).abs()
-                        <= allowed * fine.force.abs() + 2.0 * repeated.bound,
-                    "{what}: {newton:?} {repeated:?}"
+                // each of the two a solved value (the Newton model's from the value at its
+                // centre), good to its round-off floor: the search's `bound` for each, 1.5e-13
+                // of f on the film's cylinder, whose two values differ by 1.2e-13 … 1.7e-13
+                // (with the fine start moved within its tolerance)
+                assert_same_coarse_optimum(
+                    &what,
+                    control,
+                    &fine,
+                    &newton,
+                    &repeated,
+                    2.0 * repeated.bound,
                 );
+            }
+        }
+    }
+
+    /// The four 100 µm films (sphere and cylinder, bonded and sliding) and the half-space with
+    /// a step given, each under both controls: `check(family, control, what)`.
+    fn for_stencil_cases(mut check: impl FnMut(&Family, Control, &str)) {
+        let m = gel();
+        for (indenter, options) in [
+            (Indenter::Sphere, film(Base::Bonded)),
+            (Indenter::Cylinder, film(Base::Bonded)),
+            (Indenter::Sphere, film(Base::Sliding)),
+            (Indenter::Cylinder, film(Base::Sliding)),
+            (Indenter::Sphere, stepped()),
+        ] {
+            for control in [Control::Load, Control::Displacement] {
+                let family = Family::new(indenter, &m, &options).unwrap();
+                let what = format!("{indenter:?} {control:?} {:?}", options.layer);
+                check(&family, control, &what);
             }
         }
     }
@@ -1188,40 +1226,29 @@ mod tests {
     /// controls; and the scan-grid location is the one taken.
     #[test]
     fn the_scan_grid_location_finds_the_solver_search_minimum() {
-        let m = gel();
         let mut taken = 0;
-        for (indenter, options) in [
-            (Indenter::Sphere, film(Base::Bonded)),
-            (Indenter::Cylinder, film(Base::Bonded)),
-            (Indenter::Sphere, film(Base::Sliding)),
-            (Indenter::Cylinder, film(Base::Sliding)),
-            (Indenter::Sphere, stepped()),
-        ] {
-            for control in [Control::Load, Control::Displacement] {
-                let family = Family::new(indenter, &m, &options).unwrap();
-                let what = format!("{indenter:?} {control:?} {:?}", options.layer);
-                let located = search_with(&family, control, None, true).unwrap();
-                let solver = search_with(&family, control, None, false).unwrap();
-                if located.size_tolerance != LOCATION_TOLERANCE {
-                    taken += 1;
-                }
-                let apart = (located.contact_size / solver.contact_size).ln().abs();
-                let tolerance = located.size_tolerance + solver.size_tolerance;
-                assert!(
-                    apart <= tolerance,
-                    "{what}: {apart:e} apart, tolerance {tolerance:e}"
-                );
-                let slope = match control {
-                    Control::Load => 0.0,
-                    Control::Displacement => 5.0 * tolerance,
-                };
-                assert!(
-                    (located.force - solver.force).abs()
-                        <= slope * solver.force.abs() + located.bound + solver.bound,
-                    "{what}: {located:?} {solver:?}"
-                );
+        for_stencil_cases(|family, control, what| {
+            let located = search_with(family, control, None, true).unwrap();
+            let solver = search_with(family, control, None, false).unwrap();
+            if located.size_tolerance != LOCATION_TOLERANCE {
+                taken += 1;
             }
-        }
+            let apart = (located.contact_size / solver.contact_size).ln().abs();
+            let tolerance = located.size_tolerance + solver.size_tolerance;
+            assert!(
+                apart <= tolerance,
+                "{what}: {apart:e} apart, tolerance {tolerance:e}"
+            );
+            let slope = match control {
+                Control::Load => 0.0,
+                Control::Displacement => 5.0 * tolerance,
+            };
+            assert!(
+                (located.force - solver.force).abs()
+                    <= slope * solver.force.abs() + located.bound + solver.bound,
+                "{what}: {located:?} {solver:?}"
+            );
+        });
         // every case but those whose Newton start is exact to the tolerance's resolution
         assert!(
             taken >= 8,
@@ -1240,72 +1267,50 @@ mod tests {
     /// with a step, under both controls.
     #[test]
     fn the_stencil_gives_the_solved_values_and_the_coarse_optimum() {
-        let m = gel();
         let mut kept = 0;
-        for (indenter, options) in [
-            (Indenter::Sphere, film(Base::Bonded)),
-            (Indenter::Cylinder, film(Base::Bonded)),
-            (Indenter::Sphere, film(Base::Sliding)),
-            (Indenter::Cylinder, film(Base::Sliding)),
-            (Indenter::Sphere, stepped()),
-        ] {
-            for control in [Control::Load, Control::Displacement] {
-                let family = Family::new(indenter, &m, &options).unwrap();
-                let what = format!("{indenter:?} {control:?} {:?}", options.layer);
-                let fine = search(&family, control, None).unwrap();
-                let Some(stencil) = fine.stencil else {
-                    continue;
-                };
-                kept += 1;
-                let l = fine.contact_size;
-                let solved = finish(&family, control, l.ln(), 0.0).unwrap();
-                assert!(
-                    (fine.force - solved.force).abs() <= fine.bound + solved.bound,
-                    "{what}: {fine:?} {solved:?}"
-                );
-                let (_, d) = family.load_and_indentation(l).unwrap();
-                let (d_stencil, _) = stencil.at_minimum(&stencil.indentation);
-                assert!(
-                    (d_stencil - d).abs() <= 1e-13 * d.abs(),
-                    "{what}: {d_stencil:e} {d:e}"
-                );
-                let eta: f64 = 1e-4;
-                let central = (family.load(l * eta.exp(), false).unwrap()
-                    - family.load(l * (-eta).exp(), false).unwrap())
-                    / (2.0 * eta);
-                let slope = stencil.derivatives_at_minimum(&stencil.load)[0];
-                assert!(
-                    (slope - central).abs() <= 1e-6 * fine.force.abs(),
-                    "{what}: {slope:e} {central:e}"
-                );
-                let coarse = family.coarse();
-                let by_difference =
-                    coarse_by_difference(&coarse, control, &stencil, (fine.force, d))
-                        .unwrap()
-                        .unwrap();
-                let repeated = search(&coarse, control, Some(l.ln())).unwrap();
-                let step = (by_difference.contact_size / l).ln();
-                assert!(step != 0.0 && step.abs() < 1e-6, "{what}: step {step:e}");
-                let noise = by_difference.location_noise;
-                let location = 1e-11 + noise + 0.05 * step.abs();
-                let apart = (by_difference.contact_size / repeated.contact_size)
-                    .ln()
-                    .abs();
-                assert!(apart <= location, "{what}: {apart:e} (noise {noise:e})");
-                // the force as in that test, but built from more rounded values: the fine force
-                // (within its `bound`) plus the difference of a coarse and a fine value (each
-                // within its floor), against the repeated search's solved value
-                let allowed = match control {
-                    Control::Load => 1e-14,
-                    Control::Displacement => 1e-14 + 5.0 * location,
-                };
-                assert!(
-                    (by_difference.force - repeated.force).abs()
-                        <= allowed * fine.force.abs() + 2.0 * (fine.bound + repeated.bound),
-                    "{what}: {by_difference:?} {repeated:?}"
-                );
-            }
-        }
+        for_stencil_cases(|family, control, what| {
+            let fine = search(family, control, None).unwrap();
+            let Some(stencil) = fine.stencil else {
+                return;
+            };
+            kept += 1;
+            let l = fine.contact_size;
+            let solved = finish(family, control, l.ln(), 0.0).unwrap();
+            assert!(
+                (fine.force - solved.force).abs() <= fine.bound + solved.bound,
+                "{what}: {fine:?} {solved:?}"
+            );
+            let (_, d) = family.load_and_indentation(l).unwrap();
+            let (d_stencil, _) = stencil.at_minimum(&stencil.indentation);
+            assert!(
+                (d_stencil - d).abs() <= 1e-13 * d.abs(),
+                "{what}: {d_stencil:e} {d:e}"
+            );
+            let eta: f64 = 1e-4;
+            let central = (family.load(l * eta.exp(), false).unwrap()
+                - family.load(l * (-eta).exp(), false).unwrap())
+                / (2.0 * eta);
+            let slope = stencil.derivatives_at_minimum(&stencil.load)[0];
+            assert!(
+                (slope - central).abs() <= 1e-6 * fine.force.abs(),
+                "{what}: {slope:e} {central:e}"
+            );
+            let coarse = family.coarse();
+            let by_difference = coarse_by_difference(&coarse, control, &stencil, (fine.force, d))
+                .unwrap()
+                .unwrap();
+            let repeated = search(&coarse, control, Some(l.ln())).unwrap();
+            // the force built from more rounded values: the fine force (within its `bound`)
+            // plus the difference of a coarse and a fine value (each within its floor)
+            assert_same_coarse_optimum(
+                what,
+                control,
+                &fine,
+                &by_difference,
+                &repeated,
+                2.0 * (fine.bound + repeated.bound),
+            );
+        });
         assert!(kept >= 8, "the stencil was kept {kept} times of 10");
     }
 }
