@@ -333,13 +333,7 @@ fn coarse_by_newton(coarse: &Family, control: Control, t: f64) -> Result<Option<
     else {
         return Ok(None);
     };
-    let model = |v: &[f64; 5]| {
-        let [v1, v2, v3] = stencil_derivatives(v, eta);
-        (
-            v[2] + v1 * step + 0.5 * v2 * step * step + v3 * step.powi(3) / 6.0,
-            v2.abs() * step * step,
-        )
-    };
+    let model = |v: &[f64; 5]| cubic_model(v[2], stencil_derivatives(v, eta), step);
     let ((force, force_remainder), (indentation, indentation_remainder)) = (model(&f), model(&d));
     Ok(Some(CoarseOptimum {
         force,
@@ -406,26 +400,17 @@ fn coarse_by_difference(
     } else {
         (&indentation, &stencil.indentation, indentation_largest)
     };
-    let [g1, g2, g3] = *g;
-    if !(g2 > 0.0 && g1.is_finite() && g3.is_finite()) {
+    let Some(NewtonStep {
+        step, curvature, ..
+    }) = newton_from(*g)
+    else {
         return Ok(None);
-    }
-    let newton = -g1 / g2;
-    if newton.abs() > NEWTON_STEP_MAX {
-        return Ok(None);
-    }
-    let step = newton - 0.5 * (g3 / g2) * newton * newton;
-    let model = |value: f64, d: &[f64; 3], [v1, v2, v3]: [f64; 3]| {
-        (
-            value + d[0] + v1 * step + 0.5 * v2 * step * step + v3 * step.powi(3) / 6.0,
-            v2.abs() * step * step,
-        )
     };
-    let (force, force_remainder) = model(fine.0, &load_difference, load);
+    let (force, force_remainder) = cubic_model(fine.0 + load_difference[0], load, step);
     let (indentation_value, indentation_remainder) =
-        model(fine.1, &indentation_difference, indentation);
-    let rounding = 3.5 * 16.0 * f64::EPSILON * g_values[2].abs() / (eta * g2);
-    let interpolation = 100.0 * g_largest / VARIATION_SCALE.powi(3) * eta * eta / 6.0 / g2;
+        cubic_model(fine.1 + indentation_difference[0], indentation, step);
+    let rounding = 3.5 * 16.0 * f64::EPSILON * g_values[2].abs() / (eta * curvature);
+    let interpolation = 100.0 * g_largest / VARIATION_SCALE.powi(3) * eta * eta / 6.0 / curvature;
     Ok(Some(CoarseOptimum {
         force,
         contact_size: (stencil.centre + stencil.step + step).exp(),
@@ -445,6 +430,16 @@ fn stencil_derivatives(v: &[f64; 5], eta: f64) -> [f64; 3] {
         (-v[0] + 16.0 * v[1] - 30.0 * v[2] + 16.0 * v[3] - v[4]) / (12.0 * eta * eta),
         (-v[0] + 2.0 * v[1] - 2.0 * v[3] + v[4]) / (2.0 * eta.powi(3)),
     ]
+}
+
+/// The cubic model `v + v'Δ + v''Δ²/2 + v'''Δ³/6` of a value at the step `Δ` from the point of
+/// `value` and the derivatives `[v', v'', v''']`, with `|v''|Δ²` as the bound of its remainder
+/// ([`coarse_by_newton`]).
+fn cubic_model(value: f64, [v1, v2, v3]: [f64; 3], step: f64) -> (f64, f64) {
+    (
+        value + v1 * step + 0.5 * v2 * step * step + v3 * step.powi(3) / 6.0,
+        v2.abs() * step * step,
+    )
 }
 
 /// One Newton step towards the minimum of `g` from the centre of five values `g(t + kη)`.
@@ -470,7 +465,12 @@ struct NewtonStep {
 /// minimum nearby) or `|Δ₁| >` [`NEWTON_STEP_MAX`] (the start is not close enough for the
 /// third-order step).
 fn newton_step(g: &[f64; 5], eta: f64) -> Option<NewtonStep> {
-    let [g1, g2, g3] = stencil_derivatives(g, eta);
+    newton_from(stencil_derivatives(g, eta))
+}
+
+/// The Newton step of [`NewtonStep`] from the derivatives `g'`, `g''`, `g'''` at the start;
+/// `None` as for [`newton_step`].
+fn newton_from([g1, g2, g3]: [f64; 3]) -> Option<NewtonStep> {
     if !(g2 > 0.0 && g1.is_finite() && g3.is_finite()) {
         return None;
     }
