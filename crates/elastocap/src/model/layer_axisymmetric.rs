@@ -1067,26 +1067,36 @@ impl Discretisation {
 
     /// The contact terms `(c, d)` at a radius whose basis row is `b`.
     fn contact_terms(&self, b: &[f64]) -> (f64, f64) {
+        let ([c], [d]) = self.contact_sums([b]);
+        (self.scale() * c, self.scale() * d)
+    }
+
+    /// The sums of [`Self::contact_terms`] (before the scale) of `R` basis rows, each row's in
+    /// the rule's order, the rows' sums interleaved so that they do not wait on one another.
+    fn contact_sums<const R: usize>(&self, rows: [&[f64]; R]) -> ([f64; R], [f64; R]) {
         let inc = self.layer.conserves_volume();
-        let (mut c, mut d) = (0.0, 0.0);
-        for ((&w, &bi), &(f1, f2)) in self.rule.w.iter().zip(b).zip(&self.contact) {
-            if inc {
-                // J₀(kr)(Ĥ_c − V_c) = (1 + e_r)(Ĥ_c − V_c), e = J₀ − 1
-                c += w * (bi * f1 + f1);
-                d -= w * (bi * f2 + f2);
-            } else {
-                c += w * bi * f1;
-                d -= w * bi * f2;
+        let (mut c, mut d) = ([0.0; R], [0.0; R]);
+        for (i, (&w, &(f1, f2))) in self.rule.w.iter().zip(&self.contact).enumerate() {
+            for r in 0..R {
+                let bi = rows[r][i];
+                if inc {
+                    // J₀(kr)(Ĥ_c − V_c) = (1 + e_r)(Ĥ_c − V_c), e = J₀ − 1
+                    c[r] += w * (bi * f1 + f1);
+                    d[r] -= w * (bi * f2 + f2);
+                } else {
+                    c[r] += w * bi * f1;
+                    d[r] -= w * bi * f2;
+                }
             }
         }
-        (self.scale() * c, self.scale() * d)
+        (c, d)
     }
 
     /// The basis scaled by the rule's weights times `scale` ([`Self::scale`]; the left factor
     /// `B D` of [`Self::node_weights`]: the same products `b (scale w)` as element by element) and
     /// [`Self::contact_terms`] of every node's row, in one pass over the basis, four rows at a
-    /// time: each row's two sums in the same order as [`Self::contact_terms`] (bit for bit), the
-    /// four rows' eight sums interleaved so that they do not wait on one another.
+    /// time ([`Self::contact_sums`]: each row's two sums in the same order as one row's, bit for
+    /// bit).
     fn scaled_rows_and_contact_terms(&self, scale: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         const ROWS: usize = 4;
         let (n, nq) = (self.len(), self.rule_len());
@@ -1096,26 +1106,13 @@ impl Discretisation {
         }
         let weights: Vec<f64> = self.rule.w.iter().map(|&w| scale * w).collect();
         let mut scaled = Vec::with_capacity(self.basis.len());
-        let inc = self.layer.conserves_volume();
         let mut blocks = self.basis.chunks_exact(ROWS * nq);
         for (k, block) in blocks.by_ref().enumerate() {
             let rows: [&[f64]; ROWS] = std::array::from_fn(|r| &block[r * nq..(r + 1) * nq]);
             for row in rows {
                 scaled.extend(row.iter().zip(&weights).map(|(&b, &w)| b * w));
             }
-            let (mut c, mut d) = ([0.0; ROWS], [0.0; ROWS]);
-            for (i, (&w, &(f1, f2))) in self.rule.w.iter().zip(&self.contact).enumerate() {
-                for r in 0..ROWS {
-                    let bi = rows[r][i];
-                    if inc {
-                        c[r] += w * (bi * f1 + f1);
-                        d[r] -= w * (bi * f2 + f2);
-                    } else {
-                        c[r] += w * bi * f1;
-                        d[r] -= w * bi * f2;
-                    }
-                }
-            }
+            let (c, d) = self.contact_sums(rows);
             for r in 0..ROWS {
                 (edge[k * ROWS + r], own[k * ROWS + r]) = (scale * c[r], scale * d[r]);
             }
