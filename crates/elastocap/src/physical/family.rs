@@ -6,8 +6,25 @@ use super::*;
 /// Step ratio of the scan grid of [`Family::scan_family`].
 pub(super) const SCAN_STEP_RATIO: f64 = 2.0;
 
+/// Reach ratio of the scan grid of the sphere on a layer ([`Family::scan_family`]): the layer's
+/// grid is cut at `0.7 reach` decay lengths of its surface (`extent` of
+/// [`crate::model::cylinder_layer`]), and both the node count and the Fourier–Bessel rule of the
+/// layer's operator shrink with the cut (a 50-point layered `pulloff-sweep`: 0.82×). At 0.7 the
+/// scan grid is as accurate as at the full reach (test
+/// `the_scan_grid_on_a_layer_is_accurate_to_its_margins`: the sphere's loads within 4.50e-6 of
+/// their scale, 4.46e-6 at the full reach); at 0.5 the thinnest layers' (T ≈ 0.02) were off by
+/// 1.7e-5 (the cylinder's by 1.8e-4, beyond [`SCAN_MARGIN`]). The cylinder keeps the full
+/// reach: its layered values are smooth in `ℓ` only to ~1e-9 (its grid steps with `T`), and
+/// from the shorter scan grid's location the pull-off's Newton-finished minimum moved by
+/// 1.5e-10 in `ln ℓ` from the one the solver's grid finds, beyond the 2e-11 of
+/// `the_scan_grid_location_finds_the_solver_search_minimum` (its layered scan grid is cheap:
+/// no Fourier–Bessel rule).
+pub(super) const SCAN_REACH_RATIO: f64 = 0.7;
+
 /// A scan-grid value `v` of `g = f − P` decides the sign only where `|v| > SCAN_MARGIN (|f| +
-/// |P|)`: 1000 times the largest relative error of the scan grid seen over `S ∈ [1e-6, 1e6]`.
+/// |P|)`: 1000 times the largest relative error of the scan grid seen over `S ∈ [1e-6, 1e6]` on
+/// the half-space; on a layer its load is within a fifth of it (measured 6.8e-6 of `|f|` plus
+/// the Hertz load, `the_scan_grid_on_a_layer_is_accurate_to_its_margins`).
 pub(super) const SCAN_MARGIN: f64 = 1e-4;
 
 /// A contact in SI units, with its dimensionless numbers and stability.
@@ -78,6 +95,9 @@ pub(super) struct Family {
     pub(super) options: Options,
     /// Where the values come from.
     source: Source,
+    /// The factor on the grid's reach ([`SCAN_REACH_RATIO`] for the scan family on a layer,
+    /// 1 otherwise).
+    reach_ratio: f64,
 }
 
 /// Where a family's values come from.
@@ -131,6 +151,7 @@ impl Family {
             material: *material,
             options: *options,
             source: Source::of(indenter, options),
+            reach_ratio: 1.0,
         };
         if let Some(layer) = options.layer {
             // S/T = πγ/(2μt) is a constant of the material: so is the layer's grid
@@ -234,25 +255,42 @@ impl Family {
 
     /// The number of unknowns of the solver's grid at `S` (what a solve would use).
     fn unknowns_at(&self, l: f64, s: f64) -> usize {
-        let grid = self.options.solver(self.indenter).grid;
+        let grid = self.solver().grid;
         self.model_at(l).grid(s, &grid).len()
     }
 
-    /// The family on the scan grid (step × [`SCAN_STEP_RATIO`]), whose values (relative error
-    /// ~1e-7 at the default step, about 4× cheaper) only decide signs and brackets of scans;
-    /// `None` with a step coarser than the default, and for a tabulated family (whose values
-    /// cost less than any scan grid's).
+    /// The family on the scan grid (step × [`SCAN_STEP_RATIO`]; for the sphere on a layer also
+    /// reach × [`SCAN_REACH_RATIO`]), whose values (relative error ~1e-7 at the default step on
+    /// the half-space, about 4× cheaper; on a layer the load within ~1e-5 and the indentation
+    /// within ~2e-4 of their scales) only decide signs and brackets of scans and locate minima
+    /// that the solver's grid finishes; `None` with a step coarser than the default, and for a
+    /// tabulated family (whose values cost less than any scan grid's).
     pub(super) fn scan_family(&self) -> Option<Family> {
         if matches!(self.source, Source::Table { .. }) {
             return None;
         }
         let step = self.options.solver(self.indenter).grid.step;
         (step <= self.model().default_step()).then(|| {
-            self.with_options(Options {
+            let scan = self.with_options(Options {
                 step: Some(SCAN_STEP_RATIO * step),
                 ..self.options
-            })
+            });
+            Family {
+                reach_ratio: if self.options.layer.is_some() && self.indenter == Indenter::Sphere {
+                    SCAN_REACH_RATIO
+                } else {
+                    1.0
+                },
+                ..scan
+            }
         })
+    }
+
+    /// The solver's options of this family: its step, and its reach ([`SCAN_REACH_RATIO`]).
+    fn solver(&self) -> SolverOptions {
+        let mut options = self.options.solver(self.indenter);
+        options.grid.reach *= self.reach_ratio;
+        options
     }
 
     pub(super) fn check_size(&self, l: f64) -> Result<f64> {
@@ -312,7 +350,7 @@ impl Family {
             });
         }
         let (s, a) = self.numbers(l);
-        let grid = self.options.solver(self.indenter).grid;
+        let grid = self.solver().grid;
         let r = Response::recent(self.model_at(l), s, &grid)?;
         let (load, roundoff) = (r.load(a), r.roundoff(a));
         Ok(LoadValue {
@@ -359,7 +397,7 @@ impl Family {
             return Ok(p);
         }
         let (s, a) = self.numbers(l);
-        let opts = self.options.solver(self.indenter);
+        let opts = self.solver();
         let sol = crate::solve::solve_recent(
             &Problem::new(self.model_at(l), s, Condition::Adhesion(a))?,
             &opts,
@@ -434,7 +472,7 @@ impl Family {
         }
         let (s, a) = self.numbers(l);
         Problem::new(self.model_at(l), s, Condition::Adhesion(a))?;
-        let opts = self.options.solver(self.indenter);
+        let opts = self.solver();
         let sol = crate::solve::solve_fine_at_adhesion(self.model_at(l), s, a, &opts)?;
         let p = Point {
             tension: s,
@@ -503,5 +541,87 @@ impl Family {
             regime: regime(p.tension, p.adhesion),
             unknowns: p.unknowns,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::layer::Base;
+
+    /// The scan family's values on layers (step × [`SCAN_STEP_RATIO`], the sphere's reach ×
+    /// [`SCAN_REACH_RATIO`]) against the solver's, on films from 1 µm to 1 cm (R = 1 mm,
+    /// γ = 30 mN/m, W = 1 mJ/m², μ = 1 kPa and 100 kPa), both geometries, bonded (ν = 0.5, 0.3)
+    /// and sliding, at 9 contact sizes across each family's range (T = t/ℓ from 0.02 to 5000):
+    /// the load within `2e-5 (|f| + f_H)` (`f_H` the Hertz load at `ℓ`; measured 6.8e-6, a
+    /// cylinder at T ≈ 0.5; the sphere 4.5e-6), a fifth of [`SCAN_MARGIN`], and the indentation
+    /// within `3e-4 (|δ| + ℓ²/R)` (measured 1.6e-4, the cylinder on the thickest layers,
+    /// T ≈ 5000): the scan grid only brackets and locates. Fails with the cylinder's reach × 0.5
+    /// (1.8e-4).
+    #[test]
+    fn the_scan_grid_on_a_layer_is_accurate_to_its_margins() {
+        let mut worst = [(0.0f64, String::new()), (0.0f64, String::new())];
+        let mut checked = 0;
+        for mu in [1e3, 1e5] {
+            let material = Material::new(1e-3, mu, 0.03, 1e-3).unwrap();
+            for thickness in [1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
+                for (base, poisson) in [
+                    (Base::Bonded, 0.5),
+                    (Base::Bonded, 0.3),
+                    (Base::Sliding, 0.3),
+                ] {
+                    for indenter in [Indenter::Cylinder, Indenter::Sphere] {
+                        let options = Options {
+                            layer: Some(Layer {
+                                thickness,
+                                base,
+                                poisson,
+                            }),
+                            ..Options::default()
+                        };
+                        let Ok(family) = Family::new(indenter, &material, &options) else {
+                            continue;
+                        };
+                        let scan = family.scan_family().expect("a layer has a scan grid");
+                        let (lo, hi) = family.size_range();
+                        for k in 0..9 {
+                            let l = lo * (hi / lo).powf((k as f64 + 0.5) / 9.0);
+                            // beyond the node limit at this S and T the solver refuses
+                            let Ok((f, d)) = family.load_and_indentation(l) else {
+                                continue;
+                            };
+                            let (fs, ds) = scan.load_and_indentation(l).unwrap();
+                            let errors = [
+                                (fs - f).abs() / (f.abs() + material.load_scale(indenter, l)),
+                                (ds - d).abs() / (d.abs() + l * l / material.radius),
+                            ];
+                            checked += 1;
+                            for (w, e) in worst.iter_mut().zip(errors) {
+                                if e > w.0 {
+                                    *w = (
+                                        e,
+                                        format!(
+                                            "{} mu {mu} t {thickness} {base:?} nu {poisson} \
+                                             l {l:e} (S {:e}, T {:e})",
+                                            indenter.name(),
+                                            family.numbers(l).0,
+                                            thickness / l
+                                        ),
+                                    );
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        eprintln!(
+            "scan grid on layers: {checked} contacts, worst relative error of f {:.2e} ({}), \
+             of the indentation {:.2e} ({})",
+            worst[0].0, worst[0].1, worst[1].0, worst[1].1
+        );
+        assert!(checked > 300, "{checked}");
+        assert!(worst[0].0 <= 0.2 * SCAN_MARGIN, "{worst:?}");
+        assert!(worst[1].0 <= 3e-4, "{worst:?}");
     }
 }

@@ -729,18 +729,28 @@ fn search_with(
             .and_then(|c| objective(c, control, liquid, t).ok());
         v.map_or_else(|| g(t), Ok)
     };
-    // 4 per e-fold; 2 where the scan grid locates the minimum too ([`scan_located`]: its
-    // interpolant over the bracket of two samples resolves the shape of the broad minimum)
+    // 4 per e-fold; where the scan grid locates the minimum too ([`scan_located`]: its
+    // interpolant over the bracket of two samples half an e-fold apart resolves the shape of
+    // the broad minimum), 1 per e-fold and the two neighbours of the lowest sample at half
+    // that spacing: the bracket that 2 per e-fold gave, from fewer samples
     let located = scan_location && scanner.is_some();
-    let per_unit = if located { 2.0 } else { 4.0 };
-    let mut samples = scan(t_lo, t_hi, per_unit, &mut g_scan)?;
+    let mut samples = if located {
+        let mut samples = scan(t_lo, t_hi, 1.0, &mut g_scan)?;
+        let i = lowest(&samples);
+        // the right neighbour first, so that the left one's index stays i
+        for j in [i + 1, i] {
+            if j >= 1 && j < samples.len() {
+                let t = 0.5 * (samples[j - 1].0 + samples[j].0);
+                samples.insert(j, (t, g_scan(t)?));
+            }
+        }
+        samples
+    } else {
+        scan(t_lo, t_hi, 4.0, &mut g_scan)?
+    };
     // extend until the minimum is interior
     loop {
-        let (i, _) = samples
-            .iter()
-            .enumerate()
-            .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
-            .expect("non-empty scan");
+        let i = lowest(&samples);
         if i > 0 && i + 1 < samples.len() {
             break;
         }
@@ -795,11 +805,7 @@ fn search_with(
             samples.push((t, g_scan(t)?));
         }
     }
-    let (i, _) = samples
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
-        .expect("non-empty scan");
+    let i = lowest(&samples);
     let (a, c) = (samples[i - 1].0, samples[i + 1].0);
     if let Some(scanner) = scanner.as_ref().filter(|_| scan_location) {
         if let Some(s) = scan_located(family, scanner, control, liquid, (a, c), t_ceil)? {
@@ -811,6 +817,16 @@ fn search_with(
     }
     let (t_min, _) = brent_min(&mut g, a, c, 1e-9)?;
     refine(family, control, &mut g, t_min, t_floor, t_ceil)
+}
+
+/// The index of the lowest of the scan's samples `(t, g)`.
+fn lowest(samples: &[(f64, f64)]) -> usize {
+    samples
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1))
+        .expect("non-empty scan")
+        .0
 }
 
 /// Half-width (in `ln ℓ`) of the coarse grid's local repeat around the fine grid's pull-off:
