@@ -24,10 +24,13 @@
 //! points off the grid).
 
 use crate::elliptic::{log_split, LogSplit};
-use crate::kernel::{log_gap_weight, sum_and_difference, Abscissa, SincTables};
+use crate::kernel::{
+    log_gap_weight, log_gap_weight_with, sum_and_difference, Abscissa, SincTables,
+};
 use crate::mesh::Grid;
 use crate::numerics::avx2_dispatch;
 use crate::problem::{Geometry, LoadFunctional, SurfaceDisplacement};
+use crate::special::fast_ln;
 use std::f64::consts::PI;
 
 /// The sphere (axisymmetric), with the linearised Laplace pressure `γ∇²h`.
@@ -374,16 +377,18 @@ impl Geometry for Sphere {
         k: usize,
     ) -> (f64, f64) {
         // the same numbers as `log_kernel_weight` and `remainder_parts`, with the logarithms
-        // they share (ln(T_k + X), the log weight, ln|T_k − X|) formed once
+        // they share (ln(T_k + X), the log weight, ln|T_k − X|) formed once; outside, the two
+        // of every pair by `fast_ln`, as the node weights form them in vectorised passes
         let h = grid.step;
         let (s, d) = sum_and_difference(grid, at, k); // T_k + X, T_k − X
-        let ln_s = s.ln();
+        let outside = matches!(at, Abscissa::Outside { .. });
+        let ln_s = if outside { fast_ln(s) } else { s.ln() };
         let x = at.x();
         let t = 1.0 + grid.gap[k];
         let (a, b) = remainder_parts_with_log(x, t, -d, s, ln_s);
         let (w, v) = match at {
             Abscissa::Outside { .. } => {
-                let g = log_gap_weight(grid, tables, at, k);
+                let g = log_gap_weight_with(grid, tables, at, k, fast_ln);
                 (g + h * ln_s, a * g + h * b)
             }
             Abscissa::Inside { .. } => {
@@ -442,15 +447,25 @@ avx2_dispatch! {
     fn node_kernel_weights(grid: &Grid, tables: &SincTables, w: &mut [f64], v: &mut [f64]) {
         let n = grid.len();
         let h = grid.step;
+        // a row's two logarithms per pair, ln(T_k + X_j) and ln|ξ_k − ξ_j|, in a loop of
+        // `fast_ln` that vectorises (the numbers of `kernel_weights`, which takes the same)
+        let (mut ln_sum, mut ln_gap) = (vec![0.0; n], vec![0.0; n]);
         for j in 0..n {
             let at = Abscissa::node(grid, j);
             let x = 1.0 + grid.gap[j];
+            let gap = grid.gap[j];
+            for k in j..n {
+                // the numbers of sum_and_difference (and of log_gap_weight's difference);
+                // ln_gap[j] (zero's) is not used: the node's own weight has no such logarithm
+                ln_sum[k] = fast_ln(2.0 + grid.gap[k] + gap);
+                ln_gap[k] = fast_ln((grid.gap[k] - gap).abs());
+            }
             for k in j..n {
                 let (s, d) = sum_and_difference(grid, &at, k); // T_k + X_j, T_k − X_j
-                let ln_s = s.ln();
+                let ln_s = ln_sum[k];
                 let t = 1.0 + grid.gap[k];
                 let split = remainder_split(x, t, -d, s);
-                let g = log_gap_weight(grid, tables, &at, k);
+                let g = log_gap_weight_with(grid, tables, &at, k, |_| ln_gap[k]);
                 let wk = g + h * ln_s;
                 let (a, b) = remainder_from_split(&split, -d, s, ln_s);
                 w[j * n + k] = wk;

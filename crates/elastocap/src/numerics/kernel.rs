@@ -191,6 +191,20 @@ impl Default for TanhSinh {
 /// the limit `h [τ_k + ln φ'_k − γ − ln(π/h)]`. Inside the contact the integrand is smooth and the
 /// weight is the trapezoidal `h ln(T_k − X)`.
 pub fn log_gap_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize) -> f64 {
+    log_gap_weight_with(grid, tables, at, k, f64::ln)
+}
+
+/// [`log_gap_weight`] with the logarithm `ln_gap` of `|ξ_k − ξ|` (outside, `k` apart from the
+/// point): the sphere's weights take [`crate::special::fast_ln`], its node weights the values
+/// of it they formed in a vectorised pass (`ln_gap` is given that `|ξ_k − ξ|`).
+#[inline(always)]
+pub fn log_gap_weight_with(
+    grid: &Grid,
+    tables: &SincTables,
+    at: &Abscissa,
+    k: usize,
+    ln_gap: impl FnOnce(f64) -> f64,
+) -> f64 {
     let h = grid.step;
     match *at {
         Abscissa::Outside {
@@ -206,7 +220,7 @@ pub fn log_gap_weight(grid: &Grid, tables: &SincTables, at: &Abscissa, k: usize)
             } else {
                 // the two gaps are exact numbers: their difference is exact when they are
                 // within a factor 2 (Sterbenz), and correctly rounded otherwise
-                let log_gap = (grid.gap[k] - gap).abs().ln();
+                let log_gap = ln_gap((grid.gap[k] - gap).abs());
                 h * (log_gap - tables.ci(grid, t, node, k))
             }
         }

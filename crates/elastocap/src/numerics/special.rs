@@ -1,11 +1,58 @@
 //! Special functions that no well-kept crate provides in the form we need: the sine and cosine
-//! integrals, which are the exact product-integration weights of the sinc basis.
+//! integrals, which are the exact product-integration weights of the sinc basis, and a
+//! logarithm whose loops vectorise ([`fast_ln`]).
 //!
 //! $$\operatorname{Si}(x) = \int_0^x \frac{\sin t}{t}\,dt, \qquad
 //!   \operatorname{Ci}(x) = \gamma + \ln x + \int_0^x \frac{\cos t - 1}{t}\,dt .$$
 
 /// The Euler–Mascheroni constant γ.
 pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+
+/// `ln x` for positive finite `x` (normal or subnormal) by fdlibm's algorithm (that of FreeBSD's
+/// and musl's `log`, error below 1 ulp) without its branches for special arguments, so that a
+/// loop of it vectorises (the sphere's node weights take two per node pair,
+/// [`crate::model::sphere`]): `x = 2^k (1 + f)` with `√2/2 ≤ 1 + f < √2`, `s = f/(2 + f)`,
+///
+/// $$ \ln x = k \ln 2 + f - \tfrac{f^2}{2} + s\Big(\tfrac{f^2}{2} + R(s^2)\Big), $$
+///
+/// `R` fdlibm's minimax polynomial of degree 7 in `s²`, `ln 2` in two parts. Every operation
+/// is rounded as written (no fused or reassociated one), so the scalar and the AVX2 builds give
+/// the same bits. Zero, negative, infinite and NaN arguments give unspecified values.
+#[inline(always)]
+pub fn fast_ln(x: f64) -> f64 {
+    const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+    const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
+    const LG1: f64 = f64::from_bits(0x3fe5_5555_5555_5593);
+    const LG2: f64 = f64::from_bits(0x3fd9_9999_9997_fa04);
+    const LG3: f64 = f64::from_bits(0x3fd2_4924_9422_9359);
+    const LG4: f64 = f64::from_bits(0x3fcc_71c5_1d8e_78af);
+    const LG5: f64 = f64::from_bits(0x3fc7_4664_96cb_03de);
+    const LG6: f64 = f64::from_bits(0x3fc3_9a09_d078_c69f);
+    const LG7: f64 = f64::from_bits(0x3fc2_f112_df3e_5244);
+    // subnormals scaled into the normal range by 2^54
+    let small = x < f64::MIN_POSITIVE;
+    let x = if small {
+        x * f64::from_bits(0x4350_0000_0000_0000)
+    } else {
+        x
+    };
+    let shift = if small { 54.0 } else { 0.0 };
+    // the high word plus 0x3ff00000 − 0x3fe6a09e: its exponent field is then k + 1023, and the
+    // mantissa with the high word 0x3fe6a09e added back is 1 + f in [√2/2, √2)
+    let u = x.to_bits().wrapping_add((0x3ff0_0000 - 0x3fe6_a09e) << 32);
+    let exponent = u >> 52;
+    let f = f64::from_bits((u & 0x000f_ffff_ffff_ffff) + (0x3fe6_a09e << 32)) - 1.0;
+    // k exactly, without an integer conversion: 2^52 + e, less 2^52 + 1023
+    let k = f64::from_bits(0x4330_0000_0000_0000 | exponent) - 4_503_599_627_371_519.0 - shift;
+    let hfsq = 0.5 * f * f;
+    let s = f / (2.0 + f);
+    let z = s * s;
+    let w = z * z;
+    let t1 = w * (LG2 + w * (LG4 + w * LG6));
+    let t2 = z * (LG1 + w * (LG3 + w * (LG5 + w * LG7)));
+    let r = t2 + t1;
+    s * (hfsq + r) + k * LN2_LO - hfsq + f + k * LN2_HI
+}
 
 /// Sine and cosine integrals `(Si(x), Ci(x))`, to about 1e-15 (absolute for |value| < 1).
 ///
@@ -99,6 +146,67 @@ fn cinv(a: (f64, f64)) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`fast_ln`] against the platform's `ln` (itself within about half an ulp) at 200 000
+    /// log-uniform points from the subnormals to 1e300, at the ends of the reduction interval
+    /// and at powers of two: never more than 1 ulp apart (measured: the largest difference), and
+    /// against mpmath values.
+    #[test]
+    fn fast_ln_is_the_logarithm_to_an_ulp() {
+        let ulp = |v: f64| {
+            let b = v.abs().to_bits();
+            f64::from_bits(b + 1) - f64::from_bits(b)
+        };
+        let mut worst = 0.0f64;
+        let mut differ = 0usize;
+        let mut check = |x: f64| {
+            let (a, b) = (fast_ln(x), x.ln());
+            let d = if a == b { 0.0 } else { (a - b).abs() / ulp(b) };
+            differ += usize::from(d > 0.0);
+            worst = worst.max(d);
+            assert!(d <= 1.0, "x = {x:e}: {a:e} against {b:e}");
+        };
+        // a fixed sequence: the golden ratio's fractional parts
+        let mut u = 0.5f64;
+        for _ in 0..200_000 {
+            u = (u + 0.618_033_988_749_894_9).fract();
+            check(10f64.powf(-315.0 + 615.0 * u));
+        }
+        for e in -1074..1024 {
+            let p = 2f64.powi(e);
+            for x in [
+                p,
+                p * std::f64::consts::FRAC_1_SQRT_2,
+                p * std::f64::consts::SQRT_2,
+            ] {
+                if x.is_finite() && x > 0.0 {
+                    check(x);
+                    check(f64::from_bits(x.to_bits() + 1));
+                    check(f64::from_bits(x.to_bits() - 1));
+                }
+            }
+        }
+        check(1.0);
+        assert_eq!(fast_ln(1.0), 0.0);
+        eprintln!("fast_ln: {differ} values differ from ln, by at most {worst} ulp");
+        // mpmath (40 digits) of the doubles, rounded to 20 (ln 2 and ln 10: the constants)
+        #[allow(clippy::excessive_precision)]
+        for (x, v) in [
+            (2.0, std::f64::consts::LN_2),
+            (10.0, std::f64::consts::LN_10),
+            (1e-300, -690.77552789821370518),
+            (5e-324, -744.44007192138126231),
+            (1.0000001, 9.9999995058387045178e-8),
+            (0.7, -0.35667494393873244235),
+            (1e300, 690.77552789821370526),
+        ] {
+            assert!(
+                (fast_ln(x) - v).abs() <= ulp(v),
+                "{x}: {} against {v}",
+                fast_ln(x)
+            );
+        }
+    }
 
     // Reference values from mpmath (50 digits) `si(x)`, `ci(x)`, rounded to 17 digits.
     const TABLE: [(f64, f64, f64); 8] = [
