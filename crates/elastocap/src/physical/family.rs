@@ -9,7 +9,7 @@ pub(super) const SCAN_STEP_RATIO: f64 = 2.0;
 /// Reach ratio of the scan grid of the sphere on a layer ([`Family::scan_family`]): the layer's
 /// grid is cut at `0.7 reach` decay lengths of its surface (`extent` of
 /// [`crate::model::cylinder_layer`]), and both the node count and the Fourier–Bessel rule of the
-/// layer's operator shrink with the cut (a 50-point layered `pulloff-sweep`: 0.82×). At 0.7 the
+/// layer's operator shrink with the cut (a 50-point layered `pulloff-sweep`: 0.80–0.85×). At 0.7 the
 /// scan grid is as accurate as at the full reach (test
 /// `the_scan_grid_on_a_layer_is_accurate_to_its_margins`: the sphere's loads within 4.50e-6 of
 /// their scale, 4.46e-6 at the full reach); at 0.5 the thinnest layers' (T ≈ 0.02) were off by
@@ -95,8 +95,8 @@ pub(super) struct Family {
     pub(super) options: Options,
     /// Where the values come from.
     source: Source,
-    /// The factor on the grid's reach ([`SCAN_REACH_RATIO`] for the scan family on a layer,
-    /// 1 otherwise).
+    /// The factor on the grid's reach ([`SCAN_REACH_RATIO`] for the scan family of the sphere
+    /// on a layer, 1 otherwise).
     reach_ratio: f64,
 }
 
