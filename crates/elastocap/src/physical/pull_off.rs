@@ -177,7 +177,20 @@ pub fn pull_off(
         0.0
     };
     let mut force_error = fine.bound + (coarse.force - fine.force).abs() + coarse.force_remainder;
-    let noise = coarse.location_noise;
+    // under displacement control the noise of δ measured at the stencil's midpoint, through the
+    // five-point derivatives of both grids as `location_noise` carries its 16ε
+    let measured = match &fine.stencil {
+        Some(stencil) if control == Control::Displacement => {
+            let curvature = stencil.derivatives_at_minimum(&stencil.indentation)[1];
+            if curvature > 0.0 {
+                3.5 * MIDPOINT_NOISE_FACTOR * stencil.midpoint_residual / (ETA * curvature)
+            } else {
+                0.0
+            }
+        }
+        _ => 0.0,
+    };
+    let noise = coarse.location_noise + measured;
     let size_error = (fine.size_tolerance + noise) * l + (coarse.contact_size - l).abs();
     if control == Control::Displacement && !fine.liquid && l > 0.0 {
         // the force is not stationary at the minimum of δ: the location tolerance (the
@@ -492,8 +505,10 @@ fn newton_from([g1, g2, g3]: [f64; 3]) -> Option<NewtonStep> {
 /// is [`LOCATION_TOLERANCE`] plus the step's residual bound ([`NewtonStep::residual`]: 1e-11 …
 /// 7e-11 on a bonded film, where `Δ₁` = 3e-7 … 6e-5). The force at the minimum is the quartic
 /// through the five values ([`Stencil::at_minimum`]), which are kept ([`Search::stencil`]).
-/// Five factorisations of the solver's grid and twelve of the scan grid's, instead of the
-/// twenty of the solver's that [`interpolated`] takes and the one more at the minimum.
+/// Five factorisations of the solver's grid (six under displacement control: the midpoint
+/// that measures the noise of `δ`, [`Stencil::midpoint_residual`]) and twelve of the scan
+/// grid's, instead of the twenty of the solver's that [`interpolated`] takes and the one more
+/// at the minimum.
 /// `None` (the caller searches on the solver's grid) where the padded bracket leaves the
 /// range, the scan grid's interpolant does not resolve `g`, a point lies outside the solver's
 /// range or the Newton step is not possible.
@@ -515,15 +530,27 @@ fn scan_located(
     // minimum ([`pull_off`]); outside the solver's range (the liquid asymptote) the search
     // runs on the solver's grid instead
     let (mut load, mut indentation) = ([0.0; 5], [0.0; 5]);
-    for k in [0, 1, 3, 4, 2] {
-        let l = (t_s + (k as f64 - 2.0) * eta).exp();
+    // under displacement control one more value, at `t_s + η/2` (before the centre, which is
+    // solved last): its difference to the quartic of the five measures the noise of `δ`
+    // ([`Stencil::midpoint_residual`])
+    let mut midpoint = None;
+    for k in [0, 1, 3, 4, 5, 2] {
+        let x = if k == 5 { 0.5 } else { k as f64 - 2.0 };
+        if k == 5 && control != Control::Displacement {
+            continue;
+        }
+        let l = (t_s + x * eta).exp();
         if control == Control::Displacement {
             family.check_reference(l)?;
         }
         let Ok((f, d)) = family.load_and_indentation(l) else {
             return Ok(None);
         };
-        (load[k], indentation[k]) = (f, d);
+        if k == 5 {
+            midpoint = Some(d);
+        } else {
+            (load[k], indentation[k]) = (f, d);
+        }
     }
     let v = if control == Control::Load {
         &load
@@ -533,11 +560,13 @@ fn scan_located(
     let Some(n) = newton_step(v, eta) else {
         return Ok(None);
     };
+    let midpoint_residual = midpoint.map_or(0.0, |d| (d - quartic_at(&indentation, 0.5)).abs());
     let stencil = Stencil {
         centre: t_s,
         step: n.step,
         load,
         indentation,
+        midpoint_residual,
     };
     // the force at the minimum from the five values (not solved again): their quartic, its
     // remainder and the round-off floor of the values (the centre's; the interpolation weights
@@ -596,7 +625,23 @@ struct Stencil {
     step: f64,
     load: [f64; 5],
     indentation: [f64; 5],
+    /// Under displacement control, `|δ(t_s + η/2) − Q(1/2)|` (`Q` the quartic through the five
+    /// indentations; 0 under load control): the noise of `δ` in `ℓ`, which on a thick layer is
+    /// far above the 16ε of [`CoarseOptimum::location_noise`] ([`MIDPOINT_NOISE_FACTOR`]).
+    midpoint_residual: f64,
 }
+
+/// The factor from [`Stencil::midpoint_residual`] to the noise of the stencil's indentations
+/// in the location bound of the displacement-controlled pull-off ([`pull_off`]): the noise of
+/// `δ(ℓ)` on a thick layer (1.9e-12 of |δ| off a smooth quartic over 41 solves on a 1 cm
+/// sliding film at T ≈ 1500, where `f` is smooth to 1.7e-15; most likely the rounding of the
+/// volume, amplified by ~T² in the layer's correction) varies from point to point: single
+/// residuals at x = 0.5, −0.5 and 1.5 measured 1.9, 2.4 and 1.7e-12 of |δ| there and 2.4, 1.1
+/// and 0.15e-12 on the bonded film (T ≈ 4000); ten times the residual at 0.5 exceeds the
+/// largest of the three on both, which the residual of one value bounds only from below
+/// (`|r| ≤ 2.39 ν` for values of noise `ν`: 1 + Σ|L_k(1/2)|). On the README's 100 µm film the
+/// residual is ~1e-15 of |δ| (the quartic's own remainder), and the term ~1e-11 in `ln ℓ`.
+const MIDPOINT_NOISE_FACTOR: f64 = 10.0;
 
 /// The shortest scale (in `ln ℓ`) on which a pull-off's `f` and `δ` vary, for the bounds of
 /// the interpolation remainders of [`Stencil`] (as [`NewtonStep::residual`]'s: measured
@@ -613,16 +658,7 @@ impl Stencil {
     /// `|v⁽⁵⁾| η⁵ |Π_k (x − k)|/120`, with `|v⁽⁵⁾| ≤ 100 max|v_k| /` [`VARIATION_SCALE`]`⁵`.
     fn at_minimum(&self, v: &[f64; 5]) -> (f64, f64) {
         let x = self.offset();
-        let mut value = 0.0;
-        for (k, vk) in v.iter().enumerate() {
-            let mut w = 1.0;
-            for j in 0..5 {
-                if j != k {
-                    w *= (x - (j as f64 - 2.0)) / (k as f64 - j as f64);
-                }
-            }
-            value += w * vk;
-        }
+        let value = quartic_at(v, x);
         let product: f64 = (0..5).map(|j| x - (j as f64 - 2.0)).product();
         let largest = v.iter().fold(0.0_f64, |m, vk| m.max(vk.abs()));
         let remainder = 100.0 * (ETA / VARIATION_SCALE).powi(5) * product.abs() / 120.0 * largest;
@@ -637,6 +673,21 @@ impl Stencil {
         let d = self.step;
         [v1 + v2 * d + 0.5 * v3 * d * d, v2 + v3 * d, v3]
     }
+}
+
+/// The quartic through five values at `k = −2 … 2` (Lagrange's form), at `x`.
+fn quartic_at(v: &[f64; 5], x: f64) -> f64 {
+    let mut value = 0.0;
+    for (k, vk) in v.iter().enumerate() {
+        let mut w = 1.0;
+        for j in 0..5 {
+            if j != k {
+                w *= (x - (j as f64 - 2.0)) / (k as f64 - j as f64);
+            }
+        }
+        value += w * vk;
+    }
+    value
 }
 
 /// The function a search minimises at `t = ln ℓ`: the load `f(ℓ)` under load control (with the
@@ -1121,6 +1172,51 @@ mod tests {
     /// The gel of the tests (R = 1 mm, μ = 1 kPa, γ = 30 mN/m, W = 1 mJ/m²).
     fn gel() -> Material {
         Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap()
+    }
+
+    /// On a thick layer the displacement-controlled pull-off's indentations are noisy in `ℓ`
+    /// (a 1 cm sliding film, W = 10 µJ/m², the pull-off at T ≈ 1500: 1.9e-12 of |δ|,
+    /// [`MIDPOINT_NOISE_FACTOR`]), and the location of their minimum with them: the forces at
+    /// the steps 0.2 (the default), 0.15, 0.12 and 0.1 agree pairwise within the sum of their
+    /// estimates, which stay below 1e-7 relative (measured 7e-9 … 2.8e-8). Without the noise
+    /// measured at the stencil's midpoint the default step and 0.1 were 1.6× their estimates
+    /// apart (1.15e-17 N against 6.4e-18 + 5.5e-19).
+    #[test]
+    fn thick_layer_displacement_pull_offs_agree_within_their_estimates() {
+        let material = Material::new(1e-3, 1e3, 0.03, 1e-5).unwrap();
+        let results: Vec<(f64, PullOff)> = [None, Some(0.15), Some(0.12), Some(0.1)]
+            .into_iter()
+            .map(|step| {
+                let options = Options {
+                    step,
+                    layer: Some(Layer {
+                        thickness: 1e-2,
+                        base: Base::Sliding,
+                        poisson: 0.3,
+                    }),
+                    ..Options::default()
+                };
+                let p = pull_off(Indenter::Sphere, &material, Control::Displacement, &options);
+                (step.unwrap_or(0.2), p.unwrap())
+            })
+            .collect();
+        for (i, (hi, a)) in results.iter().enumerate() {
+            assert!(
+                a.force_error < 1e-7 * a.force.abs(),
+                "step {hi}: estimate {:e} of {:e}",
+                a.force_error,
+                a.force
+            );
+            for (hj, b) in &results[i + 1..] {
+                let apart = (a.force - b.force).abs();
+                assert!(
+                    apart <= a.force_error + b.force_error,
+                    "steps {hi} and {hj}: {apart:e} apart, estimates {:e} + {:e}",
+                    a.force_error,
+                    b.force_error
+                );
+            }
+        }
     }
 
     /// A 100 µm incompressible film on `base` (the README's).
