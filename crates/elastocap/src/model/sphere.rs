@@ -453,12 +453,12 @@ avx2_dispatch! {
         for j in 0..n {
             let at = Abscissa::node(grid, j);
             let x = 1.0 + grid.gap[j];
-            let gap = grid.gap[j];
             for k in j..n {
-                // the numbers of sum_and_difference (and of log_gap_weight's difference);
-                // ln_gap[j] (zero's) is not used: the node's own weight has no such logarithm
-                ln_sum[k] = fast_ln(2.0 + grid.gap[k] + gap);
-                ln_gap[k] = fast_ln((grid.gap[k] - gap).abs());
+                // ξ_k − ξ_j is log_gap_weight's difference; ln_gap[j] (zero's) is not used: the
+                // node's own weight has no such logarithm
+                let (s, d) = sum_and_difference(grid, &at, k);
+                ln_sum[k] = fast_ln(s);
+                ln_gap[k] = fast_ln(d.abs());
             }
             for k in j..n {
                 let (s, d) = sum_and_difference(grid, &at, k); // T_k + X_j, T_k − X_j
