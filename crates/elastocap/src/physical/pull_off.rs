@@ -529,29 +529,35 @@ fn scan_located(
     // gives), the centre last: its response is then the most recent, for the point at the
     // minimum ([`pull_off`]); outside the solver's range (the liquid asymptote) the search
     // runs on the solver's grid instead
-    let (mut load, mut indentation) = ([0.0; 5], [0.0; 5]);
-    // under displacement control one more value, at `t_s + η/2` (before the centre, which is
-    // solved last): its difference to the quartic of the five measures the noise of `δ`
-    // ([`Stencil::midpoint_residual`])
-    let mut midpoint = None;
-    for k in [0, 1, 3, 4, 5, 2] {
-        let x = if k == 5 { 0.5 } else { k as f64 - 2.0 };
-        if k == 5 && control != Control::Displacement {
-            continue;
-        }
+    let at = |x: f64| -> Result<Option<(f64, f64)>> {
         let l = (t_s + x * eta).exp();
         if control == Control::Displacement {
             family.check_reference(l)?;
         }
-        let Ok((f, d)) = family.load_and_indentation(l) else {
+        Ok(family.load_and_indentation(l).ok())
+    };
+    let (mut load, mut indentation) = ([0.0; 5], [0.0; 5]);
+    for k in [0, 1, 3, 4] {
+        let Some(v) = at(k as f64 - 2.0)? else {
             return Ok(None);
         };
-        if k == 5 {
-            midpoint = Some(d);
-        } else {
-            (load[k], indentation[k]) = (f, d);
-        }
+        (load[k], indentation[k]) = v;
     }
+    // under displacement control one more value, at `t_s + η/2` (before the centre): its
+    // difference to the quartic of the five measures the noise of `δ`
+    // ([`Stencil::midpoint_residual`])
+    let midpoint = if control == Control::Displacement {
+        let Some((_, d)) = at(0.5)? else {
+            return Ok(None);
+        };
+        Some(d)
+    } else {
+        None
+    };
+    let Some(v) = at(0.0)? else {
+        return Ok(None);
+    };
+    (load[2], indentation[2]) = v;
     let v = if control == Control::Load {
         &load
     } else {
