@@ -9,8 +9,8 @@ pub(super) const SCAN_STEP_RATIO: f64 = 2.0;
 /// Reach ratio of the scan grid of the sphere on a layer ([`Family::scan_family`]): the layer's
 /// grid is cut at `0.7 reach` decay lengths of its surface (`extent` of
 /// [`crate::model::cylinder_layer`]), and both the node count and the Fourier–Bessel rule of the
-/// layer's operator shrink with the cut (a 50-point layered `pulloff-sweep`: 0.80–0.85×). At 0.7 the
-/// scan grid is as accurate as at the full reach (test
+/// layer's operator shrink with the cut (a 50-point layered `pulloff-sweep`: 0.80–0.85×). At 0.7
+/// the scan grid is as accurate as at the full reach (test
 /// `the_scan_grid_on_a_layer_is_accurate_to_its_margins`: the sphere's loads within 4.50e-6 of
 /// their scale, 4.46e-6 at the full reach); at 0.5 the thinnest layers' (T ≈ 0.02) were off by
 /// 1.7e-5 (the cylinder's by 1.8e-4, beyond [`SCAN_MARGIN`]). The cylinder keeps the full

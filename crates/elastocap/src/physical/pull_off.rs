@@ -638,16 +638,16 @@ struct Stencil {
 }
 
 /// The factor from [`Stencil::midpoint_residual`] to the noise of the stencil's indentations
-/// in the location bound of the displacement-controlled pull-off ([`pull_off`]): the noise of
-/// `δ(ℓ)` on a thick layer (1.9e-12 of |δ| off a smooth quartic over 41 solves on a 1 cm
-/// sliding film at T ≈ 1500, where `f` is smooth to 1.7e-15; growing about like T, 1.9e-13 at
-/// T ≈ 150, and in the density itself: a compensated sum for `H(1)` leaves it) varies from point
-/// to point: single
-/// residuals at x = 0.5, −0.5 and 1.5 measured 1.9, 2.4 and 1.7e-12 of |δ| there and 2.4, 1.1
-/// and 0.15e-12 on the bonded film (T ≈ 4000); ten times the residual at 0.5 exceeds the
-/// largest of the three on both, which the residual of one value bounds only from below
-/// (`|r| ≤ 2.39 ν` for values of noise `ν`: 1 + Σ|L_k(1/2)|). On the README's 100 µm film the
-/// residual is ~1e-15 of |δ| (the quartic's own remainder), and the term ~1e-11 in `ln ℓ`.
+/// in the location bound of the displacement-controlled pull-off ([`pull_off`]). On a thick
+/// layer `δ(ℓ)` is noisy: 1.9e-12 of `|δ|` off a smooth quartic over 41 solves on a 1 cm sliding
+/// film at T ≈ 1500, where `f` is smooth to 1.7e-15 (growing about like T, 1.9e-13 at T ≈ 150,
+/// and in the density itself: a compensated sum for `H(1)` leaves it). The noise varies from
+/// point to point: single residuals at x = 0.5, −0.5 and 1.5 measured 1.9, 2.4 and 1.7e-12 of
+/// `|δ|` there and 2.4, 1.1 and 0.15e-12 on the bonded film (T ≈ 4000). Ten times the residual
+/// at 0.5 exceeds the largest of the three on both; the residual of one value bounds the noise
+/// only from below (`|r| ≤ 2.39 ν` for values of noise `ν`: 1 + Σ|L_k(1/2)|). On the README's
+/// 100 µm film the residual is ~1e-15 of `|δ|` (the quartic's own remainder), and the term
+/// ~1e-11 in `ln ℓ`.
 const MIDPOINT_NOISE_FACTOR: f64 = 10.0;
 
 /// The shortest scale (in `ln ℓ`) on which a pull-off's `f` and `δ` vary, for the bounds of
