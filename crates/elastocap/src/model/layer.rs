@@ -348,6 +348,9 @@ pub struct LayerResponse {
     pub deflection_decay: f64,
     /// `P(0)` (infinite for the bonded incompressible layer).
     pub stiffness_at_zero: f64,
+    /// Distance from the real axis of the nearest singularity of `P(q) − q` in the complex `q`
+    /// plane ([`Self::excess_analyticity`]).
+    excess_analyticity: f64,
     /// The quadrature rule in `q` of [`Self::kernel_by_quadrature`], with `f` and `1/sinh² q`.
     rule: OnceLock<Vec<(f64, f64, f64, f64)>>,
 }
@@ -611,6 +614,21 @@ impl LayerResponse {
         out.map(|v| v / PI)
     }
 
+    /// The distance `d` from the real axis of the nearest singularity of `P(q) − q` (complex
+    /// `q`): `P − q` is analytic in the strip `|Im q| < d`, which sets how wide a
+    /// Gauss–Legendre panel in `q` may be (the sphere's Fourier–Bessel rule,
+    /// [`crate::model::layer_axisymmetric`]). Bonded: the poles are the zeros of
+    /// `κ sinh 2q − 2q` (the denominator of [`Self::stiffness_excess`]); for `κ > 1` the nearest
+    /// is `q = i y/2` with `κ sin y = y`, `y ∈ (0, π)` (0.2416 at ν = 0.49, 0.8829 at ν = 0.3,
+    /// 1.1394 at ν = 0), and the complex zeros of `κ sinh z = z` have `Im z ≥ 7.49` for
+    /// `κ ∈ [1, 3]` (7.4977 at κ = 1, 7.6289 at κ = 3, mpmath), so `d ≤ 3.74`; for `κ = 1`
+    /// (ν = 1/2) the zero at `q = 0` is the removable `P ~ (3/2)/q²`, cancelled in the sums by
+    /// `J₀ − 1` (module docs of `layer_axisymmetric`), and `d` = 3.74. Sliding: the zeros of
+    /// `1 − e^{−2q}`, `q = iπn`: `d = π`.
+    pub fn excess_analyticity(&self) -> f64 {
+        self.excess_analyticity
+    }
+
     /// The coefficient `p` of `P ~ p/q²` (3/2 for the bonded incompressible layer, else 0): the
     /// part `p/sinh² q` of `P − q` acts through [`incompressible_kernel`] (docs/layers.md).
     pub fn pole(&self) -> f64 {
@@ -674,6 +692,7 @@ impl LayerResponse {
             kernel_decay: 0.0,
             deflection_decay: 0.0,
             stiffness_at_zero: 0.0,
+            excess_analyticity: excess_analyticity(base, kappa),
             rule: OnceLock::new(),
         };
         r.stiffness_at_zero = r.stiffness_excess(0.0);
@@ -877,6 +896,21 @@ fn deflection_decay(base: Base, kappa: f64) -> Result<f64> {
     }
 }
 
+/// [`LayerResponse::excess_analyticity`] of a base with `κ = 3 − 4ν`.
+fn excess_analyticity(base: Base, kappa: f64) -> f64 {
+    /// Below the imaginary part over 2 of the complex zeros of `κ sinh z = z`, `κ ∈ [1, 3]`.
+    const COMPLEX_ZEROS: f64 = 3.74;
+    match base {
+        Base::Sliding => PI,
+        Base::Bonded if kappa > 1.0 => {
+            // κ sin y − y: positive near 0⁺ (κ > 1), −π at y = π
+            let y = bisect(|y| kappa * y.sin() - y, 1e-300, PI);
+            (0.5 * y).min(COMPLEX_ZEROS)
+        }
+        Base::Bonded => COMPLEX_ZEROS,
+    }
+}
+
 /// A root of `f` in `[a, b]` (`f(a) > 0 > f(b)` or the reverse), by bisection to full precision.
 fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     let fa = f(a);
@@ -962,6 +996,40 @@ mod tests {
             (0.5, Base::Bonded),
             (0.5, Base::Sliding),
         ]
+    }
+
+    /// The strip of analyticity of `P − q` against mpmath's zeros of `κ sinh z − z` (the
+    /// imaginary ones `z = iy`, `κ sin y = y`, for ν = 0, 0.2, 0.3, 0.4, 0.45, 0.49), the bonded
+    /// denominator `κ sinh 2q − 2q` vanishing there (as `κ sin 2d = 2d`), `P − q` large near
+    /// `q = i d` and the constant values: ν = 1/2 (the complex zeros) and sliding (`iπ`).
+    #[test]
+    fn excess_analyticity_is_the_nearest_pole() {
+        for (nu, y) in [
+            (0.0, 2.278_862_660_075_828),
+            (0.2, 2.000_237_158_599_492),
+            (0.3, 1.765_862_664_169_832),
+            (0.4, 1.372_589_846_084_879),
+            (0.45, 1.026_738_291_370_97),
+            (0.49, 0.483_197_441_998_164_8),
+        ] {
+            let r = LayerResponse::get(nu, Base::Bonded).unwrap();
+            let d = r.excess_analyticity();
+            assert!(
+                (d - 0.5 * y).abs() < 1e-12,
+                "nu {nu}: {d} against {}",
+                0.5 * y
+            );
+            let k = 3.0 - 4.0 * nu;
+            assert!((k * (2.0 * d).sin() - 2.0 * d).abs() < 1e-14, "nu {nu}");
+        }
+        let d = LayerResponse::get(0.5, Base::Bonded)
+            .unwrap()
+            .excess_analyticity();
+        assert!(d > 3.7 && d < 0.5 * 7.497_676, "{d}");
+        let d = LayerResponse::get(0.3, Base::Sliding)
+            .unwrap()
+            .excess_analyticity();
+        assert_eq!(d, PI);
     }
 
     /// `kernel0_sums` (eight interleaved lanes, compiled for AVX2 where the CPU has it) is

@@ -48,15 +48,25 @@
 //! a product `B D Bᵀ` of an `n × N` table of `J₀` ([`bessel_j0`]). This is what is implemented;
 //! the Abel form (with `ℒ` and no Bessel function) is the independent check of the tests
 //! (`tests/layer_axisymmetric.rs`), together with Hankel quadrature of analytic transforms.
-//! The rule has `N = 48⌈q_max R/(45T)⌉ ≈ 27 R/T` nodes (at least 1200; `R` the largest radius,
-//! `q_max` = 25 where `q⁴e^{−2q}` is below 1e-16): the integrand oscillates with frequency
-//! `(r + s)/T`, and 48-point panels take a phase of 90 each. Building the weights costs `n N`
-//! Bessel functions and `n² N/2` multiply-adds (module tests: ~10 ms for `n = 250` on the grid
-//! of a layer, `R/T ≈ 35`). Both constants keep a margin that was measured: the pair kernel at
-//! 5400 pairs (six layers, T = 0.1, 1, 10, radii to 60T, the rule sized to the pair, the
-//! tightest case) is the same as with half phases of 20 and `q_max` = 34 to the rounding of the
-//! sums (≤ 5e-14 of the largest value on the incompressible layer, 4e-15 on the others) for half
-//! phases up to 55 and `q_max` down to 22; it departs at 65 (1e-11) and at 20 (1e-14).
+//! The rule is made of equal Gauss–Legendre panels on `[0, q_max]` (`q_max` = 25, where
+//! `q⁴e^{−2q}` is below 1e-16). The integrand oscillates with frequency `(r + s)/T`, so a
+//! panel of width `Δq` sees a half phase `R Δq/T` for radii up to `R`, and its width is also
+//! limited by the strip of analyticity of `P − q` ([`LayerResponse::excess_analyticity`]:
+//! `d` = 0.24 at ν = 0.49, 0.88 at ν = 0.3, 3.74 incompressible, π sliding). Two panel kinds,
+//! whichever has fewer nodes: 48 points with half phases up to 45 and widths up to 1.0 at
+//! ν = 0.49 ([`panel_max`]), `N = 48⌈q_max R/(45T)⌉ ≈ 27 R/T`; or 128 points with half
+//! phases up to 170, `N ≈ 19 R/T` (0.7 of the nodes), on every layer whose strip allows
+//! panels of that width (on the thickest layers the widest panel decides: 1200 nodes at
+//! ν = 0.49, 256 on the incompressible layer). Until 2026-12-24 every rule had 48-point panels
+//! no wider than 1 (at least 1200 nodes). Building the weights costs `n N` Bessel functions and
+//! `n² N/2` multiply-adds. The constants keep a margin that was measured: for 48-point panels,
+//! the pair kernel at 5400 pairs (six layers, T = 0.1, 1, 10, radii to 60T, the rule sized to
+//! the pair, the tightest case) is the same as with half phases of 20 and `q_max` = 34 to the
+//! rounding of the sums (≤ 5e-14 of the largest value on the incompressible layer, 4e-15 on
+//! the others) for half phases up to 55 and `q_max` down to 22; it departs at 65 (1e-11) and
+//! at 20 (1e-14). The test `rule_is_the_finer_rule_to_rounding` checks the rule as chosen
+//! (128-point panels on all its 30 cases) against 48-point panels with half phases of 20 and
+//! `q_max` = 34.
 //!
 //! **Accuracy** (`tests/layer_axisymmetric.rs`): against Hankel quadrature of closed-form
 //! transforms and against the Abel form, 1e-15 … 5e-13 of `max|Σ_R|` for T ∈ {0.1, 1, 10, 1000}
@@ -96,14 +106,25 @@ use std::sync::OnceLock;
 /// 1e-16 here; measured: the kernel is unchanged to rounding from 22 on, module docs).
 pub const Q_MAX: f64 = 25.0;
 
-/// Gauss–Legendre points per panel of the rule in `q`.
+/// Gauss–Legendre points per panel of the rule in `q` (the narrow panels; [`WIDE_PANEL_POINTS`]
+/// for the wide ones, whichever kind takes fewer nodes, [`AxisymmetricLayer::rule`]).
 const PANEL_POINTS: usize = 48;
+
+/// Gauss–Legendre points per wide panel: per node they integrate a larger phase
+/// ([`WIDE_PANEL_PHASE`]/128 = 1.33 against 45/48 = 0.94), so that where the strip of
+/// analyticity of `P − q` allows panels of width ≳ 2 (every layer but the nearly incompressible
+/// compressible ones) the rule has ~0.7 of the nodes.
+const WIDE_PANEL_POINTS: usize = 128;
 
 /// The half phase `(r + s) Δq/(2T)` of the oscillation on one panel of the rule in `q`: 48-point
 /// Gauss–Legendre integrates `cos(ω x)` on `[−1, 1]` with an error `~J₉₆(ω)`, about 1e-21 at
 /// `ω = 45` (Debye: `J_ν(ν sech α) ~ e^{−ν(α − tanh α)}`), which leaves a margin for the smooth
 /// factor (measured: the kernel is unchanged to rounding up to 55, module docs).
 const PANEL_PHASE: f64 = 45.0;
+
+/// The half phase of a wide panel: `J₂₅₆(170)` = 1.0e-26, below the narrow panels' `J₉₆(45)` =
+/// 3.0e-23 (mpmath).
+const WIDE_PANEL_PHASE: f64 = 170.0;
 
 /// The step from which a grid's rule is the relaxed one ([`RELAXED_Q_MAX`],
 /// `RELAXED_PANEL_PHASE`): at steps ≥ 0.35 the sinc discretisation's own error is ~1e-7 or
@@ -120,9 +141,24 @@ pub const RELAXED_Q_MAX: f64 = 16.0;
 /// `~J₉₆(ω)`, about 1e-14 at `ω = 55` (Debye's form, as for [`PANEL_PHASE`]).
 const RELAXED_PANEL_PHASE: f64 = 55.0;
 
-/// Widest panel of the rule in `q`: the nearest pole of `P` is `0.24 i` at ν = 0.49, and 48
-/// points on a panel of width 1 converge like `1.59^{−96}` ≈ 5e-20 for a pole that near.
-const PANEL_MAX: f64 = 1.0;
+/// Half phase of the relaxed rule's wide panels: `J₂₅₆(190)` = 6.6e-18, below `J₉₆(55)` =
+/// 4.4e-16.
+const RELAXED_WIDE_PANEL_PHASE: f64 = 190.0;
+
+/// The convergence of a panel for the smooth factor: `p` Gauss–Legendre points on a panel of
+/// half-width `a` converge like `ρ^{−2p}` for a singularity at distance `d` from it, with
+/// `ln ρ = asinh(d/a)`; the panels are kept to `2p asinh(d/a) ≥ 44.7` (`ρ^{−2p}` ≤ 4e-20),
+/// which is what 48 points on a panel of width 1 give for the nearest pole of `P`, `0.2416 i`
+/// at ν = 0.49 (the narrowest strip of the supported layers,
+/// [`LayerResponse::excess_analyticity`]).
+const PANEL_CONVERGENCE: f64 = 44.7;
+
+/// The widest panel of `points` Gauss–Legendre points for a strip of analyticity of half-width
+/// `d` ([`PANEL_CONVERGENCE`]): 1.0 for 48 points at ν = 0.49, 2.76 for 128; 15.5 and 42.8 on
+/// the incompressible layer (`d` = 3.74), 13.0 and 36 on the sliding one (`d` = π).
+fn panel_max(points: usize, d: f64) -> f64 {
+    2.0 * d / (PANEL_CONVERGENCE / (2.0 * points as f64)).sinh()
+}
 
 /// `Σ (−1)^k (x²/4)^k / (k! (k+n)!) / 2ⁿ = J_n(x)/xⁿ` from the term `skip` on (`|x| ≤ 2`).
 fn bessel_series(n: u32, x: f64, skip: usize) -> f64 {
@@ -376,7 +412,7 @@ fn j0_tables() -> &'static J0Tables {
     })
 }
 
-/// `(cos(x − π/4), sin(x − π/4))` for `20 ≤ x < 2^19`: `x = (2n + 1)π/4 + r`, `|r| ≤ π/4`, and
+/// `(cos(x − π/4), sin(x − π/4))` for `0 ≤ x < 2^19`: `x = (2n + 1)π/4 + r`, `|r| ≤ π/4`, and
 /// Taylor polynomials of `cos r`, `sin r` (to `r^18`, `r^17`: the first terms left out are below
 /// 1e-19 at `π/4`).
 #[inline(always)]
@@ -618,9 +654,9 @@ avx2_dispatch! {
     /// [`hankel_terms`] terms, 5 beyond 130 as [`bessel_j0`], up to 9 from 25) with its phase by
     /// angle addition: on panel `p` the arguments are `x = A_p + B g_k` (`g_k` the
     /// Gauss–Legendre nodes on `[−1, 1]`, `B = h s/(2T)` the row's half panel phase, `A_p` the
-    /// panel's centre times
-    /// `s/T`), so `cos(x − π/4)` and `sin(x − π/4)` are `cos(A_p − π/4)`, `sin(A_p − π/4)` (one
-    /// reduction per panel) rotated by `cos(B g_k)`, `sin(B g_k)` (48 per row), and `1/x`,
+    /// panel's centre times `s/T`), so `cos(x − π/4)` and `sin(x − π/4)` are `cos(A_p − π/4)`,
+    /// `sin(A_p − π/4)` (one reduction per panel) rotated by `cos(B g_k)`, `sin(B g_k)` (one
+    /// pair per panel point, per row, by [`cos_sin_shifted`] turned back by π/4), and `1/x`,
     /// `√(2/(πx))` are the rule's `1/q_i`, `√(2/(π q_i))` times `T/s`, `√(T/s)`: no reduction,
     /// division or square root per entry. The values differ from [`j0_with`] at `x` by the
     /// rounding of the phase, `~ε x` times the envelope, as `x = q_i s/T` itself is rounded, and
@@ -635,43 +671,69 @@ avx2_dispatch! {
         minus_one: bool,
         out: &mut Vec<f64>,
     ) {
-        let nodes = panel_rule();
-        let half_phase = 0.5 * rule.width * s / t;
-        let (ratio, root) = (t / s, (t / s).sqrt());
-        // cos(B g_k), sin(B g_k), formed for the first Hankel panel of the row
-        let mut rotation: Option<[(f64, f64); PANEL_POINTS]> = None;
-        for (p, q) in rule.q.chunks_exact(PANEL_POINTS).enumerate() {
-            // the panel's smallest argument (the Gauss–Legendre nodes run from +1 to −1)
-            let start = q[0].min(q[PANEL_POINTS - 1]) * s / t;
-            if start < HANKEL_PANEL_START {
-                j0_row_lanes(tables, q, s, t, minus_one, out);
-                continue;
-            }
-            let terms = hankel_terms(start);
-            let (hp, hq) = (&tables.hankel.0[..terms], &tables.hankel.1[..terms]);
-            let turn = rotation.get_or_insert_with(|| {
-                std::array::from_fn(|k| {
-                    let (sin, cos) = (half_phase * nodes[k].0).sin_cos();
-                    (cos, sin)
-                })
-            });
-            let centre = (p as f64 + 0.5) * rule.width * s / t;
-            let (ca, sa) = cos_sin_shifted(centre);
-            let range = p * PANEL_POINTS..(p + 1) * PANEL_POINTS;
-            let (inverse, amplitude) = (&rule.inverse[range.clone()], &rule.amplitude[range]);
-            let inv: [f64; PANEL_POINTS] = std::array::from_fn(|k| inverse[k] * ratio);
-            let y: [f64; PANEL_POINTS] = std::array::from_fn(|k| inv[k] * inv[k]);
-            let (pk, qk) = hankel_pq_lanes(&y, hp, hq);
-            let mut values = [0.0; PANEL_POINTS];
-            for k in 0..PANEL_POINTS {
-                let (cb, sb) = turn[k];
-                let c = ca * cb - sa * sb;
-                let sn = sa * cb + ca * sb;
-                let v = amplitude[k] * root * (pk[k] * c - qk[k] * inv[k] * sn);
-                values[k] = if minus_one { v - 1.0 } else { v };
-            }
-            out.extend_from_slice(&values);
+        if rule.points == WIDE_PANEL_POINTS {
+            j0_row_by_panels::<WIDE_PANEL_POINTS>(tables, rule, s, t, minus_one, out)
+        } else {
+            j0_row_by_panels::<PANEL_POINTS>(tables, rule, s, t, minus_one, out)
         }
+    }
+}
+
+/// The body of [`j0_row_panels`] for panels of `P` points (`P` = `rule.points`).
+#[inline(always)]
+fn j0_row_by_panels<const P: usize>(
+    tables: &J0Tables,
+    rule: &Rule,
+    s: f64,
+    t: f64,
+    minus_one: bool,
+    out: &mut Vec<f64>,
+) {
+    debug_assert_eq!(rule.points, P);
+    let nodes = panel_rule(P);
+    let half_phase = 0.5 * rule.width * s / t;
+    let (ratio, root) = (t / s, (t / s).sqrt());
+    // cos(B g_k), sin(B g_k), formed for the first Hankel panel of the row
+    let (mut cos_turn, mut sin_turn) = ([0.0f64; P], [0.0f64; P]);
+    let mut turned = false;
+    for (p, q) in rule.q.chunks_exact(P).enumerate() {
+        // the panel's smallest argument (the Gauss–Legendre nodes run from +1 to −1)
+        let start = q[0].min(q[P - 1]) * s / t;
+        if start < HANKEL_PANEL_START {
+            j0_row_lanes(tables, q, s, t, minus_one, out);
+            continue;
+        }
+        let terms = hankel_terms(start);
+        let (hp, hq) = (&tables.hankel.0[..terms], &tables.hankel.1[..terms]);
+        if !turned {
+            // (cos x, sin x) from cos(x − π/4), sin(x − π/4) turned by π/4: a branch-free loop
+            // that vectorises (libm's `sin_cos` here took 6 % of a layered solve with 128-point
+            // panels); |x| < 2^19, and sin(−x) = −sin x
+            for k in 0..P {
+                let g = nodes[k].0;
+                let (c, sn) = cos_sin_shifted(half_phase * g.abs());
+                cos_turn[k] = (c - sn) * std::f64::consts::FRAC_1_SQRT_2;
+                let sin = (c + sn) * std::f64::consts::FRAC_1_SQRT_2;
+                sin_turn[k] = if g < 0.0 { -sin } else { sin };
+            }
+            turned = true;
+        }
+        let centre = (p as f64 + 0.5) * rule.width * s / t;
+        let (ca, sa) = cos_sin_shifted(centre);
+        let range = p * P..(p + 1) * P;
+        let (inverse, amplitude) = (&rule.inverse[range.clone()], &rule.amplitude[range]);
+        let inv: [f64; P] = std::array::from_fn(|k| inverse[k] * ratio);
+        let y: [f64; P] = std::array::from_fn(|k| inv[k] * inv[k]);
+        let (pk, qk) = hankel_pq_lanes(&y, hp, hq);
+        let mut values = [0.0; P];
+        for k in 0..P {
+            let (cb, sb) = (cos_turn[k], sin_turn[k]);
+            let c = ca * cb - sa * sb;
+            let sn = sa * cb + ca * sb;
+            let v = amplitude[k] * root * (pk[k] * c - qk[k] * inv[k] * sn);
+            values[k] = if minus_one { v - 1.0 } else { v };
+        }
+        out.extend_from_slice(&values);
     }
 }
 
@@ -729,10 +791,16 @@ pub fn bessel_contact_factors(x: f64) -> [f64; 4] {
     }
 }
 
-/// The Gauss–Legendre rule of a panel (`PANEL_POINTS` nodes and weights on `[−1, 1]`).
-fn panel_rule() -> &'static [(f64, f64)] {
-    static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
-    RULE.get_or_init(|| gauss_legendre(PANEL_POINTS))
+/// The Gauss–Legendre rule of a panel of `points` nodes ([`PANEL_POINTS`] or
+/// [`WIDE_PANEL_POINTS`]): nodes and weights on `[−1, 1]`.
+fn panel_rule(points: usize) -> &'static [(f64, f64)] {
+    static NARROW: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    static WIDE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    if points == WIDE_PANEL_POINTS {
+        WIDE.get_or_init(|| gauss_legendre(WIDE_PANEL_POINTS))
+    } else {
+        NARROW.get_or_init(|| gauss_legendre(PANEL_POINTS))
+    }
 }
 
 /// Gauss–Legendre nodes and weights on `[a, b]` in panels no wider than `width` (24 points
@@ -744,7 +812,7 @@ pub fn gauss_legendre_panels(a: f64, b: f64, width: f64) -> (Vec<f64>, Vec<f64>)
     let mut weights = Vec::with_capacity(panels * PANEL_POINTS);
     for p in 0..panels {
         let lo = a + p as f64 * h;
-        for &(x, w) in panel_rule() {
+        for &(x, w) in panel_rule(PANEL_POINTS) {
             nodes.push(lo + 0.5 * h * (1.0 + x));
             weights.push(0.5 * h * w);
         }
@@ -757,8 +825,10 @@ pub fn gauss_legendre_panels(a: f64, b: f64, width: f64) -> (Vec<f64>, Vec<f64>)
 struct Rule {
     q: Vec<f64>,
     w: Vec<f64>,
-    /// The width of its panels (`PANEL_POINTS` nodes each, from `q = 0`).
+    /// The width of its panels (`points` nodes each, from `q = 0`).
     width: f64,
+    /// Gauss–Legendre points per panel ([`PANEL_POINTS`] or [`WIDE_PANEL_POINTS`]).
+    points: usize,
     /// `1/q_i` and `√(2/(π q_i))`: Hankel's expansion at `x = q_i r/T` from per-row factors
     /// ([`j0_row_panels`]).
     inverse: Vec<f64>,
@@ -801,30 +871,47 @@ impl AxisymmetricLayer {
     }
 
     /// The rule in `q` for radii (of nodes and of evaluation points) up to `reach`; `relaxed`:
-    /// the cheaper rule of the coarse steps ([`RELAXED_RULE_STEP`]).
+    /// the cheaper rule of the coarse steps ([`RELAXED_RULE_STEP`]). Of the two panel kinds
+    /// (48 points with half phases [`PANEL_PHASE`], 128 with [`WIDE_PANEL_PHASE`], each no
+    /// wider than [`panel_max`] allows for the layer's strip of analyticity), the one with
+    /// fewer nodes; the narrow one on a tie.
     fn rule(&self, reach: f64, relaxed: bool) -> Rule {
-        let (q_max, phase) = if relaxed {
-            (RELAXED_Q_MAX, RELAXED_PANEL_PHASE)
+        let (q_max, phase, wide_phase) = if relaxed {
+            (RELAXED_Q_MAX, RELAXED_PANEL_PHASE, RELAXED_WIDE_PANEL_PHASE)
         } else {
-            (Q_MAX, PANEL_PHASE)
+            (Q_MAX, PANEL_PHASE, WIDE_PANEL_PHASE)
         };
-        let mut rule = self.rule_with(reach, q_max, phase);
+        let nodes = |points: usize, phase: f64| points * self.panels(reach, q_max, points, phase).0;
+        let (points, phase) = if nodes(WIDE_PANEL_POINTS, wide_phase) < nodes(PANEL_POINTS, phase) {
+            (WIDE_PANEL_POINTS, wide_phase)
+        } else {
+            (PANEL_POINTS, phase)
+        };
+        let mut rule = self.rule_with(reach, q_max, points, phase);
         rule.relaxed = relaxed;
         rule
     }
 
-    /// The rule up to `q_max` with half phases `phase` per panel (panels no wider than
-    /// [`PANEL_MAX`]), for radii up to `reach`.
-    fn rule_with(&self, reach: f64, q_max: f64, phase: f64) -> Rule {
+    /// The number and width of the panels of `points` nodes on `[0, q_max]`: half phases at
+    /// most `phase` for radii up to `reach`, widths at most [`panel_max`].
+    fn panels(&self, reach: f64, q_max: f64, points: usize, phase: f64) -> (usize, f64) {
         let reach = reach.max(1.0);
-        let width = (phase * self.thickness / reach).min(PANEL_MAX);
+        let d = self.response.excess_analyticity();
+        let width = (phase * self.thickness / reach).min(panel_max(points, d));
         let panels = (q_max / width).ceil() as usize;
-        let h = q_max / panels as f64;
-        let mut q = Vec::with_capacity(panels * PANEL_POINTS);
-        let mut w = Vec::with_capacity(panels * PANEL_POINTS);
+        (panels, q_max / panels as f64)
+    }
+
+    /// The rule up to `q_max` in panels of `points` Gauss–Legendre nodes with half phases at most
+    /// `phase` ([`Self::panels`]), for radii up to `reach`.
+    fn rule_with(&self, reach: f64, q_max: f64, points: usize, phase: f64) -> Rule {
+        let reach = reach.max(1.0);
+        let (panels, h) = self.panels(reach, q_max, points, phase);
+        let mut q = Vec::with_capacity(panels * points);
+        let mut w = Vec::with_capacity(panels * points);
         for p in 0..panels {
             let lo = p as f64 * h;
-            for &(x, wt) in panel_rule() {
+            for &(x, wt) in panel_rule(points) {
                 let qi = lo + 0.5 * h * (1.0 + x);
                 q.push(qi);
                 w.push(0.5 * h * wt * self.response.stiffness_excess(qi) * qi);
@@ -839,6 +926,7 @@ impl AxisymmetricLayer {
             q,
             w,
             width: h,
+            points,
             inverse,
             amplitude,
             reach,
@@ -1522,16 +1610,26 @@ mod tests {
     #[test]
     fn shifted_cos_sin_match_the_library() {
         let mut worst = 0.0f64;
-        for i in 0..20_000 {
-            let x = 20.0 + i as f64 * 9.876_543;
+        let r = std::f64::consts::FRAC_1_SQRT_2;
+        let (mut turned, mut small) = (0.0f64, 0.0f64);
+        let xs = (0..20_000)
+            .map(|i| 20.0 + i as f64 * 9.876_543)
+            .chain((0..20_000).map(|i| i as f64 * 1.000_123e-3));
+        for x in xs {
             let (c, s) = cos_sin_shifted(x);
             let (sx, cx) = x.sin_cos();
-            let r = std::f64::consts::FRAC_1_SQRT_2;
             let e = (c - r * (cx + sx)).abs().max((s - r * (sx - cx)).abs());
             worst = worst.max(e);
             assert!(e < 4e-16, "x = {x}: {e:.2e}");
+            if x < 20.0 {
+                small = small.max(e);
+            }
+            // turned back by π/4, as the rotations of `j0_row_panels` take it: cos x, sin x
+            let e = ((c - s) * r - cx).abs().max(((c + s) * r - sx).abs());
+            turned = turned.max(e);
+            assert!(e < 4e-16, "x = {x}: {e:.2e} turned");
         }
-        eprintln!("shifted cos/sin: {worst:.2e}");
+        eprintln!("shifted cos/sin: {worst:.2e} ({small:.2e} below 20); turned back: {turned:.2e}");
     }
 
     #[test]
@@ -1635,8 +1733,8 @@ mod tests {
                             } else {
                                 j0_with(tables, x)
                             };
-                            let panel = k - k % PANEL_POINTS;
-                            let first = rule.q[panel].min(rule.q[panel + PANEL_POINTS - 1]) * s / t;
+                            let panel = k - k % rule.points;
+                            let first = rule.q[panel].min(rule.q[panel + rule.points - 1]) * s / t;
                             if first < HANKEL_PANEL_START {
                                 assert_eq!(v.to_bits(), w.to_bits(), "x = {x}");
                             } else {
@@ -1741,7 +1839,11 @@ mod tests {
         let mut worst = 0.0f64;
         for_rule_cases(|layer, nodes, weights, reach| {
             let ours = layer.discretise(nodes, weights, reach).unwrap();
-            let finer = layer.discretise_on(nodes, weights, layer.rule_with(reach, 34.0, 20.0));
+            let finer = layer.discretise_on(
+                nodes,
+                weights,
+                layer.rule_with(reach, 34.0, PANEL_POINTS, 20.0),
+            );
             assert!(ours.rule_len() < finer.rule_len());
             let (err, scale) = largest_difference(&ours.node_weights(), &finer.node_weights());
             // the rounding of two sums of different lengths: measured up to 1.3e-14 of the
