@@ -66,7 +66,9 @@
 //! the others) for half phases up to 55 and `q_max` down to 22; it departs at 65 (1e-11) and
 //! at 20 (1e-14). The test `rule_is_the_finer_rule_to_rounding` checks the rule as chosen
 //! (128-point panels on all its 30 cases) against 48-point panels with half phases of 20 and
-//! `q_max` = 34.
+//! `q_max` = 34: 1.17e-13 of the largest entry at half phases of 170 (the rounding of the
+//! incompressible layer's sums at T = 0.01; 9.8e-14 with the 48-point rule), 1.6e-13 at 195,
+//! and it fails at 211 (as do `rule_is_converged`'s bounds), where `J₂₅₆` is 1e-10.
 //!
 //! **Accuracy** (`tests/layer_axisymmetric.rs`): against Hankel quadrature of closed-form
 //! transforms and against the Abel form, 1e-15 … 5e-13 of `max|Σ_R|` for T ∈ {0.1, 1, 10, 1000}
