@@ -290,3 +290,104 @@ fn contacts_hidden_between_two_samples_of_the_scan_are_found() {
         assert!(below.is_err(), "{indenter:?}: {below:?}");
     }
 }
+
+/// Issue 13: a load curve on a layer of at least [`CURVE_TABLE_MIN_POINTS`] contacts reads them
+/// from interpolants of the family's own solves (`physical::family_table`). On four films (the
+/// sphere on 50 µm bonded ν = 0.5, 200 µm sliding and 20 µm bonded ν = 0.3 gels, the cylinder
+/// on 50 µm bonded ν = 0.3; 100 contacts each), at every tenth contact: the load number `F` and
+/// the indentation number `δ̂` against a reference solved finer and wider at the same `ℓ`
+/// ([`SolverOptions::reference`]) within the table's estimate, against the solve at the same
+/// `ℓ` within a quarter of that solve's own estimate for the sphere (the interpolation adds
+/// little: measured 0.025 on the README film) and within it for the cylinder (whose layered
+/// values step with its grid, by about their discretisation error), and the table's estimates within a few times the solve's (median
+/// ratio below 5; measured 2.0 for the loads on the README film, where the per-point estimates
+/// scatter by 100× between neighbouring contacts and the table's carry their envelope).
+#[test]
+fn layered_curves_from_the_table_hold_their_estimates() {
+    let m = gel();
+    let curve = CurveOptions {
+        points: 100,
+        ..CurveOptions::default()
+    };
+    assert!(curve.points >= CURVE_TABLE_MIN_POINTS);
+    for (indenter, t, base, nu) in [
+        (Indenter::Sphere, 50e-6, Base::Bonded, 0.5),
+        (Indenter::Sphere, 200e-6, Base::Sliding, 0.3),
+        (Indenter::Sphere, 20e-6, Base::Bonded, 0.3),
+        (Indenter::Cylinder, 50e-6, Base::Bonded, 0.3),
+    ] {
+        let options = on_layer(t, base, nu);
+        let c = load_curve(indenter, &m, &curve, &options).unwrap();
+        // the layered cylinder's grid steps with T: its values are smooth in ℓ only to about
+        // their discretisation error, which the table's nodes carry
+        let smooth = if indenter == Indenter::Sphere {
+            0.25
+        } else {
+            1.0
+        };
+        let (mut worst, mut worst_solve, mut ratios) = (0.0f64, 0.0f64, Vec::new());
+        for p in c.points.iter().step_by(10) {
+            let l = p.contact_size;
+            let model = Model {
+                indenter,
+                substrate: Substrate::layer(t / l, base, nu).unwrap(),
+            };
+            let problem = Problem::new(
+                model,
+                p.tension_number,
+                Condition::Adhesion(p.adhesion_number),
+            )
+            .unwrap();
+            let fine = solve(&problem, &SolverOptions::for_geometry(&model)).unwrap();
+            let reference =
+                solve(&problem, &SolverOptions::for_geometry(&model).reference()).unwrap();
+            let unit = l * l / m.radius;
+            let scale = m.load_scale(indenter, l);
+            let (load_error, depth_error) = (p.load_error / scale, p.indentation_error / unit);
+            let fine_depth_error = fine.evaluate_error(&fine.evaluate(0.0).unwrap()).height;
+            for (value, estimate, reference, solved, solved_estimate, what) in [
+                (
+                    p.load_number,
+                    load_error,
+                    reference.load,
+                    fine.load,
+                    fine.error_estimate,
+                    "F",
+                ),
+                (
+                    p.indentation_number,
+                    depth_error,
+                    reference.indentation(),
+                    fine.indentation(),
+                    fine_depth_error,
+                    "delta",
+                ),
+            ] {
+                let at = format!("{indenter:?} t = {t:e} {base} nu {nu}, l = {l:e}: {what}");
+                let r = (value - reference).abs() / estimate;
+                worst = worst.max(r);
+                assert!(
+                    r <= 1.0,
+                    "{at}: {value:e} against the reference {reference:e}, estimate {estimate:e}"
+                );
+                let s = (value - solved).abs() / solved_estimate;
+                worst_solve = worst_solve.max(s);
+                assert!(
+                    s <= smooth,
+                    "{at}: {value:e} against the solve {solved:e} ({s:.3} of its estimate \
+                     {solved_estimate:e})"
+                );
+                ratios.push(estimate / solved_estimate);
+            }
+        }
+        ratios.sort_by(f64::total_cmp);
+        let median = ratios[ratios.len() / 2];
+        eprintln!(
+            "{indenter:?} t = {t:e} {base} nu {nu}: {} contacts, worst |table - reference|/estimate \
+             {worst:.3}, |table - solve|/its estimate {worst_solve:.3}, median estimate ratio \
+             table/solve {median:.2}",
+            c.points.len()
+        );
+        assert!(median < 5.0, "median estimate ratio {median}");
+    }
+}

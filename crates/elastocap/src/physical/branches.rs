@@ -278,6 +278,11 @@ pub fn contact_at_load(
     })
 }
 
+/// From this many contacts on, the load curve on a layer reads its contacts from interpolants
+/// of the family ([`super::family_table`], about 50–100 solves for a default range) instead of
+/// solving each one.
+pub const CURVE_TABLE_MIN_POINTS: usize = 80;
+
 /// Options of [`load_curve`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CurveOptions {
@@ -314,7 +319,12 @@ pub struct LoadCurve {
 
 /// The load against contact size and indentation over the adhesive range (see
 /// [`CurveOptions`]), each point with `f`, `δ`, `S`, `A`, `F` and its stability under load
-/// (`df/dℓ > 0`) and displacement control (`dδ/dℓ > 0`).
+/// (`df/dℓ > 0`) and displacement control (`dδ/dℓ > 0`). Each contact is the solver's at its
+/// size (on the half-space read from the precomputed universal functions); on a layer, from
+/// [`CURVE_TABLE_MIN_POINTS`] contacts on, they are read from Chebyshev interpolants in `ln ℓ`
+/// of the family's own solves, each with an estimate that carries the nodes' estimates and the
+/// interpolation error (`physical::family_table`; 56 solves for the 202 contacts of a
+/// 200-point curve on a 100 µm film instead of 202).
 pub fn load_curve(
     indenter: Indenter,
     material: &Material,
@@ -400,17 +410,37 @@ pub fn load_curve_threaded(
     }
     sizes.sort_by(f64::total_cmp);
     sizes.dedup();
-    // every contact is independent: in the order of the sizes for any number of threads (the
-    // first error in that order, as the serial loop)
     let total = sizes.len();
-    let mut points = crate::numerics::parallel::map_in_order(
-        &sizes,
-        threads,
-        |&l| family.contact_with(l, false),
-        &|done| progress(done, total),
-    )
-    .into_iter()
-    .collect::<Result<Vec<_>>>()?;
+    let mut points =
+        if family.solves() && options.layer.is_some() && total >= CURVE_TABLE_MIN_POINTS {
+            // on a layer, from the interpolants of the family's own solves (module docs of
+            // `family_table`): their nodes instead of one solve per contact
+            let table = super::family_table::FamilyTable::build(
+                &family,
+                l_min.ln(),
+                l_max.ln(),
+                threads,
+                progress,
+            )?;
+            sizes
+                .iter()
+                .map(|&l| {
+                    family.check_reference(l)?;
+                    Ok(family.contact_of(l, &table.point(&family, l)))
+                })
+                .collect::<Result<Vec<_>>>()?
+        } else {
+            // every contact is independent: in the order of the sizes for any number of threads
+            // (the first error in that order, as the serial loop)
+            crate::numerics::parallel::map_in_order(
+                &sizes,
+                threads,
+                |&l| family.contact_with(l, false),
+                &|done| progress(done, total),
+            )
+            .into_iter()
+            .collect::<Result<Vec<_>>>()?
+        };
     // slopes from the neighbours (central inside, one-sided at the ends)
     let n = points.len();
     let slopes: Vec<(f64, Option<f64>)> = (0..n)

@@ -242,6 +242,12 @@ impl Family {
         }
     }
 
+    /// Whether every point of the family is a solve (a layer, or a given step), not a reading
+    /// of the precomputed half-space table.
+    pub(super) fn solves(&self) -> bool {
+        matches!(self.source, Source::Solver)
+    }
+
     /// The tabulated functions at `ℓ` (with `(S, A)`), where the family is tabulated.
     fn tabulated(&self, l: f64) -> Result<Option<(crate::universal::Values, bool, f64, f64)>> {
         match self.source {
@@ -254,7 +260,7 @@ impl Family {
     }
 
     /// The number of unknowns of the solver's grid at `S` (what a solve would use).
-    fn unknowns_at(&self, l: f64, s: f64) -> usize {
+    pub(super) fn unknowns_at(&self, l: f64, s: f64) -> usize {
         let grid = self.solver().grid;
         self.model_at(l).grid(s, &grid).len()
     }
@@ -521,9 +527,22 @@ impl Family {
         } else {
             (0.0, fixed.then_some(0.0))
         };
-        let scale = self.material.load_scale(self.indenter, l);
-        let (indentation, indentation_error) = self.indentation(l, &p);
         Ok(Contact {
+            load_slope,
+            indentation_slope,
+            stable_load_control: load_slope > 0.0,
+            stable_displacement_control: indentation_slope.map(|d| d > 0.0),
+            ..self.contact_of(l, &p)
+        })
+    }
+
+    /// The contact at `ℓ` of the point `p` (its numbers and their estimates), with zero slopes
+    /// (for the caller to fill in). `ℓ` is assumed checked.
+    pub(super) fn contact_of(&self, l: f64, p: &Point) -> Contact {
+        let (load_slope, indentation_slope) = (0.0, self.fixed_reference().then_some(0.0));
+        let scale = self.material.load_scale(self.indenter, l);
+        let (indentation, indentation_error) = self.indentation(l, p);
+        Contact {
             contact_size: l,
             contact_size_error: 0.0,
             indentation,
@@ -540,7 +559,7 @@ impl Family {
             stable_displacement_control: indentation_slope.map(|d| d > 0.0),
             regime: regime(p.tension, p.adhesion),
             unknowns: p.unknowns,
-        })
+        }
     }
 }
 

@@ -83,6 +83,7 @@ pub mod table;
 
 mod branches;
 mod family;
+mod family_table;
 mod force_curve;
 mod material;
 mod pull_off;

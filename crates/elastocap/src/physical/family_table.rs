@@ -1,0 +1,232 @@
+//! A family's contacts read from Chebyshev interpolants in `ln ℓ` of the solver's own points,
+//! for the load curve on a layer (where every point is a solve): a curve of many contacts costs
+//! the interpolants' nodes instead of one solve (with its error estimate) per contact.
+//!
+//! Along the family the load number `F(ℓ)` and the indentation number `δ̂(ℓ)` are smooth
+//! functions of `t = ln ℓ` (on a layer `S = s/ℓ`, `A = a/ℓ` and `T = t/ℓ` all move with `ℓ`).
+//! The table covers `[t_a, t_b]` with panels of [`NODES`] Chebyshev points (first kind), each a
+//! full solve with its estimates `σ_F`, `σ_δ` ([`Family::point`]: the fine–coarse difference and
+//! the round-off floor). At `t` the value is the panel's interpolant (barycentric form), and its
+//! estimate bounds the two ways it can be wrong:
+//!
+//! $$ F(t) = \sum_i \ell_i(t) F_i, \qquad
+//!    \sigma_F(t) = \sum_i |\ell_i(t)|\,\sigma_{F,i} + E_F, \qquad
+//!    E_F = 2\,(|c_{n-1}| + |c_{n-2}|), $$
+//!
+//! the nodes' own errors carried through the interpolation (`ℓ_i` the Lagrange basis; `Σ|ℓ_i|`
+//! is at most the Lebesgue constant, 3.08 for 28 points, and 1 at a node), and the interpolation
+//! error of the exact function: with Chebyshev coefficients `c_k` that decay at least like
+//! `2^{−k}` near the end, `2 Σ_{k ≥ n} |a_k| ≤ 2 |a_{n−1}|`, which the last two coefficients
+//! bound. A panel is halved (down to a width of 1/16) until `E` is below a quarter of the
+//! smallest node estimate on it (or at the rounding of its values, `64 ε` of their largest), so
+//! that the interpolation adds at most that to the estimates. Tested in
+//! `tests/physical_layer.rs` (`layered_curves_from_the_table_hold_their_estimates`): the table's
+//! contacts against solves at the same sizes and against references solved finer and wider.
+
+use super::family::{Family, Point};
+use crate::error::Result;
+use std::f64::consts::PI;
+
+/// Chebyshev points per panel.
+const NODES: usize = 28;
+/// The widest panel in `ln ℓ` (about half of a default load curve's range, ln 90 ≈ 4.5).
+const WIDTH: f64 = 2.25;
+/// The narrowest panel (halving stops there).
+const MIN_WIDTH: f64 = 1.0 / 16.0;
+/// A panel is kept when its interpolation error is below this fraction of the smallest node
+/// estimate on it.
+const TAIL_FRACTION: f64 = 0.25;
+
+/// One panel: its nodes' values and estimates, and the interpolation errors `E`.
+#[derive(Clone, Debug)]
+struct Panel {
+    a: f64,
+    b: f64,
+    points: Vec<Point>,
+    load_tail: f64,
+    indentation_tail: f64,
+}
+
+/// The interpolants of one family on `[t_a, t_b]` (module docs).
+#[derive(Clone, Debug)]
+pub(super) struct FamilyTable {
+    panels: Vec<Panel>,
+}
+
+/// `x_i = cos((2i + 1)π/(2n))` and the barycentric weights `(−1)^i sin((2i + 1)π/(2n))`.
+fn nodes() -> ([f64; NODES], [f64; NODES]) {
+    let mut x = [0.0; NODES];
+    let mut w = [0.0; NODES];
+    for i in 0..NODES {
+        let theta = PI * (2 * i + 1) as f64 / (2 * NODES) as f64;
+        x[i] = theta.cos();
+        w[i] = if i % 2 == 0 { 1.0 } else { -1.0 } * theta.sin();
+    }
+    (x, w)
+}
+
+/// The Lagrange basis `ℓ_i(x)` at `x ∈ [−1, 1]` (the unit vector at a node).
+fn lagrange(x: f64) -> [f64; NODES] {
+    let (xs, ws) = nodes();
+    let mut l = [0.0; NODES];
+    if let Some(i) = xs.iter().position(|&xi| xi == x) {
+        l[i] = 1.0;
+        return l;
+    }
+    let mut sum = 0.0;
+    for i in 0..NODES {
+        l[i] = ws[i] / (x - xs[i]);
+        sum += l[i];
+    }
+    for v in &mut l {
+        *v /= sum;
+    }
+    l
+}
+
+/// `2 (|c_{n−1}| + |c_{n−2}|)` of the values at the nodes.
+fn tail(values: &[f64]) -> f64 {
+    let c = crate::numerics::roots::chebyshev_coefficients(values);
+    let n = c.len();
+    2.0 * (c[n - 1].abs() + c[n - 2].abs())
+}
+
+impl FamilyTable {
+    /// The table of `family` on `[t_a, t_b]` (`t = ln ℓ`, sizes in the family's range), the
+    /// nodes of each panel solved on `threads` threads (the same table for any number);
+    /// `progress(done, expected)` after each panel, `expected` growing as panels are halved.
+    pub(super) fn build(
+        family: &Family,
+        t_a: f64,
+        t_b: f64,
+        threads: usize,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<FamilyTable> {
+        let pieces = (((t_b - t_a) / WIDTH).ceil() as usize).max(1);
+        let edge = |k: usize| {
+            if k == pieces {
+                t_b
+            } else {
+                t_a + (t_b - t_a) * k as f64 / pieces as f64
+            }
+        };
+        // panels still to solve, last first (a stack: the panels come out in order of t)
+        let mut pending: Vec<(f64, f64)> =
+            (0..pieces).rev().map(|k| (edge(k), edge(k + 1))).collect();
+        let mut panels = Vec::new();
+        let mut solves = 0;
+        let (xs, _) = nodes();
+        while let Some((a, b)) = pending.pop() {
+            let points = crate::numerics::parallel::map_in_order(
+                &xs,
+                threads,
+                |&x| {
+                    let t = 0.5 * (a + b) + 0.5 * (b - a) * x;
+                    family.point(family.check_size(t.exp().clamp(t_a.exp(), t_b.exp()))?)
+                },
+                &|_| {},
+            )
+            .into_iter()
+            .collect::<Result<Vec<Point>>>()?;
+            solves += NODES;
+            let loads: Vec<f64> = points.iter().map(|p| p.load_number).collect();
+            let depths: Vec<f64> = points.iter().map(|p| p.indentation_number).collect();
+            let (load_tail, indentation_tail) = (tail(&loads), tail(&depths));
+            let resolved = |tail: f64, values: &[f64], errors: &mut dyn Iterator<Item = f64>| {
+                let floor = 64.0 * f64::EPSILON * values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let smallest = errors.fold(f64::INFINITY, f64::min);
+                tail <= (TAIL_FRACTION * smallest).max(floor)
+            };
+            let ok = resolved(
+                load_tail,
+                &loads,
+                &mut points.iter().map(|p| p.load_number_error),
+            ) && resolved(
+                indentation_tail,
+                &depths,
+                &mut points.iter().map(|p| p.indentation_number_error),
+            );
+            if !ok && b - a > MIN_WIDTH {
+                let m = 0.5 * (a + b);
+                pending.push((m, b));
+                pending.push((a, m));
+            } else {
+                panels.push(Panel {
+                    a,
+                    b,
+                    points,
+                    load_tail,
+                    indentation_tail,
+                });
+            }
+            progress(solves, solves + NODES * pending.len());
+        }
+        Ok(FamilyTable { panels })
+    }
+
+    /// The point at `ℓ` (`ln ℓ` in the table's range): `F`, `δ̂` interpolated with their
+    /// estimates (module docs), `S`, `A` and the unknowns those of a solve at `ℓ`.
+    pub(super) fn point(&self, family: &Family, l: f64) -> Point {
+        let t = l.ln();
+        let panel = self
+            .panels
+            .iter()
+            .find(|p| t <= p.b)
+            .unwrap_or(&self.panels[self.panels.len() - 1]);
+        let x = ((2.0 * t - panel.a - panel.b) / (panel.b - panel.a)).clamp(-1.0, 1.0);
+        let basis = lagrange(x);
+        let (mut load, mut load_error, mut depth, mut depth_error) = (0.0, 0.0, 0.0, 0.0);
+        for (l_i, p) in basis.iter().zip(&panel.points) {
+            load += l_i * p.load_number;
+            load_error += l_i.abs() * p.load_number_error;
+            depth += l_i * p.indentation_number;
+            depth_error += l_i.abs() * p.indentation_number_error;
+        }
+        let (tension, adhesion) = family.numbers(l);
+        Point {
+            tension,
+            adhesion,
+            load_number: load,
+            load_number_error: load_error + panel.load_tail,
+            indentation_number: depth,
+            indentation_number_error: depth_error + panel.indentation_tail,
+            unknowns: family.unknowns_at(l, tension),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The barycentric basis is the Lagrange basis: it sums to 1, reproduces a polynomial of
+    /// degree `NODES − 1` to rounding, its Lebesgue function stays below `(2/π) ln n + 1`, and
+    /// it is the unit vector at the nodes.
+    #[test]
+    fn the_basis_interpolates_polynomials() {
+        let (xs, _) = nodes();
+        let poly = |x: f64| (0..NODES).fold(0.0, |acc, k| acc * x + (k as f64 - 11.5) / 7.0);
+        for i in 0..=200 {
+            let x = -1.0 + i as f64 / 100.0;
+            let l = lagrange(x);
+            let sum: f64 = l.iter().sum();
+            assert!((sum - 1.0).abs() < 1e-14, "x = {x}: {sum}");
+            let p: f64 = l.iter().zip(&xs).map(|(li, &xi)| li * poly(xi)).sum();
+            assert!(
+                (p - poly(x)).abs() < 1e-12 * (1.0 + poly(x).abs()),
+                "x = {x}"
+            );
+            // at most (2/π) ln n + 1 (3.12 for 28 points; 3.08 at the ends)
+            let lebesgue: f64 = l.iter().map(|v| v.abs()).sum();
+            let bound = 2.0 / PI * (NODES as f64).ln() + 1.0;
+            assert!(lebesgue < bound, "x = {x}: {lebesgue}");
+        }
+        for (i, &x) in xs.iter().enumerate() {
+            let l = lagrange(x);
+            assert!(l
+                .iter()
+                .enumerate()
+                .all(|(j, &v)| v == if i == j { 1.0 } else { 0.0 }));
+        }
+    }
+}
