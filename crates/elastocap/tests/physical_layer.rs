@@ -391,3 +391,63 @@ fn layered_curves_from_the_table_hold_their_estimates() {
         assert!(median < 5.0, "median estimate ratio {median}");
     }
 }
+
+/// Issue 13: a force–indentation curve on a layer reads the contacts of a segment with at least
+/// [`FORCE_CURVE_TABLE_MIN_TARGETS`] indentations from the family's interpolants. On the 50 µm
+/// bonded gel film (sphere, 200 indentations from −2 to 20 µm) and the 50 µm bonded ν = 0.3
+/// film (cylinder): at every tenth point, the force at the imposed indentation from a
+/// reference solved finer and wider at the point's contact size, carried to the indentation by
+/// the point's stiffness (`f_ref(ℓ_j) + k (δ_j − δ_ref(ℓ_j))`), within the point's
+/// `force_error`; the same with the solver's default grid within a quarter of it.
+#[test]
+fn layered_force_curves_from_the_table_hold_their_estimates() {
+    let m = gel();
+    let curve = ForceCurveOptions {
+        indentation_min: -2e-6,
+        indentation_max: 20e-6,
+        points: 200,
+    };
+    for (indenter, t, base, nu) in [
+        (Indenter::Sphere, 50e-6, Base::Bonded, 0.5),
+        (Indenter::Cylinder, 50e-6, Base::Bonded, 0.3),
+    ] {
+        let c = force_curve(indenter, &m, &curve, &on_layer(t, base, nu)).unwrap();
+        assert!(c.points.len() > 100, "{}", c.points.len());
+        let (mut worst, mut worst_solve) = (0.0f64, 0.0f64);
+        for p in c.points.iter().step_by(10) {
+            let l = p.contact_size;
+            let model = Model {
+                indenter,
+                substrate: Substrate::layer(t / l, base, nu).unwrap(),
+            };
+            let problem = Problem::new(
+                model,
+                p.tension_number,
+                Condition::Adhesion(p.adhesion_number),
+            )
+            .unwrap();
+            let scale = m.load_scale(indenter, l);
+            let unit = l * l / m.radius;
+            let at_target = |sol: &elastocap::Solution<Model>| {
+                sol.load * scale + p.stiffness * (p.indentation - sol.indentation() * unit)
+            };
+            let fine = solve(&problem, &SolverOptions::for_geometry(&model)).unwrap();
+            let reference =
+                solve(&problem, &SolverOptions::for_geometry(&model).reference()).unwrap();
+            let r = (p.force - at_target(&reference)).abs() / p.force_error;
+            let s = (p.force - at_target(&fine)).abs() / p.force_error;
+            let at = format!(
+                "{indenter:?} t = {t:e} {base} nu {nu}, delta = {:e}",
+                p.indentation
+            );
+            assert!(r <= 1.0, "{at}: {r:.3} of the estimate from the reference");
+            assert!(s <= 0.25, "{at}: {s:.3} of the estimate from the solve");
+            (worst, worst_solve) = (worst.max(r), worst_solve.max(s));
+        }
+        eprintln!(
+            "{indenter:?} t = {t:e} {base} nu {nu}: {} points, worst |force - reference's|/estimate \
+             {worst:.3}, against the solve {worst_solve:.3}",
+            c.points.len()
+        );
+    }
+}

@@ -54,7 +54,7 @@
 //! limited by the strip of analyticity of `P − q` ([`LayerResponse::excess_analyticity`]:
 //! `d` = 0.24 at ν = 0.49, 0.88 at ν = 0.3, 3.74 incompressible, π sliding). Two panel kinds,
 //! whichever has fewer nodes: 48 points with half phases up to 45 and widths up to 1.0 at
-//! ν = 0.49 ([`panel_max`]), `N = 48⌈q_max R/(45T)⌉ ≈ 27 R/T`; or 128 points with half
+//! ν = 0.49 (`panel_max`), `N = 48⌈q_max R/(45T)⌉ ≈ 27 R/T`; or 128 points with half
 //! phases up to 170, `N ≈ 19 R/T` (0.7 of the nodes), on every layer whose strip allows
 //! panels of that width (on the thickest layers the widest panel decides: 1200 nodes at
 //! ν = 0.49, 256 on the incompressible layer). Until 2026-12-24 every rule had 48-point panels

@@ -279,7 +279,7 @@ pub fn contact_at_load(
 }
 
 /// From this many contacts on, the load curve on a layer reads its contacts from interpolants
-/// of the family ([`super::family_table`], about 50–100 solves for a default range) instead of
+/// of the family (`physical::family_table`, about 50–100 solves for a default range) instead of
 /// solving each one.
 pub const CURVE_TABLE_MIN_POINTS: usize = 80;
 

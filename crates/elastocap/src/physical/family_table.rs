@@ -42,6 +42,8 @@ const TAIL_FRACTION: f64 = 0.25;
 struct Panel {
     a: f64,
     b: f64,
+    /// The contact sizes of the nodes (`ℓ_i = e^{t_i}`, as solved).
+    sizes: Vec<f64>,
     points: Vec<Point>,
     load_tail: f64,
     indentation_tail: f64,
@@ -117,13 +119,18 @@ impl FamilyTable {
         let mut solves = 0;
         let (xs, _) = nodes();
         while let Some((a, b)) = pending.pop() {
+            let sizes: Vec<f64> = xs
+                .iter()
+                .map(|&x| {
+                    (0.5 * (a + b) + 0.5 * (b - a) * x)
+                        .exp()
+                        .clamp(t_a.exp(), t_b.exp())
+                })
+                .collect();
             let points = crate::numerics::parallel::map_in_order(
-                &xs,
+                &sizes,
                 threads,
-                |&x| {
-                    let t = 0.5 * (a + b) + 0.5 * (b - a) * x;
-                    family.point(family.check_size(t.exp().clamp(t_a.exp(), t_b.exp()))?)
-                },
+                |&l| family.point(family.check_size(l)?),
                 &|_| {},
             )
             .into_iter()
@@ -154,6 +161,7 @@ impl FamilyTable {
                 panels.push(Panel {
                     a,
                     b,
+                    sizes,
                     points,
                     load_tail,
                     indentation_tail,
@@ -162,6 +170,32 @@ impl FamilyTable {
             progress(solves, solves + NODES * pending.len());
         }
         Ok(FamilyTable { panels })
+    }
+
+    /// For each panel `[a, b]` the Chebyshev coefficients (in `t = ln ℓ`) of two functions of
+    /// its nodes' contacts, `values(ℓ_i, point_i)` (e.g. the physical load and indentation, for
+    /// a root search on the interpolants whose values [`Self::point`] then gives).
+    pub(super) fn coefficients(
+        &self,
+        values: impl Fn(f64, &Point) -> (f64, f64),
+    ) -> Vec<(f64, f64, Vec<f64>, Vec<f64>)> {
+        self.panels
+            .iter()
+            .map(|p| {
+                let (first, second): (Vec<f64>, Vec<f64>) = p
+                    .sizes
+                    .iter()
+                    .zip(&p.points)
+                    .map(|(&l, q)| values(l, q))
+                    .unzip();
+                (
+                    p.a,
+                    p.b,
+                    crate::numerics::roots::chebyshev_coefficients(&first),
+                    crate::numerics::roots::chebyshev_coefficients(&second),
+                )
+            })
+            .collect()
     }
 
     /// The point at `ℓ` (`ln ℓ` in the table's range): `F`, `δ̂` interpolated with their

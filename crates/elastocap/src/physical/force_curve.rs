@@ -35,6 +35,13 @@
 //! $$ f(δ_j) = f(ℓ_j) + k\,(δ_j − δ(ℓ_j)), \qquad
 //!    σ_{f(δ_j)} = σ_f + |k|\,σ_δ + |k\,(δ_j − δ(ℓ_j))|. $$
 //!
+//! On a layer, a segment with at least [`FORCE_CURVE_TABLE_MIN_TARGETS`] indentations takes its
+//! interpolants from the family's own solves instead (`physical::family_table`: panels of 28
+//! points, each a solve with its estimates) and reads the contact at each root from them, its
+//! `σ_f`, `σ_δ` the table's (the nodes' estimates carried through the interpolation, plus its
+//! interpolation error): one solve per node rather than per indentation (a 200-point curve on
+//! a 100 µm film: 4.9 s before, 1.4 s).
+//!
 //! The first two terms are the error of the load at a given indentation (the load's own error and
 //! the indentation's, carried through the slope); the third bounds the linearisation. Near a
 //! turning point of `δ` the slope `k` diverges and so does the error: the force is not a function
@@ -62,6 +69,9 @@ const PANEL_WIDTH: f64 = 1.0;
 const PANEL_TAIL: f64 = 1e-9;
 /// The narrowest panel (halving stops there).
 const PANEL_MIN_WIDTH: f64 = 1.0 / 64.0;
+/// From this many indentations on a segment, a curve on a layer reads its contacts from
+/// interpolants of the family's own solves (`physical::family_table`) instead of solving each.
+pub const FORCE_CURVE_TABLE_MIN_TARGETS: usize = 40;
 /// The largest number of points of a curve.
 pub const FORCE_CURVE_POINTS_MAX: usize = 100_000;
 
@@ -505,14 +515,55 @@ pub fn force_curve_threaded(
             .unwrap_or(knots.len() - 2);
         let pa = knots[first.saturating_sub(1)].0;
         let pb = knots[(last + 2).min(knots.len() - 1)].0;
-        let panels = Panel::build(&family, pa, pb, threads)?;
+        // on a layer with many targets, the interpolants of the family's own solves
+        // (`family_table`): their nodes instead of a solve per target
+        let table = if family.solves()
+            && options.layer.is_some()
+            && targets.len() >= FORCE_CURVE_TABLE_MIN_TARGETS
+        {
+            Some(super::family_table::FamilyTable::build(
+                &family,
+                pa,
+                pb,
+                threads,
+                &|_, _| {},
+            )?)
+        } else {
+            None
+        };
+        let panels = match &table {
+            Some(table) => table
+                .coefficients(|l, p| {
+                    let scale = family.material.load_scale(family.indenter, l);
+                    (p.load_number * scale, family.indentation(l, p).0)
+                })
+                .into_iter()
+                .map(|(a, b, load, indentation)| Panel {
+                    a,
+                    b,
+                    load,
+                    indentation,
+                })
+                .collect(),
+            None => Panel::build(&family, pa, pb, threads)?,
+        };
         let increasing = seg.stable_displacement_control;
         // the contacts at the indentations are independent: in the order of the targets for
         // any number of threads (the first error in that order, as the serial loop)
         let solved = crate::numerics::parallel::map_in_order(
             &targets,
             threads,
-            |&target| solve_target(&family, &panels, target, increasing, k, (lo, hi)),
+            |&target| {
+                solve_target(
+                    &family,
+                    &panels,
+                    table.as_ref(),
+                    target,
+                    increasing,
+                    k,
+                    (lo, hi),
+                )
+            },
             &|_| {
                 let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                 progress(n, total);
@@ -639,6 +690,7 @@ pub fn force_curve_threaded(
 fn solve_target(
     family: &Family,
     panels: &[Panel],
+    table: Option<&super::family_table::FamilyTable>,
     target: f64,
     increasing: bool,
     segment: usize,
@@ -688,7 +740,10 @@ fn solve_target(
     let l = t.exp().clamp(lo, hi);
     let (_, dfdt) = panel.load(t);
     let (_, dddt) = panel.indentation(t);
-    let point = family.point(l)?;
+    let point = match table {
+        Some(table) => table.point(family, l),
+        None => family.point(l)?,
+    };
     let (delta, delta_error) = family.indentation(l, &point);
     let scale = family.material.load_scale(family.indenter, l);
     let (load, load_error) = (point.load_number * scale, point.load_number_error * scale);
