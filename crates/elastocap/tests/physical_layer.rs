@@ -294,7 +294,8 @@ fn contacts_hidden_between_two_samples_of_the_scan_are_found() {
 /// Issue 13: a load curve on a layer of at least [`CURVE_TABLE_MIN_POINTS`] contacts reads them
 /// from interpolants of the family's own solves (`physical::family_table`). On four films (the
 /// sphere on 50 µm bonded ν = 0.5, 200 µm sliding and 20 µm bonded ν = 0.3 gels, the cylinder
-/// on 50 µm bonded ν = 0.3; 100 contacts each), at every tenth contact: the load number `F` and
+/// on 50 µm bonded ν = 0.3; 250 contacts each, enough for the table on every film's range),
+/// at every 25th contact: the load number `F` and
 /// the indentation number `δ̂` against a reference solved finer and wider at the same `ℓ`
 /// ([`SolverOptions::reference`]) within the table's estimate, against the solve at the same
 /// `ℓ` within a quarter of that solve's own estimate for the sphere (the interpolation adds
@@ -306,7 +307,7 @@ fn contacts_hidden_between_two_samples_of_the_scan_are_found() {
 fn layered_curves_from_the_table_hold_their_estimates() {
     let m = gel();
     let curve = CurveOptions {
-        points: 100,
+        points: 250,
         ..CurveOptions::default()
     };
     assert!(curve.points >= CURVE_TABLE_MIN_POINTS);
@@ -326,7 +327,7 @@ fn layered_curves_from_the_table_hold_their_estimates() {
             1.0
         };
         let (mut worst, mut worst_solve, mut ratios) = (0.0f64, 0.0f64, Vec::new());
-        for p in c.points.iter().step_by(10) {
+        for p in c.points.iter().step_by(25) {
             let l = p.contact_size;
             let model = Model {
                 indenter,
@@ -389,6 +390,11 @@ fn layered_curves_from_the_table_hold_their_estimates() {
             c.points.len()
         );
         assert!(median < 5.0, "median estimate ratio {median}");
+        // the table, not a solve per contact (which would give the solves' values exactly)
+        assert!(
+            worst_solve > 0.0,
+            "{indenter:?} t = {t:e}: the contacts were solved"
+        );
     }
 }
 
@@ -444,6 +450,10 @@ fn layered_force_curves_from_the_table_hold_their_estimates() {
             assert!(s <= 0.25, "{at}: {s:.3} of the estimate from the solve");
             (worst, worst_solve) = (worst.max(r), worst_solve.max(s));
         }
+        assert!(
+            worst_solve > 0.0,
+            "{indenter:?} t = {t:e}: the contacts were solved"
+        );
         eprintln!(
             "{indenter:?} t = {t:e} {base} nu {nu}: {} points, worst |force - reference's|/estimate \
              {worst:.3}, against the solve {worst_solve:.3}",

@@ -280,7 +280,8 @@ pub fn contact_at_load(
 
 /// From this many contacts on, the load curve on a layer reads its contacts from interpolants
 /// of the family (`physical::family_table`, about 50–100 solves for a default range) instead of
-/// solving each one.
+/// solving each one, if they are also at least twice the table's first nodes (56 for a range of
+/// up to 2.25 e-folds in `ℓ`, 112 up to 4.5: the default range on the README's film is 4.5).
 pub const CURVE_TABLE_MIN_POINTS: usize = 80;
 
 /// Options of [`load_curve`].
@@ -411,36 +412,39 @@ pub fn load_curve_threaded(
     sizes.sort_by(f64::total_cmp);
     sizes.dedup();
     let total = sizes.len();
-    let mut points =
-        if family.solves() && options.layer.is_some() && total >= CURVE_TABLE_MIN_POINTS {
-            // on a layer, from the interpolants of the family's own solves (module docs of
-            // `family_table`): their nodes instead of one solve per contact
-            let table = super::family_table::FamilyTable::build(
-                &family,
-                l_min.ln(),
-                l_max.ln(),
-                threads,
-                progress,
-            )?;
-            sizes
-                .iter()
-                .map(|&l| {
-                    family.check_reference(l)?;
-                    Ok(family.contact_of(l, &table.point(&family, l)))
-                })
-                .collect::<Result<Vec<_>>>()?
-        } else {
-            // every contact is independent: in the order of the sizes for any number of threads
-            // (the first error in that order, as the serial loop)
-            crate::numerics::parallel::map_in_order(
-                &sizes,
-                threads,
-                |&l| family.contact_with(l, false),
-                &|done| progress(done, total),
-            )
-            .into_iter()
+    let mut points = if family.solves()
+        && options.layer.is_some()
+        && total >= CURVE_TABLE_MIN_POINTS
+        && super::family_table::pays(l_min.ln(), l_max.ln(), total)
+    {
+        // on a layer, from the interpolants of the family's own solves (module docs of
+        // `family_table`): their nodes instead of one solve per contact
+        let table = super::family_table::FamilyTable::build(
+            &family,
+            l_min.ln(),
+            l_max.ln(),
+            threads,
+            progress,
+        )?;
+        sizes
+            .iter()
+            .map(|&l| {
+                family.check_reference(l)?;
+                Ok(family.contact_of(l, &table.point(&family, l)))
+            })
             .collect::<Result<Vec<_>>>()?
-        };
+    } else {
+        // every contact is independent: in the order of the sizes for any number of threads
+        // (the first error in that order, as the serial loop)
+        crate::numerics::parallel::map_in_order(
+            &sizes,
+            threads,
+            |&l| family.contact_with(l, false),
+            &|done| progress(done, total),
+        )
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?
+    };
     // slopes from the neighbours (central inside, one-sided at the ends)
     let n = points.len();
     let slopes: Vec<(f64, Option<f64>)> = (0..n)

@@ -93,6 +93,17 @@ fn tail(values: &[f64]) -> f64 {
     2.0 * (c[n - 1].abs() + c[n - 2].abs())
 }
 
+/// The panels a table of `[t_a, t_b]` starts from (before any halving).
+fn pieces(t_a: f64, t_b: f64) -> usize {
+    (((t_b - t_a) / WIDTH).ceil() as usize).max(1)
+}
+
+/// Whether a table of `[t_a, t_b]` is cheaper than `points` solves: at least twice its first
+/// panels' nodes (one halving of each), so that it pays even where the family needs it.
+pub(super) fn pays(t_a: f64, t_b: f64, points: usize) -> bool {
+    points >= 2 * NODES * pieces(t_a, t_b)
+}
+
 impl FamilyTable {
     /// The table of `family` on `[t_a, t_b]` (`t = ln ℓ`, sizes in the family's range), the
     /// nodes of each panel solved on `threads` threads (the same table for any number);
@@ -104,7 +115,7 @@ impl FamilyTable {
         threads: usize,
         progress: &(dyn Fn(usize, usize) + Sync),
     ) -> Result<FamilyTable> {
-        let pieces = (((t_b - t_a) / WIDTH).ceil() as usize).max(1);
+        let pieces = pieces(t_a, t_b);
         let edge = |k: usize| {
             if k == pieces {
                 t_b

@@ -70,7 +70,9 @@ const PANEL_TAIL: f64 = 1e-9;
 /// The narrowest panel (halving stops there).
 const PANEL_MIN_WIDTH: f64 = 1.0 / 64.0;
 /// From this many indentations on a segment, a curve on a layer reads its contacts from
-/// interpolants of the family's own solves (`physical::family_table`) instead of solving each.
+/// interpolants of the family's own solves (`physical::family_table`) instead of solving each,
+/// if they are also at least twice the table's first nodes on the segment (56 per 2.25 e-folds
+/// of `ℓ`).
 pub const FORCE_CURVE_TABLE_MIN_TARGETS: usize = 40;
 /// The largest number of points of a curve.
 pub const FORCE_CURVE_POINTS_MAX: usize = 100_000;
@@ -520,6 +522,7 @@ pub fn force_curve_threaded(
         let table = if family.solves()
             && options.layer.is_some()
             && targets.len() >= FORCE_CURVE_TABLE_MIN_TARGETS
+            && super::family_table::pays(pa, pb, targets.len())
         {
             Some(super::family_table::FamilyTable::build(
                 &family,
