@@ -291,6 +291,28 @@ fn contacts_hidden_between_two_samples_of_the_scan_are_found() {
     }
 }
 
+/// The dimensionless solution at `(S, A)` on the layer `T = t/ℓ`, at the default step and on
+/// the reference grid (finer and wider, [`SolverOptions::reference`]).
+fn solved_at(
+    indenter: Indenter,
+    thickness: f64,
+    base: Base,
+    nu: f64,
+    tension: f64,
+    adhesion: f64,
+) -> (elastocap::Solution<Model>, elastocap::Solution<Model>) {
+    let model = Model {
+        indenter,
+        substrate: Substrate::layer(thickness, base, nu).unwrap(),
+    };
+    let problem = Problem::new(model, tension, Condition::Adhesion(adhesion)).unwrap();
+    let options = SolverOptions::for_geometry(&model);
+    (
+        solve(&problem, &options).unwrap(),
+        solve(&problem, &options.reference()).unwrap(),
+    )
+}
+
 /// Issue 13: a load curve on a layer of at least [`CURVE_TABLE_MIN_POINTS`] contacts reads them
 /// from interpolants of the family's own solves (`physical::family_table`). On four films (the
 /// sphere on 50 µm bonded ν = 0.5, 200 µm sliding and 20 µm bonded ν = 0.3 gels, the cylinder
@@ -329,19 +351,14 @@ fn layered_curves_from_the_table_hold_their_estimates() {
         let (mut worst, mut worst_solve, mut ratios) = (0.0f64, 0.0f64, Vec::new());
         for p in c.points.iter().step_by(25) {
             let l = p.contact_size;
-            let model = Model {
+            let (fine, reference) = solved_at(
                 indenter,
-                substrate: Substrate::layer(t / l, base, nu).unwrap(),
-            };
-            let problem = Problem::new(
-                model,
+                t / l,
+                base,
+                nu,
                 p.tension_number,
-                Condition::Adhesion(p.adhesion_number),
-            )
-            .unwrap();
-            let fine = solve(&problem, &SolverOptions::for_geometry(&model)).unwrap();
-            let reference =
-                solve(&problem, &SolverOptions::for_geometry(&model).reference()).unwrap();
+                p.adhesion_number,
+            );
             let unit = l * l / m.radius;
             let scale = m.load_scale(indenter, l);
             let (load_error, depth_error) = (p.load_error / scale, p.indentation_error / unit);
@@ -422,24 +439,19 @@ fn layered_force_curves_from_the_table_hold_their_estimates() {
         let (mut worst, mut worst_solve) = (0.0f64, 0.0f64);
         for p in c.points.iter().step_by(10) {
             let l = p.contact_size;
-            let model = Model {
+            let (fine, reference) = solved_at(
                 indenter,
-                substrate: Substrate::layer(t / l, base, nu).unwrap(),
-            };
-            let problem = Problem::new(
-                model,
+                t / l,
+                base,
+                nu,
                 p.tension_number,
-                Condition::Adhesion(p.adhesion_number),
-            )
-            .unwrap();
+                p.adhesion_number,
+            );
             let scale = m.load_scale(indenter, l);
             let unit = l * l / m.radius;
             let at_target = |sol: &elastocap::Solution<Model>| {
                 sol.load * scale + p.stiffness * (p.indentation - sol.indentation() * unit)
             };
-            let fine = solve(&problem, &SolverOptions::for_geometry(&model)).unwrap();
-            let reference =
-                solve(&problem, &SolverOptions::for_geometry(&model).reference()).unwrap();
             let r = (p.force - at_target(&reference)).abs() / p.force_error;
             let s = (p.force - at_target(&fine)).abs() / p.force_error;
             let at = format!(

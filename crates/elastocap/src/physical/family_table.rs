@@ -93,6 +93,14 @@ fn tail(values: &[f64]) -> f64 {
     2.0 * (c[n - 1].abs() + c[n - 2].abs())
 }
 
+/// Whether a panel's interpolation error `tail` is small enough: below [`TAIL_FRACTION`] of
+/// the smallest estimate of its nodes, or at the rounding of its values (`64 ε` of the largest).
+fn resolved(tail: f64, values: &[f64], errors: &[f64]) -> bool {
+    let floor = 64.0 * f64::EPSILON * values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let smallest = errors.iter().copied().fold(f64::INFINITY, f64::min);
+    tail <= (TAIL_FRACTION * smallest).max(floor)
+}
+
 /// The panels a table of `[t_a, t_b]` starts from (before any halving).
 fn pieces(t_a: f64, t_b: f64) -> usize {
     (((t_b - t_a) / WIDTH).ceil() as usize).max(1)
@@ -150,20 +158,11 @@ impl FamilyTable {
             let loads: Vec<f64> = points.iter().map(|p| p.load_number).collect();
             let depths: Vec<f64> = points.iter().map(|p| p.indentation_number).collect();
             let (load_tail, indentation_tail) = (tail(&loads), tail(&depths));
-            let resolved = |tail: f64, values: &[f64], errors: &mut dyn Iterator<Item = f64>| {
-                let floor = 64.0 * f64::EPSILON * values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                let smallest = errors.fold(f64::INFINITY, f64::min);
-                tail <= (TAIL_FRACTION * smallest).max(floor)
-            };
-            let ok = resolved(
-                load_tail,
-                &loads,
-                &mut points.iter().map(|p| p.load_number_error),
-            ) && resolved(
-                indentation_tail,
-                &depths,
-                &mut points.iter().map(|p| p.indentation_number_error),
-            );
+            let load_errors: Vec<f64> = points.iter().map(|p| p.load_number_error).collect();
+            let depth_errors: Vec<f64> =
+                points.iter().map(|p| p.indentation_number_error).collect();
+            let ok = resolved(load_tail, &loads, &load_errors)
+                && resolved(indentation_tail, &depths, &depth_errors);
             if !ok && b - a > MIN_WIDTH {
                 let m = 0.5 * (a + b);
                 pending.push((m, b));
