@@ -281,7 +281,7 @@ pub fn contact_at_load(
 /// From this many contacts on, the load curve on a layer reads its contacts from interpolants
 /// of the family (`physical::family_table`, about 50–100 solves for a default range) instead of
 /// solving each one, if they are also at least twice the table's first nodes (56 for a range of
-/// up to 2.25 e-folds in `ℓ`, 112 up to 4.5: the default range on the README's film is 4.5).
+/// up to 2.5 e-folds in `ℓ`, 112 up to 5: the default range on the README's film is 4.5).
 pub const CURVE_TABLE_MIN_POINTS: usize = 80;
 
 /// Options of [`load_curve`].

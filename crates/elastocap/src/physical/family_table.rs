@@ -29,8 +29,9 @@ use std::f64::consts::PI;
 
 /// Chebyshev points per panel.
 const NODES: usize = 28;
-/// The widest panel in `ln ℓ` (about half of a default load curve's range, ln 90 ≈ 4.5).
-const WIDTH: f64 = 2.25;
+/// The widest panel in `ln ℓ`: half of a default load curve's range (ln 90 ≈ 4.5 on the README's
+/// film, 4.8 for the cylinder there), so that such a curve takes two panels when they resolve it.
+const WIDTH: f64 = 2.5;
 /// The narrowest panel (halving stops there).
 const MIN_WIDTH: f64 = 1.0 / 16.0;
 /// A panel is kept when its interpolation error is below this fraction of the smallest node

@@ -71,7 +71,7 @@ const PANEL_TAIL: f64 = 1e-9;
 const PANEL_MIN_WIDTH: f64 = 1.0 / 64.0;
 /// From this many indentations on a segment, a curve on a layer reads its contacts from
 /// interpolants of the family's own solves (`physical::family_table`) instead of solving each,
-/// if they are also at least twice the table's first nodes on the segment (56 per 2.25 e-folds
+/// if they are also at least twice the table's first nodes on the segment (56 per 2.5 e-folds
 /// of `ℓ`).
 pub const FORCE_CURVE_TABLE_MIN_TARGETS: usize = 40;
 /// The largest number of points of a curve.
