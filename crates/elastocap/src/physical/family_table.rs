@@ -1,6 +1,7 @@
 //! A family's contacts read from Chebyshev interpolants in `ln ℓ` of the solver's own points,
-//! for the load curve on a layer (where every point is a solve): a curve of many contacts costs
-//! the interpolants' nodes instead of one solve (with its error estimate) per contact.
+//! for the load curve and the force–indentation curve on a layer (where every point is a
+//! solve): a curve of many contacts costs the interpolants' nodes instead of one solve (with its
+//! error estimate) per contact.
 //!
 //! Along the family the load number `F(ℓ)` and the indentation number `δ̂(ℓ)` are smooth
 //! functions of `t = ln ℓ` (on a layer `S = s/ℓ`, `A = a/ℓ` and `T = t/ℓ` all move with `ℓ`).
@@ -19,9 +20,12 @@
 //! `2^{−k}` near the end, `2 Σ_{k ≥ n} |a_k| ≤ 2 |a_{n−1}|`, which the last two coefficients
 //! bound. A panel is halved (down to a width of 1/16) until `E` is below a quarter of the
 //! smallest node estimate on it (or at the rounding of its values, `64 ε` of their largest), so
-//! that the interpolation adds at most that to the estimates. Tested in
-//! `tests/physical_layer.rs` (`layered_curves_from_the_table_hold_their_estimates`): the table's
-//! contacts against solves at the same sizes and against references solved finer and wider.
+//! that the interpolation adds at most that to the estimates; where halving stops reducing `E`
+//! (below a quarter of the parent's), `E` is the noise of the values, and the panel is kept
+//! with it. Tested here on synthetic families (resolved by halving; noise stops the halving)
+//! and in `tests/physical_layer.rs` (`layered_curves_from_the_table_hold_their_estimates`,
+//! `layered_force_curves_from_the_table_hold_their_estimates`): the table's contacts against
+//! solves at the same sizes and against references solved finer and wider.
 
 use super::family::{Family, Point};
 use crate::error::Result;
@@ -102,6 +106,10 @@ fn resolved(tail: f64, values: &[f64], errors: &[f64]) -> bool {
     tail <= (TAIL_FRACTION * smallest).max(floor)
 }
 
+/// A panel still to solve: its ends in `t` and its parent's tails `(E_F, E_δ)` (none for the
+/// first panels).
+type Pending = (f64, f64, Option<(f64, f64)>);
+
 /// The panels a table of `[t_a, t_b]` starts from (before any halving).
 fn pieces(t_a: f64, t_b: f64) -> usize {
     (((t_b - t_a) / WIDTH).ceil() as usize).max(1)
@@ -124,6 +132,23 @@ impl FamilyTable {
         threads: usize,
         progress: &(dyn Fn(usize, usize) + Sync),
     ) -> Result<FamilyTable> {
+        FamilyTable::build_with(t_a, t_b, threads, progress, &|l| {
+            family.point(family.check_size(l)?)
+        })
+    }
+
+    /// [`Self::build`] from the points `point(ℓ)`. A failed panel is halved unless halving has
+    /// stopped paying: where its tail is not below a quarter of its parent's (an interpolation
+    /// error falls by orders of magnitude when the panel is halved), the tail is the noise of
+    /// the values (a family whose grid steps with `ℓ`), which more nodes would not remove; the
+    /// panel is kept with that tail in its estimates.
+    fn build_with(
+        t_a: f64,
+        t_b: f64,
+        threads: usize,
+        progress: &(dyn Fn(usize, usize) + Sync),
+        point: &(dyn Fn(f64) -> Result<Point> + Sync),
+    ) -> Result<FamilyTable> {
         let pieces = pieces(t_a, t_b);
         let edge = |k: usize| {
             if k == pieces {
@@ -132,13 +157,16 @@ impl FamilyTable {
                 t_a + (t_b - t_a) * k as f64 / pieces as f64
             }
         };
-        // panels still to solve, last first (a stack: the panels come out in order of t)
-        let mut pending: Vec<(f64, f64)> =
-            (0..pieces).rev().map(|k| (edge(k), edge(k + 1))).collect();
+        // panels still to solve, last first (a stack: the panels come out in order of t), each
+        // with its parent's tails
+        let mut pending: Vec<Pending> = (0..pieces)
+            .rev()
+            .map(|k| (edge(k), edge(k + 1), None))
+            .collect();
         let mut panels = Vec::new();
         let mut solves = 0;
         let (xs, _) = nodes();
-        while let Some((a, b)) = pending.pop() {
+        while let Some((a, b, parent)) = pending.pop() {
             let sizes: Vec<f64> = xs
                 .iter()
                 .map(|&x| {
@@ -147,14 +175,10 @@ impl FamilyTable {
                         .clamp(t_a.exp(), t_b.exp())
                 })
                 .collect();
-            let points = crate::numerics::parallel::map_in_order(
-                &sizes,
-                threads,
-                |&l| family.point(family.check_size(l)?),
-                &|_| {},
-            )
-            .into_iter()
-            .collect::<Result<Vec<Point>>>()?;
+            let points =
+                crate::numerics::parallel::map_in_order(&sizes, threads, |&l| point(l), &|_| {})
+                    .into_iter()
+                    .collect::<Result<Vec<Point>>>()?;
             solves += NODES;
             let loads: Vec<f64> = points.iter().map(|p| p.load_number).collect();
             let depths: Vec<f64> = points.iter().map(|p| p.indentation_number).collect();
@@ -162,12 +186,18 @@ impl FamilyTable {
             let load_errors: Vec<f64> = points.iter().map(|p| p.load_number_error).collect();
             let depth_errors: Vec<f64> =
                 points.iter().map(|p| p.indentation_number_error).collect();
-            let ok = resolved(load_tail, &loads, &load_errors)
-                && resolved(indentation_tail, &depths, &depth_errors);
-            if !ok && b - a > MIN_WIDTH {
+            let load_ok = resolved(load_tail, &loads, &load_errors);
+            let depth_ok = resolved(indentation_tail, &depths, &depth_errors);
+            // halving stalled: a failing tail not below a quarter of the parent's
+            let stalled = parent.is_some_and(|(pl, pd)| {
+                (!load_ok && load_tail >= 0.25 * pl) || (!depth_ok && indentation_tail >= 0.25 * pd)
+            });
+            let resolved_or_stalled = (load_ok && depth_ok) || stalled;
+            if !resolved_or_stalled && b - a > MIN_WIDTH {
                 let m = 0.5 * (a + b);
-                pending.push((m, b));
-                pending.push((a, m));
+                let tails = Some((load_tail, indentation_tail));
+                pending.push((m, b, tails));
+                pending.push((a, m, tails));
             } else {
                 panels.push(Panel {
                     a,
@@ -209,10 +239,8 @@ impl FamilyTable {
             .collect()
     }
 
-    /// The point at `ℓ` (`ln ℓ` in the table's range): `F`, `δ̂` interpolated with their
-    /// estimates (module docs), `S`, `A` and the unknowns those of a solve at `ℓ`.
-    pub(super) fn point(&self, family: &Family, l: f64) -> Point {
-        let t = l.ln();
+    /// `(F, δ̂, σ_F, σ_δ)` at `t = ln ℓ` in the table's range (module docs).
+    fn interpolate(&self, t: f64) -> (f64, f64, f64, f64) {
         let panel = self
             .panels
             .iter()
@@ -227,14 +255,26 @@ impl FamilyTable {
             depth += l_i * p.indentation_number;
             depth_error += l_i.abs() * p.indentation_number_error;
         }
+        (
+            load,
+            depth,
+            load_error + panel.load_tail,
+            depth_error + panel.indentation_tail,
+        )
+    }
+
+    /// The point at `ℓ` (`ln ℓ` in the table's range): `F`, `δ̂` interpolated with their
+    /// estimates (module docs), `S`, `A` and the unknowns those of a solve at `ℓ`.
+    pub(super) fn point(&self, family: &Family, l: f64) -> Point {
+        let (load, depth, load_error, depth_error) = self.interpolate(l.ln());
         let (tension, adhesion) = family.numbers(l);
         Point {
             tension,
             adhesion,
             load_number: load,
-            load_number_error: load_error + panel.load_tail,
+            load_number_error: load_error,
             indentation_number: depth,
-            indentation_number_error: depth_error + panel.indentation_tail,
+            indentation_number_error: depth_error,
             unknowns: family.unknowns_at(l, tension),
         }
     }
@@ -243,6 +283,77 @@ impl FamilyTable {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A point of the synthetic family `F = e^{−t} sin t`, `δ̂ = cos 10t` with estimates `σ`,
+    /// plus a deterministic noise of amplitude `noise` (a hash of `t`'s bits).
+    fn synthetic(t: f64, sigma: f64, noise: f64) -> Point {
+        let bits = t.to_bits().wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        let u = (bits >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        Point {
+            tension: 1.0,
+            adhesion: 1.0,
+            load_number: (-t).exp() * t.sin() + noise * u,
+            load_number_error: sigma,
+            indentation_number: (10.0 * t).cos() + noise * u,
+            indentation_number_error: sigma,
+            unknowns: 0,
+        }
+    }
+
+    /// Panels until the tail is below a quarter of the estimates, and values within their
+    /// estimates: a smooth family on `t ∈ [0, 5]` with `σ` = 1e-12 (`cos 10t` needs panels of
+    /// half the widest) is resolved by halving and interpolated within its estimates, which stay
+    /// within 4σ (checked at 400 points against the exact functions).
+    #[test]
+    fn a_smooth_family_is_interpolated_within_its_estimates() {
+        let sigma = 1e-12;
+        let table = FamilyTable::build_with(0.0, 5.0, 1, &|_, _| {}, &|l| {
+            Ok(synthetic(l.ln(), sigma, 0.0))
+        })
+        .unwrap();
+        assert!(table.panels.len() > 2, "{} panels", table.panels.len());
+        for p in &table.panels {
+            assert!(p.load_tail <= 0.25 * sigma && p.indentation_tail <= 0.25 * sigma);
+        }
+        for i in 0..=400 {
+            let t = 5.0 * i as f64 / 400.0;
+            let (f, d, ef, ed) = table.interpolate(t);
+            assert!((f - (-t).exp() * t.sin()).abs() <= ef, "t = {t}: F");
+            assert!((d - (10.0 * t).cos()).abs() <= ed, "t = {t}: delta");
+            assert!(
+                ef <= 4.0 * sigma && ed <= 4.0 * sigma,
+                "t = {t}: {ef:e} {ed:e}"
+            );
+        }
+    }
+
+    /// Noise in the values (within their estimates, up to `σ`, as a family whose grid steps
+    /// with `ℓ`) makes tails of about `σ/2` that no halving removes: the halving stops once the
+    /// tails stop falling, instead of at the narrowest panels (80 on this range), and the values
+    /// stay within their estimates.
+    #[test]
+    fn noise_stops_the_halving() {
+        let (sigma, noise) = (1e-12, 2e-12);
+        let table = FamilyTable::build_with(0.0, 5.0, 1, &|_, _| {}, &|l| {
+            Ok(synthetic(l.ln(), sigma, noise))
+        })
+        .unwrap();
+        let tails = table
+            .panels
+            .iter()
+            .filter(|p| p.indentation_tail > 0.25 * sigma)
+            .count();
+        assert!(
+            tails > 0,
+            "the noise's tails are below the criterion: nothing stalled"
+        );
+        assert!(table.panels.len() <= 8, "{} panels", table.panels.len());
+        for i in 0..=400 {
+            let t = 5.0 * i as f64 / 400.0;
+            let (f, _, ef, _) = table.interpolate(t);
+            assert!((f - (-t).exp() * t.sin()).abs() <= ef, "t = {t}");
+        }
+    }
 
     /// The barycentric basis is the Lagrange basis: it sums to 1, reproduces a polynomial of
     /// degree `NODES − 1` to rounding, its Lebesgue function stays below `(2/π) ln n + 1`, and
