@@ -617,14 +617,14 @@ impl LayerResponse {
     /// The distance `d` from the real axis of the nearest singularity of `P(q) − q` (complex
     /// `q`): `P − q` is analytic in the strip `|Im q| < d`, which sets how wide a
     /// Gauss–Legendre panel in `q` may be (the sphere's Fourier–Bessel rule,
-    /// [`crate::model::layer_axisymmetric`]). Bonded: the poles are the zeros of
-    /// `κ sinh 2q − 2q` (the denominator of [`Self::stiffness_excess`]); for `κ > 1` the nearest
-    /// is `q = i y/2` with `κ sin y = y`, `y ∈ (0, π)` (0.2416 at ν = 0.49, 0.8829 at ν = 0.3,
-    /// 1.1394 at ν = 0), and the complex zeros of `κ sinh z = z` have `Im z ≥ 7.49` for
-    /// `κ ∈ [1, 3]` (7.4977 at κ = 1, 7.6289 at κ = 3, mpmath), so `d ≤ 3.74`; for `κ = 1`
-    /// (ν = 1/2) the zero at `q = 0` is the removable `P ~ (3/2)/q²`, cancelled in the sums by
-    /// `J₀ − 1` (module docs of `layer_axisymmetric`), and `d` = 3.74. Sliding: the zeros of
-    /// `1 − e^{−2q}`, `q = iπn`: `d = π`.
+    /// [`crate::model::layer_axisymmetric`]). It is the nearest of the poles of `P` that the
+    /// kernel's pole series is made of (`pole_terms`). Bonded: the zeros of `κ sinh 2q − 2q`
+    /// (the denominator of [`Self::stiffness_excess`]); for `κ > 1` the nearest is `q = i y/2`
+    /// with `κ sin y = y`, `y ∈ (0, π)` (0.2416 at ν = 0.49, 0.8829 at ν = 0.3, 1.1394 at
+    /// ν = 0); for `κ = 1` (ν = 1/2) the zero at `q = 0` is the removable `P ~ (3/2)/q²`,
+    /// cancelled in the sums by `J₀ − 1` (module docs of `layer_axisymmetric`), and the nearest
+    /// are the complex zeros of `sinh z = z`, `z = ±2.7687 + 7.4977i`: `d` = 3.7488. Sliding:
+    /// the zeros of `1 − e^{−2q}`, `q = iπn`: `d = π`.
     pub fn excess_analyticity(&self) -> f64 {
         self.excess_analyticity
     }
@@ -692,11 +692,18 @@ impl LayerResponse {
             kernel_decay: 0.0,
             deflection_decay: 0.0,
             stiffness_at_zero: 0.0,
-            excess_analyticity: excess_analyticity(base, kappa),
+            excess_analyticity: 0.0,
             rule: OnceLock::new(),
         };
         r.stiffness_at_zero = r.stiffness_excess(0.0);
         r.terms = pole_terms(base, kappa)?;
+        // the poles of P itself (before the incompressible layer's split adds those of
+        // p/sinh² q, which P − q does not have): Im q = −Re a of each term
+        r.excess_analyticity = r
+            .terms
+            .iter()
+            .map(|t| -t.a.re)
+            .fold(f64::INFINITY, f64::min);
         if pole != 0.0 {
             // −p/sinh² q in f: double poles at iπn, each giving p w e^{−πnw}
             r.terms.extend((1..=24).map(|n| Term {
@@ -896,21 +903,6 @@ fn deflection_decay(base: Base, kappa: f64) -> Result<f64> {
     }
 }
 
-/// [`LayerResponse::excess_analyticity`] of a base with `κ = 3 − 4ν`.
-fn excess_analyticity(base: Base, kappa: f64) -> f64 {
-    /// Below the imaginary part over 2 of the complex zeros of `κ sinh z = z`, `κ ∈ [1, 3]`.
-    const COMPLEX_ZEROS: f64 = 3.74;
-    match base {
-        Base::Sliding => PI,
-        Base::Bonded if kappa > 1.0 => {
-            // κ sin y − y: positive near 0⁺ (κ > 1), −π at y = π
-            let y = bisect(|y| kappa * y.sin() - y, 1e-300, PI);
-            (0.5 * y).min(COMPLEX_ZEROS)
-        }
-        Base::Bonded => COMPLEX_ZEROS,
-    }
-}
-
 /// A root of `f` in `[a, b]` (`f(a) > 0 > f(b)` or the reverse), by bisection to full precision.
 fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     let fa = f(a);
@@ -999,9 +991,9 @@ mod tests {
     }
 
     /// The strip of analyticity of `P − q` against mpmath's zeros of `κ sinh z − z` (the
-    /// imaginary ones `z = iy`, `κ sin y = y`, for ν = 0, 0.2, 0.3, 0.4, 0.45, 0.49), the bonded
-    /// denominator `κ sinh 2q − 2q` vanishing there (as `κ sin 2d = 2d`), `P − q` large near
-    /// `q = i d` and the constant values: ν = 1/2 (the complex zeros) and sliding (`iπ`).
+    /// imaginary ones `z = iy`, `κ sin y = y`, for ν = 0, 0.2, 0.3, 0.4, 0.45, 0.49, and the
+    /// first complex one for ν = 1/2), the bonded denominator `κ sinh 2q − 2q` vanishing there
+    /// (as `κ sin 2d = 2d`), and the sliding layer's `iπ`.
     #[test]
     fn excess_analyticity_is_the_nearest_pole() {
         for (nu, y) in [
@@ -1022,10 +1014,11 @@ mod tests {
             let k = 3.0 - 4.0 * nu;
             assert!((k * (2.0 * d).sin() - 2.0 * d).abs() < 1e-14, "nu {nu}");
         }
+        // the first complex zero of sinh z = z, 2.768 678 + 7.497 676 28i (mpmath)
         let d = LayerResponse::get(0.5, Base::Bonded)
             .unwrap()
             .excess_analyticity();
-        assert!(d > 3.7 && d < 0.5 * 7.497_676, "{d}");
+        assert!((d - 0.5 * 7.497_676_277_776_385).abs() < 1e-12, "{d}");
         let d = LayerResponse::get(0.3, Base::Sliding)
             .unwrap()
             .excess_analyticity();

@@ -52,7 +52,7 @@
 //! `q⁴e^{−2q}` is below 1e-16). The integrand oscillates with frequency `(r + s)/T`, so a
 //! panel of width `Δq` sees a half phase `R Δq/T` for radii up to `R`, and its width is also
 //! limited by the strip of analyticity of `P − q` ([`LayerResponse::excess_analyticity`]:
-//! `d` = 0.24 at ν = 0.49, 0.88 at ν = 0.3, 3.74 incompressible, π sliding). Two panel kinds,
+//! `d` = 0.24 at ν = 0.49, 0.88 at ν = 0.3, 3.75 incompressible, π sliding). Two panel kinds,
 //! whichever has fewer nodes: 48 points with half phases up to 45 and widths up to 1.0 at
 //! ν = 0.49 (`panel_max`), `N = 48⌈q_max R/(45T)⌉ ≈ 27 R/T`; or 128 points with half
 //! phases up to 170, `N ≈ 19 R/T` (0.7 of the nodes), on every layer whose strip allows
@@ -157,7 +157,7 @@ const PANEL_CONVERGENCE: f64 = 44.7;
 
 /// The widest panel of `points` Gauss–Legendre points for a strip of analyticity of half-width
 /// `d` ([`PANEL_CONVERGENCE`]): 1.0 for 48 points at ν = 0.49, 2.76 for 128; 15.5 and 42.8 on
-/// the incompressible layer (`d` = 3.74), 13.0 and 36 on the sliding one (`d` = π).
+/// the incompressible layer (`d` = 3.75), 13.0 and 36 on the sliding one (`d` = π).
 fn panel_max(points: usize, d: f64) -> f64 {
     2.0 * d / (PANEL_CONVERGENCE / (2.0 * points as f64)).sinh()
 }
