@@ -412,11 +412,13 @@ pub fn load_curve_threaded(
     sizes.sort_by(f64::total_cmp);
     sizes.dedup();
     let total = sizes.len();
-    let mut points = if family.solves()
-        && options.layer.is_some()
-        && total >= CURVE_TABLE_MIN_POINTS
-        && super::family_table::pays(l_min.ln(), l_max.ln(), total)
-    {
+    let mut points = if super::family_table::pays(
+        &family,
+        l_min.ln(),
+        l_max.ln(),
+        total,
+        CURVE_TABLE_MIN_POINTS,
+    ) {
         // on a layer, from the interpolants of the family's own solves (module docs of
         // `family_table`): their nodes instead of one solve per contact
         let table = super::family_table::FamilyTable::build(

@@ -115,10 +115,15 @@ fn pieces(t_a: f64, t_b: f64) -> usize {
     (((t_b - t_a) / WIDTH).ceil() as usize).max(1)
 }
 
-/// Whether a table of `[t_a, t_b]` is cheaper than `points` solves: at least twice its first
-/// panels' nodes (one halving of each), so that it pays even where the family needs it.
-pub(super) fn pays(t_a: f64, t_b: f64, points: usize) -> bool {
-    points >= 2 * NODES * pieces(t_a, t_b)
+/// Whether `points` contacts of `family` on `[t_a, t_b]` are to be read from a table: on a
+/// layer (where every point is a solve), from `min_points` on, and where the table is cheaper
+/// than the solves: they are at least twice its first panels' nodes (one halving of each), so
+/// that it pays even where the family needs it.
+pub(super) fn pays(family: &Family, t_a: f64, t_b: f64, points: usize, min_points: usize) -> bool {
+    family.solves()
+        && family.options.layer.is_some()
+        && points >= min_points
+        && points >= 2 * NODES * pieces(t_a, t_b)
 }
 
 impl FamilyTable {

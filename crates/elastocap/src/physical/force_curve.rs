@@ -519,11 +519,13 @@ pub fn force_curve_threaded(
         let pb = knots[(last + 2).min(knots.len() - 1)].0;
         // on a layer with many targets, the interpolants of the family's own solves
         // (`family_table`): their nodes instead of a solve per target
-        let table = if family.solves()
-            && options.layer.is_some()
-            && targets.len() >= FORCE_CURVE_TABLE_MIN_TARGETS
-            && super::family_table::pays(pa, pb, targets.len())
-        {
+        let table = if super::family_table::pays(
+            &family,
+            pa,
+            pb,
+            targets.len(),
+            FORCE_CURVE_TABLE_MIN_TARGETS,
+        ) {
             Some(super::family_table::FamilyTable::build(
                 &family,
                 pa,
