@@ -368,7 +368,13 @@ fn converges_in_the_step_and_the_estimate_bounds_a_finer_wider_reference() {
         (0.3, Base::Bonded),
         (0.3, Base::Sliding),
     ] {
-        for (t, s) in [(0.05, 1e-3), (1.0, 1e-2), (1.0, 10.0), (300.0, 0.3)] {
+        for (t, s) in [
+            (0.05, 1e-3),
+            (1.0, 1e-2),
+            (1.0, 10.0),
+            (300.0, 0.3),
+            (1e4, 1.0),
+        ] {
             let model = layer(t, nu, base);
             for cond in [Condition::Adhesion(0.5), Condition::Load(0.0)] {
                 let p = Problem::new(model, s, cond).unwrap();
@@ -403,6 +409,38 @@ fn converges_in_the_step_and_the_estimate_bounds_a_finer_wider_reference() {
                 );
             }
         }
+    }
+}
+
+/// On a thick layer the contact region's terms are integrated, not differenced
+/// (`CylinderOnLayer::contact_integrals`): the load does not depend on the last bits of `T`.
+/// With the antiderivatives' closed form, which cancels like `T³`, the loads at `T = 1e4` and
+/// a few ulps below it were up to 3.5e-8 apart on the incompressible bonded layer (5e-11 at
+/// ν = 0.3), above their own error estimates (4e-10); now within 3e-13.
+#[test]
+fn thick_layer_loads_do_not_depend_on_the_last_bits_of_the_thickness() {
+    for (nu, base, s) in [
+        (0.5, Base::Bonded, 1.0),
+        (0.5, Base::Bonded, 100.0),
+        (0.3, Base::Bonded, 1.0),
+        (0.3, Base::Sliding, 1.0),
+    ] {
+        let loads: Vec<f64> = (0..6)
+            .map(|k| {
+                let model = layer(1e4 * (1.0 - 1e-15 * k as f64), nu, base);
+                let p = Problem::new(model, s, Condition::Adhesion(1.0)).unwrap();
+                solve(&p, &SolverOptions::for_geometry(&model))
+                    .unwrap()
+                    .load
+            })
+            .collect();
+        let spread = loads
+            .iter()
+            .fold(0.0f64, |m, f| m.max((f - loads[0]).abs()));
+        assert!(
+            spread < 2e-12 * loads[0].abs(),
+            "nu {nu} {base} S {s}: loads {loads:?} spread {spread:.2e}"
+        );
     }
 }
 

@@ -32,6 +32,11 @@ use std::f64::consts::PI;
 /// Supported range of the thickness number `T = t/ℓ`.
 pub const THICKNESS_RANGE: (f64, f64) = (1e-2, 1e4);
 
+/// The thickness number from which the contact region's terms of `ℒ` are integrated by
+/// Gauss–Legendre rather than by the closed form of their antiderivatives
+/// (`CylinderOnLayer::contact_integrals`), which cancels like `T³`.
+pub const GAUSS_CONTACT_THICKNESS: f64 = 1.0;
+
 /// The largest number of nodes of the uniform part of a layer's grid: a layer much thinner than
 /// the elastocapillary length (`S/T` large) decays slowly and needs more.
 pub const MAX_LAYER_NODES: usize = 900;
@@ -168,9 +173,15 @@ impl CylinderOnLayer {
         let t = self.thickness;
         let (zm, zp) = (m / t, p / t);
         // f part: ∫_{−1}^1 L(X−Y)[(Y²−1)/2 + H(1)] dY = (1/T²)[I_in + H(1) J]
-        let j = t * (self.ell(1, zp) - self.ell(1, zm));
-        let i_in = -t * t * (self.ell(2, zp) + self.ell(2, zm))
-            + t * t * t * (self.ell(3, zp) - self.ell(3, zm));
+        let (j, i_in) = if t >= GAUSS_CONTACT_THICKNESS {
+            self.contact_integrals(at.x())
+        } else {
+            (
+                t * (self.ell(1, zp) - self.ell(1, zm)),
+                -t * t * (self.ell(2, zp) + self.ell(2, zm))
+                    + t * t * t * (self.ell(3, zp) - self.ell(3, zm)),
+            )
+        };
         let mut edge_h = PI / (t * t) * j;
         let mut own = PI / (t * t) * i_in;
         let mut edge_psi = 0.0;
@@ -183,6 +194,35 @@ impl CylinderOnLayer {
             own += -PI * c * q4;
         }
         (edge_h, edge_psi, own)
+    }
+
+    /// `J = ∫_{−1}^1 ℒ₀((X−Y)/T) dY` and `I_in = ∫_{−1}^1 ℒ₀((X−Y)/T) (Y² − 1)/2 dY` by 12-point
+    /// Gauss–Legendre panels of width `min(T, 1)` (two, where it is used: `T ≥`
+    /// [`GAUSS_CONTACT_THICKNESS`]): `ℒ₀((X − Y)/T)` is analytic in `|Im Y| < 2T`, at least 4
+    /// half-widths of a panel, so the rule's error is `~(4 + √17)^{−24}` ≈ 6e-22 or less. The
+    /// antiderivatives' closed form `T(ℒ₁(z₊) − ℒ₁(z₋))`,
+    /// `−T²(ℒ₂(z₊) + ℒ₂(z₋)) + T³(ℒ₃(z₊) − ℒ₃(z₋))` (`z± = (X ± 1)/T`) cancels like `T³`
+    /// (measured against a composite rule: 2.5e-9 of `I_in` at `T = 1`, 2.3e-8 at `T = 3`, far
+    /// from the contact): at `T = 1e4` that rounding of the far rows' contact stress moved `F`
+    /// by up to 3.5e-8 from one bit of `T` to the next on the incompressible bonded layer
+    /// (5e-11 at ν = 0.3), above the error estimates, which the two grids' common formula
+    /// hid. Below `T = 1` the closed form moves `F` by ~3e-14 relative (measured) and costs no
+    /// quadrature.
+    fn contact_integrals(&self, x: f64) -> (f64, f64) {
+        let t = self.thickness;
+        let panels = (2.0 / t.min(1.0)).ceil() as usize;
+        let width = 2.0 / panels as f64;
+        let (mut j, mut i_in) = (0.0, 0.0);
+        for k in 0..panels {
+            let a = -1.0 + k as f64 * width;
+            for &(u, w) in gauss_legendre_12() {
+                let y: f64 = a + 0.5 * width * (1.0 + u);
+                let wt = 0.5 * width * w * self.ell(0, (x - y) / t);
+                j += wt;
+                i_in += wt * 0.5 * (y * y - 1.0);
+            }
+        }
+        (j, i_in)
     }
 
     /// `∫_{−1}^1 M((X−Y)/T) (Y² − 1)/2 dY` and `∫_{−1}^1 M((X−Y)/T)[(Y⁴−1)/24 − (Y²−1)/4] dY`,
@@ -625,5 +665,48 @@ impl Geometry for CylinderOnLayer {
     /// A layer's surface decays exponentially: no far-field law (NaN).
     fn load_from_far_field(&self, _x: f64, _slope: f64) -> f64 {
         f64::NAN
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The contact integrals' two 12-point panels against a composite rule of 400 such panels
+    /// (an independent reference: no cancellation, the same `ℒ₀`), at abscissae inside and
+    /// outside the contact, near and far, from `T = 1` (where they take over) to `T = 1e4`: to
+    /// 3e-14 of `∫|ℒ₀|` (the composite sum of 4800 terms rounds to ~1e-14). (The antiderivatives' closed form they replace is off by 3.2e-13 at
+    /// `T = 1`, `X = 41` — 2.5e-9 of `I_in` — and by ~1e-4 at `T = 1e4`.)
+    #[test]
+    fn contact_integrals_match_a_composite_rule() {
+        for (nu, base) in [
+            (0.5, Base::Bonded),
+            (0.3, Base::Bonded),
+            (0.3, Base::Sliding),
+        ] {
+            for t in [1.0, 3.0, 30.0, 1e3, 1e4] {
+                let layer = CylinderOnLayer::new(t, nu, base).unwrap();
+                for x in [0.0, 0.7, 1.0 + 1e-6, 1.5, 1.0 + 3.0 * t, 1.0 + 40.0 * t] {
+                    let (mut j, mut i_in, mut mag) = (0.0, 0.0, 0.0);
+                    let panels = 400;
+                    let width = 2.0 / panels as f64;
+                    for k in 0..panels {
+                        let a = -1.0 + k as f64 * width;
+                        for &(u, w) in gauss_legendre_12() {
+                            let y: f64 = a + 0.5 * width * (1.0 + u);
+                            let wt = 0.5 * width * w * layer.ell(0, (x - y) / t);
+                            j += wt;
+                            i_in += wt * 0.5 * (y * y - 1.0);
+                            mag += wt.abs();
+                        }
+                    }
+                    let (jg, ig) = layer.contact_integrals(x);
+                    assert!(
+                        (j - jg).abs() < 3e-14 * mag && (i_in - ig).abs() < 3e-14 * mag,
+                        "nu {nu} {base} T {t} X {x}: J {jg:e} / {j:e}, I {ig:e} / {i_in:e}"
+                    );
+                }
+            }
+        }
     }
 }

@@ -240,6 +240,12 @@ struct Panel {
     coef: [Vec<f64>; 5],
     /// `coef[0]` padded with zeros to [`PANEL_NODES`] (for [`LayerResponse::kernel0_sums`]).
     coef0: [f64; PANEL_NODES],
+    /// Whether `coef[n]` (`n ≥ 1`) interpolates `ℒ_n(w)/wⁿ` rather than `ℒ_n` (the panel at
+    /// `w = 0`, where `ℒ_n ~ ℒ₀(0) wⁿ/n!`): the values then keep their relative accuracy as
+    /// `w → 0`, which the load and contact terms of a thick layer need (they multiply
+    /// `ℒ_n(2/T)` by up to `T³`; an interpolant of `ℒ_n` itself is accurate only to ~1e-16
+    /// absolute, and at `T = 1e4` that moved `F` by ~1e-8).
+    scaled: bool,
 }
 
 /// The largest number of Chebyshev nodes of a [`Panel`].
@@ -271,7 +277,13 @@ impl Panel {
         assert!(nodes <= PANEL_NODES);
         let mut coef0 = [0.0; PANEL_NODES];
         coef0[..nodes].copy_from_slice(&coef[0]);
-        Panel { a, b, coef, coef0 }
+        Panel {
+            a,
+            b,
+            coef,
+            coef0,
+            scaled: false,
+        }
     }
 
     fn eval(&self, n: usize, w: f64) -> f64 {
@@ -283,7 +295,12 @@ impl Panel {
             b2 = b1;
             b1 = b0;
         }
-        x * b1 - b2 + c[0]
+        let v = x * b1 - b2 + c[0];
+        if self.scaled && n > 0 {
+            w.powi(n as i32) * v
+        } else {
+            v
+        }
     }
 }
 
@@ -614,6 +631,18 @@ impl LayerResponse {
         out.map(|v| v / PI)
     }
 
+    /// `ℒ_n(w)/wⁿ = (1/π)∫ f(q) γ_n(qw) dq` for `n = 0 … 4` (`w ≥ 0`; at `w = 0` the Taylor
+    /// coefficients `ℒ₀(0)/n!`), by the quadrature of [`Self::kernel_by_quadrature`].
+    fn scaled_kernel_by_quadrature(&self, w: f64) -> [f64; 5] {
+        let mut out = [0.0; 5];
+        for &(q, weight, f, _) in self.q_rule() {
+            for (n, o) in out.iter_mut().enumerate() {
+                *o += weight * f * gamma_delta(n, q * w).0;
+            }
+        }
+        out.map(|v| v / PI)
+    }
+
     /// The distance `d` from the real axis of the nearest singularity of `P(q) − q` (complex
     /// `q`): `P − q` is analytic in the strip `|Im q| < d`, which sets how wide a
     /// Gauss–Legendre panel in `q` may be (the sphere's Fourier–Bessel rule,
@@ -744,6 +773,7 @@ impl LayerResponse {
                     b: self.series_start,
                     coef: std::array::from_fn(|_| vec![f64::NAN]),
                     coef0: [f64::NAN; PANEL_NODES],
+                    scaled: false,
                 };
                 KernelTables {
                     near: vec![nan.clone()],
@@ -764,9 +794,16 @@ impl LayerResponse {
         let width = r.series_start / panels as f64;
         let near: Vec<Panel> = (0..panels)
             .map(|i| {
-                Panel::new(i as f64 * width, (i + 1) as f64 * width, 22, &|w| {
-                    r.kernel_by_quadrature(w)
-                })
+                if i == 0 {
+                    // ℒ_n/wⁿ at the panel of w = 0 (`Panel::scaled`)
+                    let mut p = Panel::new(0.0, width, 22, &|w| r.scaled_kernel_by_quadrature(w));
+                    p.scaled = true;
+                    p
+                } else {
+                    Panel::new(i as f64 * width, (i + 1) as f64 * width, 22, &|w| {
+                        r.kernel_by_quadrature(w)
+                    })
+                }
             })
             .collect();
         // the pole series beyond, on panels doubling in length, up to where it is negligible
@@ -1058,6 +1095,33 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    /// At small `w` the antiderivatives `ℒ_n ~ ℒ₀(0) wⁿ/n!` keep their relative accuracy (the
+    /// near panel at 0 interpolates `ℒ_n/wⁿ`, `Panel::scaled`): within 1e-13 of the quadrature
+    /// down to `w = 1e-8`, where an interpolant of `ℒ_n` itself (accurate to ~1e-16 absolute) is
+    /// off by orders of magnitude for `n ≥ 2`; the thick layer's load functional multiplies
+    /// `ℒ₄(2/T)` by `T²`.
+    #[test]
+    fn near_kernels_keep_their_relative_accuracy_at_small_w() {
+        for (nu, base) in cases() {
+            let r = LayerResponse::get(nu, base).unwrap();
+            let width = r.series_start / r.tables().near.len() as f64;
+            let mut worst: f64 = 0.0;
+            for &w in &[1e-8, 1e-6, 2e-4, 1e-2, 0.1, 0.3, 0.9 * width] {
+                let direct = r.kernel_by_quadrature(w);
+                for (n, &d) in direct.iter().enumerate().skip(1) {
+                    let v = r.kernel(n, w);
+                    let err = ((v - d) / d).abs();
+                    worst = worst.max(err);
+                    assert!(
+                        err < 1e-13,
+                        "nu {nu} {base}: L_{n}({w}) = {v:e} vs quadrature {d:e} ({err:.1e})"
+                    );
+                }
+            }
+            eprintln!("nu {nu} {base}: worst relative {worst:.1e}");
         }
     }
 
