@@ -290,7 +290,8 @@ pub struct CurveOptions {
     /// Smallest contact size (m); default `max(ℓ_min, ℓ_c/30)` with `ℓ_c` the load-controlled
     /// pull-off size.
     pub size_min: Option<f64>,
-    /// Largest contact size (m); default `min(ℓ_max, 2 ℓ₀)` with `ℓ₀` the zero-load size.
+    /// Largest contact size (m); default `min(ℓ_max, 2 ℓ₀)` with `ℓ₀` the zero-load size (where
+    /// every contact is a solve, located on the scan grid: within ~1e-5 on a layer).
     pub size_max: Option<f64>,
     /// Number of log-spaced points (the pull-off points are added).
     pub points: usize,
@@ -479,8 +480,15 @@ pub fn load_curve_threaded(
     })
 }
 
-/// The zero-load contact size on the stable branch, searching upward from `start`.
+/// The zero-load contact size on the stable branch, searching upward from `start`: where a
+/// curve's default range ends (twice it). Where every value is a solve (a layer, or a given
+/// step) it is located on the family's scan grid (`Family::scan_family`: on a layer its load is
+/// within ~1e-5 of its scale; the solver grid's 10 solves were ~60 ms of a 200-point film
+/// curve's 0.7 s): the range end moves by about that much, and the curve's values are solved
+/// or tabulated on the solver's grid as before. A tabulated family has no scan grid.
 fn zero_load_size(family: &Family, start: f64) -> Option<f64> {
+    let scan = family.scan_family();
+    let family = scan.as_ref().unwrap_or(family);
     let (_, hi) = family.size_range();
     let mut g = |t: f64| family.load(t.exp(), false);
     let mut t0 = start.ln();
