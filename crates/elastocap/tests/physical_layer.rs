@@ -434,8 +434,26 @@ fn layered_force_curves_from_the_table_hold_their_estimates() {
         (Indenter::Sphere, 50e-6, Base::Bonded, 0.5),
         (Indenter::Cylinder, 50e-6, Base::Bonded, 0.3),
     ] {
-        let c = force_curve(indenter, &m, &curve, &on_layer(t, base, nu)).unwrap();
+        // the progress counts the table's solves too (the bar moves while a segment's table
+        // is built): done never falls and ends at the total, which exceeds the points by at
+        // least one panel of the table (28 solves)
+        let calls = std::sync::Mutex::new(Vec::new());
+        let c = force_curve_threaded(indenter, &m, &curve, &on_layer(t, base, nu), 1, &|d, n| {
+            calls.lock().unwrap().push((d, n))
+        })
+        .unwrap();
         assert!(c.points.len() > 100, "{}", c.points.len());
+        let calls = calls.into_inner().unwrap();
+        let &(last_done, last_total) = calls.last().unwrap();
+        assert!(
+            calls.windows(2).all(|w| w[1].0 >= w[0].0) && calls.iter().all(|&(d, n)| d <= n),
+            "{indenter:?}: progress {calls:?}"
+        );
+        assert!(
+            last_done == last_total && last_total >= c.points.len() + 28,
+            "{indenter:?}: progress ends at {last_done} of {last_total}, {} points",
+            c.points.len()
+        );
         let (mut worst, mut worst_solve) = (0.0f64, 0.0f64);
         for p in c.points.iter().step_by(10) {
             let l = p.contact_size;

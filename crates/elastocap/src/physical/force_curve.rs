@@ -60,6 +60,7 @@ use super::*;
 use crate::numerics::roots::{
     brent_min, brent_root, chebyshev_coefficients, chebyshev_tail, chebyshev_value_and_slope,
 };
+use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 
 /// Chebyshev nodes per panel of the interpolants of `f` and `δ` in `ln ℓ`.
 const PANEL_NODES: usize = 12;
@@ -334,7 +335,9 @@ pub fn force_curve(
 /// the nodes of each interpolation panel) computed on `threads` threads, the results in their
 /// serial order: the curve is bit-identical for every number of threads (1: the serial
 /// computation). `progress(done, total)` is called after each point (an indentation on a
-/// segment, the jump-in's included).
+/// segment, the jump-in's included) and, on a layer, after each panel of a segment's table
+/// (`family_table`), whose solves count as points: the total then grows as the table's panels
+/// are halved, and ends at the points plus the tables' solves.
 pub fn force_curve_threaded(
     indenter: Indenter,
     material: &Material,
@@ -486,8 +489,10 @@ pub fn force_curve_threaded(
             targets
         })
         .collect();
-    let total: usize = segment_targets.iter().map(Vec::len).sum();
-    let done = std::sync::atomic::AtomicUsize::new(0);
+    // the points, and the solves of the segments' tables as they are built (the total grows
+    // as their panels are halved)
+    let total = AtomicUsize::new(segment_targets.iter().map(Vec::len).sum());
+    let done = AtomicUsize::new(0);
     let mut points = Vec::new();
     for ((k, seg), targets) in segments.iter().enumerate().zip(segment_targets) {
         let (ta, tb) = (seg.contact_size_min.ln(), seg.contact_size_max.ln());
@@ -526,13 +531,17 @@ pub fn force_curve_threaded(
             targets.len(),
             FORCE_CURVE_TABLE_MIN_TARGETS,
         ) {
-            Some(super::family_table::FamilyTable::build(
-                &family,
-                pa,
-                pb,
-                threads,
-                &|_, _| {},
-            )?)
+            let (base_done, base_total) = (done.load(Relaxed), total.load(Relaxed));
+            let solves = AtomicUsize::new(0);
+            let table =
+                super::family_table::FamilyTable::build(&family, pa, pb, threads, &|d, t| {
+                    solves.store(d, Relaxed);
+                    progress(base_done + d, base_total + t);
+                })?;
+            let solves = solves.load(Relaxed);
+            done.fetch_add(solves, Relaxed);
+            total.fetch_add(solves, Relaxed);
+            Some(table)
         } else {
             None
         };
@@ -570,8 +579,8 @@ pub fn force_curve_threaded(
                 )
             },
             &|_| {
-                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                progress(n, total);
+                let n = done.fetch_add(1, Relaxed) + 1;
+                progress(n, total.load(Relaxed));
             },
         );
         for (&target, p) in targets.iter().zip(solved) {
