@@ -369,6 +369,7 @@ fn converges_in_the_step_and_the_estimate_bounds_a_finer_wider_reference() {
         (0.3, Base::Sliding),
     ] {
         for (t, s) in [
+            (0.01, 1e-4),
             (0.05, 1e-3),
             (1.0, 1e-2),
             (1.0, 10.0),

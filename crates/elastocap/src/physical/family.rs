@@ -98,6 +98,10 @@ pub(super) struct Family {
     /// The factor on the grid's reach ([`SCAN_REACH_RATIO`] for the scan family of the sphere
     /// on a layer, 1 otherwise).
     reach_ratio: f64,
+    /// Without a given step, the factor on the model's default step at each `ℓ` (which on a
+    /// thin layer depends on `T = t/ℓ`, `cylinder_layer::thin_layer_step`): 1, 4/3 for the
+    /// coarse family of the error estimate, [`SCAN_STEP_RATIO`] for the scan family.
+    step_ratio: f64,
 }
 
 /// Where a family's values come from.
@@ -152,6 +156,7 @@ impl Family {
             options: *options,
             source: Source::of(indenter, options),
             reach_ratio: 1.0,
+            step_ratio: 1.0,
         };
         if let Some(layer) = options.layer {
             // S/T = πγ/(2μt) is a constant of the material: so is the layer's grid
@@ -197,7 +202,7 @@ impl Family {
         }
     }
 
-    /// The model at any size (for what does not depend on `T`: the default step).
+    /// The model at `T = 1` (what a given step is compared with: the default step there).
     pub(super) fn model(&self) -> Model {
         self.model_at(self.options.layer.map_or(1.0, |l| l.thickness))
     }
@@ -238,6 +243,11 @@ impl Family {
                 },
                 ..*self
             },
+            // the default step at each ℓ, times 4/3 (the coarse ratio of `SolverOptions`)
+            Source::Solver if self.options.step.is_none() => Family {
+                step_ratio: self.step_ratio * SolverOptions::default().coarse_ratio,
+                ..*self
+            },
             Source::Solver => self.with_options(self.options.coarse(self.indenter)),
         }
     }
@@ -261,7 +271,7 @@ impl Family {
 
     /// The number of unknowns of the solver's grid at `S` (what a solve would use).
     pub(super) fn unknowns_at(&self, l: f64, s: f64) -> usize {
-        let grid = self.solver().grid;
+        let grid = self.solver_at(l).grid;
         self.model_at(l).grid(s, &grid).len()
     }
 
@@ -275,26 +285,36 @@ impl Family {
         if matches!(self.source, Source::Table { .. }) {
             return None;
         }
-        let step = self.options.solver(self.indenter).grid.step;
-        (step <= self.model().default_step()).then(|| {
-            let scan = self.with_options(Options {
-                step: Some(SCAN_STEP_RATIO * step),
-                ..self.options
-            });
-            Family {
-                reach_ratio: if self.options.layer.is_some() && self.indenter == Indenter::Sphere {
-                    SCAN_REACH_RATIO
-                } else {
-                    1.0
-                },
-                ..scan
-            }
-        })
+        let reach_ratio = if self.options.layer.is_some() && self.indenter == Indenter::Sphere {
+            SCAN_REACH_RATIO
+        } else {
+            1.0
+        };
+        match self.options.step {
+            // the default step at each ℓ, doubled
+            None => Some(Family {
+                step_ratio: self.step_ratio * SCAN_STEP_RATIO,
+                reach_ratio,
+                ..*self
+            }),
+            Some(step) => (step <= self.model().default_step()).then(|| Family {
+                reach_ratio,
+                ..self.with_options(Options {
+                    step: Some(SCAN_STEP_RATIO * step),
+                    ..self.options
+                })
+            }),
+        }
     }
 
-    /// The solver's options of this family: its step, and its reach ([`SCAN_REACH_RATIO`]).
-    fn solver(&self) -> SolverOptions {
-        let mut options = self.options.solver(self.indenter);
+    /// The solver's options of this family at contact size `ℓ`: its step (the given one, or the
+    /// model's default at `T = t/ℓ` times the family's ratio) and its reach
+    /// ([`SCAN_REACH_RATIO`]).
+    fn solver_at(&self, l: f64) -> SolverOptions {
+        let mut options = match self.options.step {
+            Some(_) => self.options.solver(self.indenter),
+            None => SolverOptions::with_step(self.model_at(l).default_step() * self.step_ratio),
+        };
         options.grid.reach *= self.reach_ratio;
         options
     }
@@ -356,7 +376,7 @@ impl Family {
             });
         }
         let (s, a) = self.numbers(l);
-        let grid = self.solver().grid;
+        let grid = self.solver_at(l).grid;
         let r = Response::recent(self.model_at(l), s, &grid)?;
         let (load, roundoff) = (r.load(a), r.roundoff(a));
         Ok(LoadValue {
@@ -403,7 +423,7 @@ impl Family {
             return Ok(p);
         }
         let (s, a) = self.numbers(l);
-        let opts = self.solver();
+        let opts = self.solver_at(l);
         let sol = crate::solve::solve_recent(
             &Problem::new(self.model_at(l), s, Condition::Adhesion(a))?,
             &opts,
@@ -478,7 +498,7 @@ impl Family {
         }
         let (s, a) = self.numbers(l);
         Problem::new(self.model_at(l), s, Condition::Adhesion(a))?;
-        let opts = self.solver();
+        let opts = self.solver_at(l);
         let sol = crate::solve::solve_fine_at_adhesion(self.model_at(l), s, a, &opts)?;
         let p = Point {
             tension: s,

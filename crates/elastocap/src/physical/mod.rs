@@ -292,7 +292,8 @@ pub struct Options {
 impl Options {
     fn solver(&self, indenter: Indenter) -> SolverOptions {
         let step = self.step.unwrap_or_else(|| match self.layer {
-            // the default step of the layer (it depends on ν and the base, not on T)
+            // the default step of the layer at T = 1 (a family takes the default at each ℓ,
+            // which on a thin compressible bonded layer depends on T: `Family::solver_at`)
             Some(layer) => Model {
                 indenter,
                 substrate: layer.substrate_at(layer.thickness),
