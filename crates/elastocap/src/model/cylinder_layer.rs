@@ -208,31 +208,40 @@ impl CylinderOnLayer {
         (edge_h, edge_psi, own)
     }
 
-    /// `J = ∫_{−1}^1 ℒ₀((X−Y)/T) dY` and `I_in = ∫_{−1}^1 ℒ₀((X−Y)/T) (Y² − 1)/2 dY` by 12-point
-    /// Gauss–Legendre panels of width `min(T, 1)` (two, where it is used: `T ≥`
-    /// [`GAUSS_CONTACT_THICKNESS`]): `ℒ₀((X − Y)/T)` is analytic in `|Im Y| < 2T`, at least 4
-    /// half-widths of a panel, so the rule's error is `~(4 + √17)^{−24}` ≈ 6e-22 or less. The
+    /// `J = ∫_{−1}^1 ℒ₀((X−Y)/T) dY` and `I_in = ∫_{−1}^1 ℒ₀((X−Y)/T) (Y² − 1)/2 dY` by
+    /// Gauss–Legendre on `[−1, 1]`, for `T ≥` [`GAUSS_CONTACT_THICKNESS`]: `ℒ₀((X − Y)/T)` is
+    /// analytic in `|Im Y| < 2T`, so `p` points err by `~ρ^{−2p}`, `ρ = 2T + √(4T² + 1)`: 16
+    /// points below `T = 4` (8e-21 at `T = 1`), 8 from there (5e-20 at `T = 4`). The
     /// antiderivatives' closed form `T(ℒ₁(z₊) − ℒ₁(z₋))`,
     /// `−T²(ℒ₂(z₊) + ℒ₂(z₋)) + T³(ℒ₃(z₊) − ℒ₃(z₋))` (`z± = (X ± 1)/T`) cancels like `T³`
-    /// (measured against a composite rule: 2.5e-9 of `I_in` at `T = 1`, 2.3e-8 at `T = 3`, far
-    /// from the contact): at `T = 1e4` that rounding of the far rows' contact stress moved `F`
+    /// (measured against this rule, far from the contact: 2.5e-9 of `I_in` at `T = 1`, 2.3e-8
+    /// at `T = 3`; 6.5e-2 absolute at `T = 1e4`, the contact stress `π I_in/T²` by 2e-9): at
+    /// `T = 1e4` that rounding of the far rows' contact stress moved `F`
     /// by up to 3.5e-8 from one bit of `T` to the next on the incompressible bonded layer
     /// (5e-11 at ν = 0.3), above the error estimates, which the two grids' common formula
     /// hid. Below `T = 1` the closed form moves `F` by ~3e-14 relative (measured) and costs no
-    /// quadrature.
+    /// quadrature. The values of `ℒ₀` are taken eight at a time
+    /// ([`LayerResponse::kernel0_sums`] of each argument with itself, halved: the values of
+    /// `ℒ₀` bit for bit).
     fn contact_integrals(&self, x: f64) -> (f64, f64) {
         let t = self.thickness;
-        let panels = (2.0 / t.min(1.0)).ceil() as usize;
-        let width = 2.0 / panels as f64;
+        let rule = if t < 4.0 {
+            gauss_legendre_16()
+        } else {
+            gauss_legendre_8()
+        };
+        let mut z = [0.0; 16];
+        let mut twice = [0.0; 16];
+        let (z, twice) = (&mut z[..rule.len()], &mut twice[..rule.len()]);
+        for (zi, &(y, _)) in z.iter_mut().zip(rule) {
+            *zi = (x - y) / t;
+        }
+        self.response.kernel0_sums(z, z, twice);
         let (mut j, mut i_in) = (0.0, 0.0);
-        for k in 0..panels {
-            let a = -1.0 + k as f64 * width;
-            for &(u, w) in gauss_legendre_12() {
-                let y: f64 = a + 0.5 * width * (1.0 + u);
-                let wt = 0.5 * width * w * self.ell(0, (x - y) / t);
-                j += wt;
-                i_in += wt * 0.5 * (y * y - 1.0);
-            }
+        for (&(y, w), &l2) in rule.iter().zip(twice.iter()) {
+            let wt = w * (0.5 * l2);
+            j += wt;
+            i_in += wt * 0.5 * (y * y - 1.0);
         }
         (j, i_in)
     }
@@ -384,6 +393,20 @@ fn gauss_legendre_12() -> &'static [(f64, f64)] {
     use std::sync::OnceLock;
     static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
     RULE.get_or_init(|| crate::model::layer::gauss_legendre(12))
+}
+
+/// 8-point Gauss–Legendre nodes and weights on `[−1, 1]`.
+fn gauss_legendre_8() -> &'static [(f64, f64)] {
+    use std::sync::OnceLock;
+    static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    RULE.get_or_init(|| crate::model::layer::gauss_legendre(8))
+}
+
+/// 16-point Gauss–Legendre nodes and weights on `[−1, 1]`.
+fn gauss_legendre_16() -> &'static [(f64, f64)] {
+    use std::sync::OnceLock;
+    static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    RULE.get_or_init(|| crate::model::layer::gauss_legendre(16))
 }
 
 impl Geometry for CylinderOnLayer {
@@ -687,11 +710,11 @@ impl Geometry for CylinderOnLayer {
 mod tests {
     use super::*;
 
-    /// The contact integrals' two 12-point panels against a composite rule of 400 such panels
+    /// The contact integrals' rule (16 or 8 points) against a composite rule of 400 12-point panels
     /// (an independent reference: no cancellation, the same `ℒ₀`), at abscissae inside and
     /// outside the contact, near and far, from `T = 1` (where they take over) to `T = 1e4`: to
     /// 3e-14 of `∫|ℒ₀|` (the composite sum of 4800 terms rounds to ~1e-14). (The antiderivatives' closed form they replace is off by 3.2e-13 at
-    /// `T = 1`, `X = 41` — 2.5e-9 of `I_in` — and by ~1e-4 at `T = 1e4`.)
+    /// `T = 1`, `X = 41` — 2.5e-9 of `I_in` — and by 6.5e-2 at `T = 1e4`.)
     #[test]
     fn contact_integrals_match_a_composite_rule() {
         for (nu, base) in [
