@@ -291,8 +291,9 @@ impl Family {
             1.0
         };
         match self.options.step {
-            // the default step at each ℓ, doubled
-            None => Some(Family {
+            // the default step at each ℓ, doubled; none for a family coarser than the default
+            // (the coarse family of the estimate)
+            None => (self.step_ratio <= 1.0).then_some(Family {
                 step_ratio: self.step_ratio * SCAN_STEP_RATIO,
                 reach_ratio,
                 ..*self
@@ -587,6 +588,39 @@ impl Family {
 mod tests {
     use super::*;
     use crate::model::layer::Base;
+
+    /// Without a given step a layered family takes the model's default step at each `ℓ` (on a
+    /// thin compressible bonded layer it depends on `T = t/ℓ`), its coarse family 4/3 of it and
+    /// its scan family twice it; neither the coarse nor the scan family has a scan family of its
+    /// own (a step coarser than the default, as with a given step).
+    #[test]
+    fn families_take_the_default_step_at_each_size() {
+        let material = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+        let options = Options {
+            layer: Some(crate::physical::Layer {
+                thickness: 2e-6,
+                base: Base::Bonded,
+                poisson: 0.3,
+            }),
+            ..Options::default()
+        };
+        let family = Family::new(Indenter::Cylinder, &material, &options).unwrap();
+        let (coarse, scan) = (family.coarse(), family.scan_family().unwrap());
+        let mut steps = Vec::new();
+        for l in [2.5e-5, 1e-4, 2e-4] {
+            let h = family.model_at(l).default_step();
+            steps.push(h);
+            assert_eq!(family.solver_at(l).grid.step, h);
+            assert_eq!(coarse.solver_at(l).grid.step, h * (4.0 / 3.0));
+            assert_eq!(scan.solver_at(l).grid.step, h * SCAN_STEP_RATIO);
+        }
+        // T = 0.08, 0.02, 0.01: the step falls with T
+        assert!(
+            steps[0] < 0.3 && steps[1] < steps[0] && steps[2] == 0.25,
+            "{steps:?}"
+        );
+        assert!(coarse.scan_family().is_none() && scan.scan_family().is_none());
+    }
 
     /// The scan family's values on layers (step × [`SCAN_STEP_RATIO`], the sphere's reach ×
     /// [`SCAN_REACH_RATIO`]) against the solver's, on films from 1 µm to 1 cm (R = 1 mm,
