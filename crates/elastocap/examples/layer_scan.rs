@@ -2,7 +2,7 @@
 //! than the tests run: docs/layers.md, "accuracy and estimate").
 //!
 //! ```text
-//! cargo run --release -p elastocap --example layer_scan -- cylinder 1e4,1e3,1e2,10,1,0.1,0.03,0.01
+//! cargo run --release -p elastocap --example layer_scan -- cylinder 1e4,1e3,1e2,10,1,0.1,0.03,0.015,0.01
 //! cargo run --release -p elastocap --example layer_scan -- sphere 1e4,1e2,1,0.1,0.03,0.01
 //! ```
 //!

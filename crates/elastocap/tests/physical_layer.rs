@@ -27,7 +27,7 @@ fn on_layer(thickness: f64, base: Base, poisson: f64) -> Options {
 fn a_contact_on_a_layer_is_the_dimensionless_solution_at_t_over_l() {
     let m = gel();
     let l = 120e-6;
-    // T = 0.42, and 0.025 (where the compressible bonded layer's default step depends on T,
+    // T = 0.42, and 0.0125 (where the compressible bonded layer's default step depends on T,
     // `cylinder_layer::thin_layer_step`: the family takes it at each ℓ)
     for (t, indenter, base, nu) in [
         (50e-6, Indenter::Cylinder, Base::Bonded, 0.5),
@@ -35,8 +35,8 @@ fn a_contact_on_a_layer_is_the_dimensionless_solution_at_t_over_l() {
         (50e-6, Indenter::Cylinder, Base::Sliding, 0.3),
         (50e-6, Indenter::Sphere, Base::Bonded, 0.5),
         (50e-6, Indenter::Sphere, Base::Sliding, 0.3),
-        (3e-6, Indenter::Cylinder, Base::Bonded, 0.3),
-        (3e-6, Indenter::Cylinder, Base::Bonded, 0.45),
+        (1.5e-6, Indenter::Cylinder, Base::Bonded, 0.3),
+        (1.5e-6, Indenter::Cylinder, Base::Bonded, 0.45),
     ] {
         let c = contact_at_size(indenter, &m, l, &on_layer(t, base, nu)).unwrap();
         let model = Model {

@@ -37,16 +37,20 @@ pub const THICKNESS_RANGE: (f64, f64) = (1e-2, 1e4);
 /// (`CylinderOnLayer::contact_integrals`), which cancels like `T³`.
 pub const GAUSS_CONTACT_THICKNESS: f64 = 1.0;
 
-/// The default step on a compressible bonded layer: 0.3 from `T = 0.1` on, falling linearly in
-/// `log₁₀ T` to 0.25 at `T = 0.01`. On the thinnest layers the contact's edge region of width
-/// ~`T` lies inside the logarithmic part of the grid, where a structure of scale `T` converges
-/// like `e^{−π²/(2h)}` (the strip `π/2` of `e^{−e^τ/T}` in `τ = ln(X − 1)`): at `T = 0.01`,
-/// `S = 1e-4`, zero load, `A` (≈ 1e3) was off by 3.2e-8 relative at 0.3 (ν = 0.45; 2.1e-8 at
-/// ν = 0.3, within their estimates), 7.4e-10 and 5.2e-10 at 0.25, against a solve at 0.1
-/// (measured; the sliding layer and ν = 0 stay below 7e-9 at 0.3 even at `S = 1e-6`). Continuous
-/// in `T`, so that a family's grid still moves smoothly with `ℓ`; it costs ~1.35× at `T = 0.01`.
+/// The default step on a compressible bonded layer: 0.3 from `T = 0.02` on, falling linearly in
+/// `ln T` to 0.25 at `T = 0.01`. On the thinnest layers the contact's edge region of width ~`T`
+/// lies inside the logarithmic part of the grid, where a structure of scale `T` converges like
+/// `e^{−π²/(2h)}` (the strip `π/2` of `e^{−e^τ/T}` in `τ = ln(X − 1)`), and its weight grows
+/// steeply as `T` falls: at `S = 1e-4`, zero load, ν = 0.45, `A` (≈ 1e3) was off by 5.3e-9
+/// relative at `T = 0.015`, 1.1e-8 at 0.012 and 3.2e-8 at 0.01 with the step 0.3 (2.1e-8 at
+/// ν = 0.3, within their estimates), and is 7.4e-10 (ν = 0.3: 5.2e-10) at `T = 0.01` with 0.25,
+/// against a solve at 0.1 (measured; the sliding layer and ν = 0 stay below 7e-9 at 0.3 even at
+/// `S = 1e-6`). Continuous in `T`, so that a family's grid still moves continuously with `ℓ`,
+/// and confined to `T < 0.02`, because a step that varies along a family moves its nodes'
+/// alignment and its values are less smooth in `ℓ` (a 200-point curve whose table reached
+/// `T = 0.026` needed twice the solves with a ramp from `T = 0.1`); it costs ~1.35× at `T = 0.01`.
 pub fn thin_layer_step(thickness: f64) -> f64 {
-    0.3 - 0.05 * (0.1 / thickness).log10().clamp(0.0, 1.0)
+    0.3 - 0.05 * ((0.02 / thickness).ln() / std::f64::consts::LN_2).clamp(0.0, 1.0)
 }
 
 /// The largest number of nodes of the uniform part of a layer's grid: a layer much thinner than
@@ -447,7 +451,7 @@ impl Geometry for CylinderOnLayer {
     /// 0.3, and 0.2 on the bonded incompressible layer: its volume constraint and the kernel of
     /// its `p/sinh² q` converge more slowly (at 0.3 the error reaches ~5e-7 relative in `A` at
     /// small `S`; at 0.2 it is below ~3e-9 over the supported range). On a thin compressible
-    /// bonded layer ([`thin_layer_step`]) from 0.3 at `T = 0.1` down to 0.25 at `T = 0.01`.
+    /// bonded layer ([`thin_layer_step`]) from 0.3 at `T = 0.02` down to 0.25 at `T = 0.01`.
     fn default_step(&self) -> f64 {
         if self.response.pole() != 0.0 {
             0.2

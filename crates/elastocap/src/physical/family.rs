@@ -590,9 +590,9 @@ mod tests {
     use crate::model::layer::Base;
 
     /// Without a given step a layered family takes the model's default step at each `ℓ` (on a
-    /// thin compressible bonded layer it depends on `T = t/ℓ`), its coarse family 4/3 of it and
-    /// its scan family twice it; neither the coarse nor the scan family has a scan family of its
-    /// own (a step coarser than the default, as with a given step).
+    /// thin compressible bonded layer, `T = t/ℓ < 0.02`, it depends on `T`), its coarse family
+    /// 4/3 of it and its scan family twice it; neither the coarse nor the scan family has a scan
+    /// family of its own (a step coarser than the default, as with a given step).
     #[test]
     fn families_take_the_default_step_at_each_size() {
         let material = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
@@ -607,16 +607,16 @@ mod tests {
         let family = Family::new(Indenter::Cylinder, &material, &options).unwrap();
         let (coarse, scan) = (family.coarse(), family.scan_family().unwrap());
         let mut steps = Vec::new();
-        for l in [2.5e-5, 1e-4, 2e-4] {
+        for l in [1e-4, 1.4e-4, 2e-4] {
             let h = family.model_at(l).default_step();
             steps.push(h);
             assert_eq!(family.solver_at(l).grid.step, h);
             assert_eq!(coarse.solver_at(l).grid.step, h * (4.0 / 3.0));
             assert_eq!(scan.solver_at(l).grid.step, h * SCAN_STEP_RATIO);
         }
-        // T = 0.08, 0.02, 0.01: the step falls with T
+        // T = 0.02, 0.014, 0.01: the step falls with T below 0.02
         assert!(
-            steps[0] < 0.3 && steps[1] < steps[0] && steps[2] == 0.25,
+            steps[0] == 0.3 && steps[1] < 0.3 && steps[1] > 0.25 && steps[2] == 0.25,
             "{steps:?}"
         );
         assert!(coarse.scan_family().is_none() && scan.scan_family().is_none());
