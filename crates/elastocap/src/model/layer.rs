@@ -617,15 +617,22 @@ impl LayerResponse {
     /// `ℒ₀ … ℒ₄` at `w ≥ 0` by Gauss–Legendre quadrature of the Fourier integrals (for the
     /// near tables and for checks): `ℒ_n = (1/π)∫ f(q) wⁿ γ_n(qw) dq`.
     pub fn kernel_by_quadrature(&self, w: f64) -> [f64; 5] {
-        let rule = self.q_rule();
+        self.quadrature_sums(w, true)
+    }
+
+    /// `(1/π)∫ f(q) wⁿ γ_n(qw) dq` for `n = 0 … 4`, or without the `wⁿ` (`powers` false): the
+    /// sums of [`Self::kernel_by_quadrature`] and [`Self::scaled_kernel_by_quadrature`].
+    fn quadrature_sums(&self, w: f64, powers: bool) -> [f64; 5] {
         let mut out = [0.0; 5];
-        for &(q, weight, f, _) in rule {
+        for &(q, weight, f, _) in self.q_rule() {
             let y = q * w;
             let mut wn = 1.0;
             for (n, o) in out.iter_mut().enumerate() {
                 let (g, _) = gamma_delta(n, y);
                 *o += weight * wn * f * g;
-                wn *= w;
+                if powers {
+                    wn *= w;
+                }
             }
         }
         out.map(|v| v / PI)
@@ -634,13 +641,7 @@ impl LayerResponse {
     /// `ℒ_n(w)/wⁿ = (1/π)∫ f(q) γ_n(qw) dq` for `n = 0 … 4` (`w ≥ 0`; at `w = 0` the Taylor
     /// coefficients `ℒ₀(0)/n!`), by the quadrature of [`Self::kernel_by_quadrature`].
     fn scaled_kernel_by_quadrature(&self, w: f64) -> [f64; 5] {
-        let mut out = [0.0; 5];
-        for &(q, weight, f, _) in self.q_rule() {
-            for (n, o) in out.iter_mut().enumerate() {
-                *o += weight * f * gamma_delta(n, q * w).0;
-            }
-        }
-        out.map(|v| v / PI)
+        self.quadrature_sums(w, false)
     }
 
     /// The distance `d` from the real axis of the nearest singularity of `P(q) − q` (complex
