@@ -23,7 +23,7 @@ use crate::error::{Error, Result};
 use crate::kernel::{log_kernel_weight, Abscissa, SincTables};
 use crate::mesh::{Grid, GridOptions};
 use crate::model::layer::{
-    incompressible_kernel, incompressible_kernel_integral, Base, LayerResponse,
+    gauss_legendre_rule, incompressible_kernel, incompressible_kernel_integral, Base, LayerResponse,
 };
 use crate::problem::{Geometry, LoadFunctional};
 use crate::Cylinder;
@@ -230,9 +230,9 @@ impl CylinderOnLayer {
     fn contact_integrals(&self, x: f64) -> (f64, f64) {
         let t = self.thickness;
         let rule = if t < 4.0 {
-            gauss_legendre_16()
+            gauss_legendre_rule(16)
         } else {
-            gauss_legendre_8()
+            gauss_legendre_rule(8)
         };
         let mut z = [0.0; 16];
         let mut twice = [0.0; 16];
@@ -266,7 +266,7 @@ impl CylinderOnLayer {
         let (mut q2, mut q4) = (0.0, 0.0);
         for i in 0..panels {
             let a = lo + i as f64 * width;
-            for &(u, w) in gauss_legendre_12() {
+            for &(u, w) in gauss_legendre_rule(12) {
                 let y = a + 0.5 * width * (1.0 + u);
                 let wt = 0.5 * width * w * incompressible_kernel((x - y) / t);
                 let y2 = y * y;
@@ -321,7 +321,7 @@ impl CylinderOnLayer {
         let (mut r0, mut r2, mut r4) = (0.0, 0.0, 0.0);
         for i in 0..panels {
             let a = -1.0 + i as f64 * width;
-            for &(u, w) in gauss_legendre_12() {
+            for &(u, w) in gauss_legendre_rule(12) {
                 let y = a + 0.5 * width * (1.0 + u);
                 let g = t
                     * (incompressible_kernel_integral((1.0 - y) / t)
@@ -390,27 +390,6 @@ fn localised_kernel(w: f64) -> f64 {
     } else {
         incompressible_kernel(w)
     }
-}
-
-/// 12-point Gauss–Legendre nodes and weights on `[−1, 1]`.
-fn gauss_legendre_12() -> &'static [(f64, f64)] {
-    use std::sync::OnceLock;
-    static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
-    RULE.get_or_init(|| crate::model::layer::gauss_legendre(12))
-}
-
-/// 8-point Gauss–Legendre nodes and weights on `[−1, 1]`.
-fn gauss_legendre_8() -> &'static [(f64, f64)] {
-    use std::sync::OnceLock;
-    static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
-    RULE.get_or_init(|| crate::model::layer::gauss_legendre(8))
-}
-
-/// 16-point Gauss–Legendre nodes and weights on `[−1, 1]`.
-fn gauss_legendre_16() -> &'static [(f64, f64)] {
-    use std::sync::OnceLock;
-    static RULE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
-    RULE.get_or_init(|| crate::model::layer::gauss_legendre(16))
 }
 
 impl Geometry for CylinderOnLayer {
@@ -734,7 +713,7 @@ mod tests {
                     let width = 2.0 / panels as f64;
                     for k in 0..panels {
                         let a = -1.0 + k as f64 * width;
-                        for &(u, w) in gauss_legendre_12() {
+                        for &(u, w) in gauss_legendre_rule(12) {
                             let y: f64 = a + 0.5 * width * (1.0 + u);
                             let wt = 0.5 * width * w * layer.ell(0, (x - y) / t);
                             j += wt;

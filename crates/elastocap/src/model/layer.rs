@@ -304,6 +304,18 @@ impl Panel {
     }
 }
 
+/// The Gauss–Legendre rules on `[−1, 1]` the layers use (8, 12, 16, 48 and 128 points), each
+/// computed once ([`gauss_legendre`]).
+pub(crate) fn gauss_legendre_rule(n: usize) -> &'static [(f64, f64)] {
+    const SIZES: [usize; 5] = [8, 12, 16, 48, 128];
+    static RULES: [OnceLock<Vec<(f64, f64)>>; 5] = [const { OnceLock::new() }; 5];
+    let k = SIZES
+        .iter()
+        .position(|&m| m == n)
+        .expect("a Gauss-Legendre rule of the layers' sizes");
+    RULES[k].get_or_init(|| gauss_legendre(n))
+}
+
 /// Gauss–Legendre nodes and weights on `[−1, 1]`.
 pub(crate) fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     (0..n)

@@ -99,7 +99,7 @@
 
 use crate::error::{Error, Result};
 use crate::mesh::Grid;
-use crate::model::layer::{gauss_legendre, Base, LayerResponse};
+use crate::model::layer::{gauss_legendre_rule, Base, LayerResponse};
 use crate::numerics::avx2_dispatch;
 use std::f64::consts::PI;
 use std::sync::OnceLock;
@@ -692,7 +692,7 @@ fn j0_row_by_panels<const P: usize>(
     out: &mut Vec<f64>,
 ) {
     debug_assert_eq!(rule.points, P);
-    let nodes = panel_rule(P);
+    let nodes = gauss_legendre_rule(P);
     let half_phase = 0.5 * rule.width * s / t;
     let (ratio, root) = (t / s, (t / s).sqrt());
     // cos(B g_k), sin(B g_k), formed for the first Hankel panel of the row
@@ -793,18 +793,6 @@ pub fn bessel_contact_factors(x: f64) -> [f64; 4] {
     }
 }
 
-/// The Gauss–Legendre rule of a panel of `points` nodes ([`PANEL_POINTS`] or
-/// [`WIDE_PANEL_POINTS`]): nodes and weights on `[−1, 1]`.
-fn panel_rule(points: usize) -> &'static [(f64, f64)] {
-    static NARROW: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
-    static WIDE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
-    if points == WIDE_PANEL_POINTS {
-        WIDE.get_or_init(|| gauss_legendre(WIDE_PANEL_POINTS))
-    } else {
-        NARROW.get_or_init(|| gauss_legendre(PANEL_POINTS))
-    }
-}
-
 /// Gauss–Legendre nodes and weights on `[a, b]` in panels no wider than `width` (24 points
 /// each), for outside parts given as functions ([`AxisymmetricLayer::discretise`]).
 pub fn gauss_legendre_panels(a: f64, b: f64, width: f64) -> (Vec<f64>, Vec<f64>) {
@@ -814,7 +802,7 @@ pub fn gauss_legendre_panels(a: f64, b: f64, width: f64) -> (Vec<f64>, Vec<f64>)
     let mut weights = Vec::with_capacity(panels * PANEL_POINTS);
     for p in 0..panels {
         let lo = a + p as f64 * h;
-        for &(x, w) in panel_rule(PANEL_POINTS) {
+        for &(x, w) in gauss_legendre_rule(PANEL_POINTS) {
             nodes.push(lo + 0.5 * h * (1.0 + x));
             weights.push(0.5 * h * w);
         }
@@ -913,7 +901,7 @@ impl AxisymmetricLayer {
         let mut w = Vec::with_capacity(panels * points);
         for p in 0..panels {
             let lo = p as f64 * h;
-            for &(x, wt) in panel_rule(points) {
+            for &(x, wt) in gauss_legendre_rule(points) {
                 let qi = lo + 0.5 * h * (1.0 + x);
                 q.push(qi);
                 w.push(0.5 * h * wt * self.response.stiffness_excess(qi) * qi);
