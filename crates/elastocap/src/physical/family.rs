@@ -248,7 +248,14 @@ impl Family {
                 step_ratio: self.step_ratio * SolverOptions::default().coarse_ratio,
                 ..*self
             },
-            Source::Solver => self.with_options(self.options.coarse(self.indenter)),
+            // a given step × 4/3
+            Source::Solver => self.with_options(Options {
+                step: self
+                    .options
+                    .step
+                    .map(|h| h * SolverOptions::default().coarse_ratio),
+                ..self.options
+            }),
         }
     }
 
@@ -313,7 +320,7 @@ impl Family {
     /// ([`SCAN_REACH_RATIO`]).
     fn solver_at(&self, l: f64) -> SolverOptions {
         let mut options = match self.options.step {
-            Some(_) => self.options.solver(self.indenter),
+            Some(step) => SolverOptions::with_step(step),
             None => SolverOptions::with_step(self.model_at(l).default_step() * self.step_ratio),
         };
         options.grid.reach *= self.reach_ratio;

@@ -290,33 +290,10 @@ pub struct Options {
 }
 
 impl Options {
-    fn solver(&self, indenter: Indenter) -> SolverOptions {
-        let step = self.step.unwrap_or_else(|| match self.layer {
-            // the default step of the layer at T = 1 (a family takes the default at each ℓ,
-            // which on a thin compressible bonded layer depends on T: `Family::solver_at`)
-            Some(layer) => Model {
-                indenter,
-                substrate: layer.substrate_at(layer.thickness),
-            }
-            .default_step(),
-            None => Model::half_space(indenter).default_step(),
-        });
-        SolverOptions::with_step(step)
-    }
-
     /// The substrate in SI units (the `substrate` of the outputs).
     pub fn substrate(&self) -> crate::model::Substrate {
         self.layer
             .map_or(crate::model::Substrate::HalfSpace, |l| l.substrate())
-    }
-
-    /// The coarse grid of the error estimate (step × 4/3, as in [`crate::solve`]).
-    fn coarse(&self, indenter: Indenter) -> Options {
-        let fine = self.solver(indenter);
-        Options {
-            step: Some(fine.grid.step * fine.coarse_ratio),
-            ..*self
-        }
     }
 
     fn validate(&self, indenter: Indenter) -> Result<()> {
