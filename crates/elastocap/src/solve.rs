@@ -1003,6 +1003,12 @@ impl<G: Geometry> Solution<G> {
         0.5 - self.edge_height()
     }
 
+    /// The coarse reference of the error estimates (`None` for a solution without one): the
+    /// same problem on the coarse grid, with its own `A` (or `F`) and its coarser contact rule.
+    pub(crate) fn coarse_reference(&self) -> Option<&Solution<G>> {
+        self.reference.as_deref()
+    }
+
     /// Estimated absolute error of [`Self::edge_height`] and of [`Self::indentation`]
     /// (`δ = 1/2 − H(1)`): the pointwise estimate of `H` at the centre, `H(0) = H(1) − 1/2`.
     pub fn edge_height_error(&self) -> f64 {

@@ -495,3 +495,165 @@ fn layered_force_curves_from_the_table_hold_their_estimates() {
         );
     }
 }
+
+/// The minimum near `t0 = ln ℓ` of `f` (load control) or of `δ` (displacement control) of the
+/// family on a finer grid (`--step 0.15`), from a Chebyshev interpolant of 20 of its solves
+/// over `t0 ± 0.2` (resolved to ~1e-20 there): its `ℓ`, force and indentation. The reference
+/// of a pull-off's location and values that shares neither the solver's grid nor the pull-off
+/// search's five-point derivatives (whose truncation moves the searched location by ~5e-11).
+fn finer_minimum(
+    indenter: Indenter,
+    m: &Material,
+    o: &Options,
+    control: Control,
+    t0: f64,
+) -> (f64, f64, f64) {
+    use std::f64::consts::PI;
+    let finer = Options {
+        step: Some(0.15),
+        ..*o
+    };
+    let (n, w) = (20, 0.2);
+    let contacts: Vec<Contact> = (0..n)
+        .map(|i| {
+            let x = (PI * (i as f64 + 0.5) / n as f64).cos();
+            contact_at_size(indenter, m, (t0 + w * x).exp(), &finer).unwrap()
+        })
+        .collect();
+    let series = |v: &dyn Fn(&Contact) -> f64| -> Vec<f64> {
+        (0..n)
+            .map(|k| {
+                let s: f64 = (0..n)
+                    .map(|i| v(&contacts[i]) * (PI * k as f64 * (i as f64 + 0.5) / n as f64).cos())
+                    .sum();
+                s * if k == 0 { 1.0 } else { 2.0 } / n as f64
+            })
+            .collect()
+    };
+    let derivative = |c: &[f64]| -> Vec<f64> {
+        let mut d = vec![0.0; c.len() + 1];
+        for k in (1..c.len()).rev() {
+            d[k - 1] = d[k + 1] + 2.0 * k as f64 * c[k];
+        }
+        d[0] *= 0.5;
+        d.truncate(c.len() - 1);
+        d
+    };
+    let eval = |c: &[f64], x: f64| -> f64 {
+        let (mut b1, mut b2) = (0.0, 0.0);
+        for &ck in c.iter().skip(1).rev() {
+            (b1, b2) = (2.0 * x * b1 - b2 + ck, b1);
+        }
+        x * b1 - b2 + c[0]
+    };
+    let load = series(&|c| c.load);
+    let depth = series(&|c| c.indentation);
+    let g = if control == Control::Load {
+        &load
+    } else {
+        &depth
+    };
+    let (d1, d2) = (derivative(g), derivative(&derivative(g)));
+    let mut x = 0.0;
+    for _ in 0..60 {
+        x -= eval(&d1, x) / eval(&d2, x);
+    }
+    assert!(
+        x.abs() < 0.5,
+        "the minimum lies outside the reference's interval: x = {x}"
+    );
+    ((t0 + w * x).exp(), eval(&load, x), eval(&depth, x))
+}
+
+/// Issue 13: a layered load curve read from its table takes its pull-offs from the table's
+/// interpolants too (`physical::pull_off::from_table`): the minimum of the fine grid's
+/// interpolant, its location error from the coarse grid's. On the four films of
+/// [`layered_curves_from_the_table_hold_their_estimates`] and the README's, under both
+/// controls: the force, the contact size and the indentation within their estimates of the
+/// finer grid's minimum ([`finer_minimum`]), the force within the sum of both estimates of
+/// the searched pull-off ([`pull_off`]), and the estimates not far above the searched ones
+/// (the contact size's at most 50×: measured ≤ 15×); and a range that leaves the load-controlled
+/// pull-off out (`size_min` above it) gives the searched pull-off itself.
+#[test]
+fn layered_curve_pull_offs_from_the_table_hold_their_estimates() {
+    let readme = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+    let curve = CurveOptions {
+        points: 200,
+        ..CurveOptions::default()
+    };
+    for (m, indenter, t, base, nu) in [
+        (readme, Indenter::Sphere, 100e-6, Base::Bonded, 0.5),
+        (gel(), Indenter::Sphere, 50e-6, Base::Bonded, 0.5),
+        (gel(), Indenter::Sphere, 200e-6, Base::Sliding, 0.3),
+        (gel(), Indenter::Sphere, 20e-6, Base::Bonded, 0.3),
+        (gel(), Indenter::Cylinder, 50e-6, Base::Bonded, 0.3),
+    ] {
+        let o = on_layer(t, base, nu);
+        let c = load_curve(indenter, &m, &curve, &o).unwrap();
+        let mut controls = vec![(Control::Load, c.pull_off_load.unwrap())];
+        if indenter == Indenter::Sphere {
+            controls.push((Control::Displacement, c.pull_off_displacement.unwrap()));
+        }
+        for (control, p) in controls {
+            let at = format!("{indenter:?} t = {t:e} {base} nu {nu} {control:?}");
+            let searched = pull_off(indenter, &m, control, &o).unwrap();
+            assert_ne!(
+                p, searched,
+                "{at}: the pull-off was searched, not read from the table"
+            );
+            let (l, f, d) = finer_minimum(indenter, &m, &o, control, p.contact_size.ln());
+            let (de, se) = (
+                p.indentation_error.unwrap(),
+                searched.indentation_error.unwrap(),
+            );
+            let ratios = [
+                (p.force - f).abs() / p.force_error,
+                (p.contact_size - l).abs() / p.contact_size_error,
+                (p.indentation.unwrap() - d).abs() / de,
+            ];
+            eprintln!(
+                "{at}: against the finer minimum {:.3} {:.3} {:.3} of the estimates \
+                 (force, size, indentation); estimates / the searched {:.1} {:.1} {:.1}",
+                ratios[0],
+                ratios[1],
+                ratios[2],
+                p.force_error / searched.force_error,
+                p.contact_size_error / searched.contact_size_error,
+                de / se
+            );
+            for (r, what) in ratios.iter().zip(["force", "contact size", "indentation"]) {
+                assert!(*r <= 1.0, "{at}: {what} off by {r:.3} of its estimate");
+            }
+            assert!(
+                (p.force - searched.force).abs() <= p.force_error + searched.force_error,
+                "{at}: {:e} against the searched {:e}",
+                p.force,
+                searched.force
+            );
+            assert!(
+                p.force_error <= 50.0 * searched.force_error,
+                "{at}: force estimate"
+            );
+            assert!(
+                p.contact_size_error <= 50.0 * searched.contact_size_error,
+                "{at}: size estimate"
+            );
+        }
+        // the load-controlled pull-off outside the curve's range: searched
+        let lc = c.pull_off_load.unwrap().contact_size;
+        let outside = load_curve(
+            indenter,
+            &m,
+            &CurveOptions {
+                size_min: Some(2.0 * lc),
+                ..curve
+            },
+            &o,
+        )
+        .unwrap();
+        assert_eq!(
+            outside.pull_off_load.unwrap(),
+            pull_off(indenter, &m, Control::Load, &o).unwrap()
+        );
+    }
+}

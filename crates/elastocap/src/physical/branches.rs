@@ -288,7 +288,8 @@ pub const CURVE_TABLE_MIN_POINTS: usize = 80;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CurveOptions {
     /// Smallest contact size (m); default `max(ℓ_min, ℓ_c/30)` with `ℓ_c` the load-controlled
-    /// pull-off size.
+    /// pull-off size (where the curve is read from a layered family's table, as the scan grid
+    /// locates it: within ~1e-5 of the pull-off's, whose own size the curve marks).
     pub size_min: Option<f64>,
     /// Largest contact size (m); default `min(ℓ_max, 2 ℓ₀)` with `ℓ₀` the zero-load size (where
     /// every contact is a solve, located on the scan grid: within ~1e-5 on a layer).
@@ -326,7 +327,8 @@ pub struct LoadCurve {
 /// [`CURVE_TABLE_MIN_POINTS`] contacts on, they are read from Chebyshev interpolants in `ln ℓ`
 /// of the family's own solves, each with an estimate that carries the nodes' estimates and the
 /// interpolation error (`physical::family_table`; 56 solves for the 202 contacts of a
-/// 200-point curve on a 100 µm film instead of 202).
+/// 200-point curve on a 100 µm film instead of 202), and so are its pull-offs, the minima of
+/// those interpolants with their estimates (`physical::pull_off::from_table`).
 pub fn load_curve(
     indenter: Indenter,
     material: &Material,
@@ -349,7 +351,7 @@ pub fn load_curve_threaded(
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<LoadCurve> {
     let family = Family::new(indenter, material, options)?;
-    let (lo, hi) = family.size_range();
+    let (lo, _) = family.size_range();
     if curve.points < 2 || curve.points > 100_000 {
         return Err(Error::InvalidParameter {
             name: "points",
@@ -357,12 +359,11 @@ pub fn load_curve_threaded(
             range: "in [2, 100000]".into(),
         });
     }
+    if let Some(c) = tabulated_curve(&family, curve, threads, progress)? {
+        return Ok(c);
+    }
     // the two pull-offs are independent (on two of the threads)
-    let controls: &[Control] = if family.fixed_reference() {
-        &[Control::Load, Control::Displacement]
-    } else {
-        &[Control::Load]
-    };
+    let controls = curve_controls(&family);
     let mut pulls = crate::numerics::parallel::map_in_order(
         controls,
         threads,
@@ -375,45 +376,10 @@ pub fn load_curve_threaded(
         .flatten()
         .filter(|p| !p.liquid_asymptote && p.contact_size >= lo);
     let pull_disp = pulls.next().flatten();
-    let l_min = match curve.size_min {
-        Some(l) => family.check_size(l)?,
-        None => pull_load
-            .as_ref()
-            .map(|p| p.contact_size / 30.0)
-            .unwrap_or(material.reference_size(indenter) * 1e-3)
-            .max(lo),
-    };
-    let l_max = match curve.size_max {
-        Some(l) => family.check_size(l)?,
-        None => {
-            let start = pull_load
-                .as_ref()
-                .map(|p| p.contact_size)
-                .unwrap_or(l_min)
-                .max(l_min);
-            zero_load_size(&family, start)
-                .map(|l0| 2.0 * l0)
-                .unwrap_or(material.reference_size(indenter) * 2.0)
-                .min(hi)
-        }
-    };
-    if l_min >= l_max {
-        return Err(Error::InvalidParameter {
-            name: "l_min (smallest contact size, m)",
-            value: l_min,
-            range: format!("below the largest contact size {l_max:e}"),
-        });
-    }
-    let mut sizes = crate::solve::log_space(l_min, l_max, curve.points);
-    for p in pull_load.iter().chain(pull_disp.iter()) {
-        if p.contact_size > l_min && p.contact_size < l_max {
-            sizes.push(p.contact_size);
-        }
-    }
-    sizes.sort_by(f64::total_cmp);
-    sizes.dedup();
+    let (l_min, l_max) = curve_range(&family, curve, pull_load.map(|p| p.contact_size))?;
+    let sizes = curve_sizes(l_min, l_max, curve.points, &[pull_load, pull_disp]);
     let total = sizes.len();
-    let mut points = if super::family_table::pays(
+    let points = if super::family_table::pays(
         &family,
         l_min.ln(),
         l_max.ln(),
@@ -429,13 +395,7 @@ pub fn load_curve_threaded(
             threads,
             progress,
         )?;
-        sizes
-            .iter()
-            .map(|&l| {
-                family.check_reference(l)?;
-                Ok(family.contact_of(l, &table.point(&family, l)))
-            })
-            .collect::<Result<Vec<_>>>()?
+        tabulated_points(&family, &table, &sizes)?
     } else {
         // every contact is independent: in the order of the sizes for any number of threads
         // (the first error in that order, as the serial loop)
@@ -448,6 +408,142 @@ pub fn load_curve_threaded(
         .into_iter()
         .collect::<Result<Vec<_>>>()?
     };
+    Ok(with_slopes(points, pull_load, pull_disp))
+}
+
+/// The pull-offs a load curve marks: under load control, and under displacement control where
+/// the indentation has a fixed reference.
+fn curve_controls(family: &Family) -> &'static [Control] {
+    if family.fixed_reference() {
+        &[Control::Load, Control::Displacement]
+    } else {
+        &[Control::Load]
+    }
+}
+
+/// The range of a load curve ([`CurveOptions`]), from the load-controlled pull-off size `l_c`
+/// where it is known.
+fn curve_range(family: &Family, curve: &CurveOptions, l_c: Option<f64>) -> Result<(f64, f64)> {
+    let (lo, hi) = family.size_range();
+    let (indenter, material) = (family.indenter, &family.material);
+    let l_min = match curve.size_min {
+        Some(l) => family.check_size(l)?,
+        None => l_c
+            .map(|l| l / 30.0)
+            .unwrap_or(material.reference_size(indenter) * 1e-3)
+            .max(lo),
+    };
+    let l_max = match curve.size_max {
+        Some(l) => family.check_size(l)?,
+        None => {
+            let start = l_c.unwrap_or(l_min).max(l_min);
+            zero_load_size(family, start)
+                .map(|l0| 2.0 * l0)
+                .unwrap_or(material.reference_size(indenter) * 2.0)
+                .min(hi)
+        }
+    };
+    if l_min >= l_max {
+        return Err(Error::InvalidParameter {
+            name: "l_min (smallest contact size, m)",
+            value: l_min,
+            range: format!("below the largest contact size {l_max:e}"),
+        });
+    }
+    Ok((l_min, l_max))
+}
+
+/// The contact sizes of a load curve: `points` log-spaced in `[l_min, l_max]` and the pull-off
+/// sizes inside, in increasing order.
+fn curve_sizes(l_min: f64, l_max: f64, points: usize, pulls: &[Option<PullOff>]) -> Vec<f64> {
+    let mut sizes = crate::solve::log_space(l_min, l_max, points);
+    for p in pulls.iter().flatten() {
+        if p.contact_size > l_min && p.contact_size < l_max {
+            sizes.push(p.contact_size);
+        }
+    }
+    sizes.sort_by(f64::total_cmp);
+    sizes.dedup();
+    sizes
+}
+
+/// The contacts at `sizes` read from a family's table.
+fn tabulated_points(
+    family: &Family,
+    table: &super::family_table::FamilyTable,
+    sizes: &[f64],
+) -> Result<Vec<Contact>> {
+    sizes
+        .iter()
+        .map(|&l| {
+            family.check_reference(l)?;
+            Ok(family.contact_of(l, &table.point(family, l)))
+        })
+        .collect()
+}
+
+/// A layered load curve read from the family's table, its pull-offs too (issue 13): the range
+/// starts from the load-controlled pull-off size as the scan grid locates it
+/// ([`super::pull_off::scan_location`], within ~1e-5 of the solver's), the table is built over
+/// it, and the pull-offs are the minima of its interpolants
+/// ([`super::pull_off::from_table`]: the coarse grid's interpolant gives their error, as the
+/// coarse grid's search does for [`pull_off`]), instead of two searches with their ~25 solves
+/// each; a pull-off the table does not hold is searched as before. `None` (the caller solves
+/// the pull-offs, then the curve) where the family is not tabulated this way (the half-space,
+/// fewer than [`CURVE_TABLE_MIN_POINTS`] contacts, a table that does not pay) or the scan
+/// grid does not locate the pull-off.
+fn tabulated_curve(
+    family: &Family,
+    curve: &CurveOptions,
+    threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Option<LoadCurve>> {
+    if !(family.solves()
+        && family.options.layer.is_some()
+        && curve.points >= CURVE_TABLE_MIN_POINTS)
+    {
+        return Ok(None);
+    }
+    let (lo, _) = family.size_range();
+    let Some(t_c) = super::pull_off::scan_location(family, Control::Load)? else {
+        return Ok(None);
+    };
+    let l_c = Some(t_c.exp()).filter(|&l| l >= lo);
+    let (l_min, l_max) = curve_range(family, curve, l_c)?;
+    let controls = curve_controls(family);
+    if !super::family_table::pays(
+        family,
+        l_min.ln(),
+        l_max.ln(),
+        curve.points + controls.len(),
+        CURVE_TABLE_MIN_POINTS,
+    ) {
+        return Ok(None);
+    }
+    let table =
+        super::family_table::FamilyTable::build(family, l_min.ln(), l_max.ln(), threads, progress)?;
+    let pulls: Vec<Option<PullOff>> = controls
+        .iter()
+        .map(|&c| {
+            super::pull_off::from_table(family, &table, c)
+                .or_else(|| pull_off(family.indenter, &family.material, c, &family.options).ok())
+        })
+        .collect();
+    let pull_load = pulls[0].filter(|p| !p.liquid_asymptote && p.contact_size >= lo);
+    let pull_disp = pulls.get(1).copied().flatten();
+    let sizes = curve_sizes(l_min, l_max, curve.points, &[pull_load, pull_disp]);
+    let points = tabulated_points(family, &table, &sizes)?;
+    Ok(Some(with_slopes(points, pull_load, pull_disp)))
+}
+
+/// The curve from its contacts: the slopes `df/dℓ`, `dδ/dℓ` from the neighbours (central
+/// inside, one-sided at the ends) and each contact's stability, the pull-off points marked by
+/// the side they bound.
+fn with_slopes(
+    mut points: Vec<Contact>,
+    pull_load: Option<PullOff>,
+    pull_disp: Option<PullOff>,
+) -> LoadCurve {
     // slopes from the neighbours (central inside, one-sided at the ends)
     let n = points.len();
     let slopes: Vec<(f64, Option<f64>)> = (0..n)
@@ -473,11 +569,11 @@ pub fn load_curve_threaded(
             c.stable_displacement_control = Some(c.contact_size >= p.contact_size);
         }
     }
-    Ok(LoadCurve {
+    LoadCurve {
         points,
         pull_off_load: pull_load,
         pull_off_displacement: pull_disp,
-    })
+    }
 }
 
 /// The zero-load contact size on the stable branch, searching upward from `start`: where a

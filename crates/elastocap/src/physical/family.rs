@@ -85,6 +85,9 @@ pub(super) struct Point {
     pub(super) indentation_number: f64,
     pub(super) indentation_number_error: f64,
     pub(super) unknowns: usize,
+    /// The coarse reference's `F` and `δ̂` (the grid of the estimates), where this point was
+    /// solved with it (`None`: read from a table or interpolated, or solved without it).
+    pub(super) coarse: Option<(f64, f64)>,
 }
 
 /// The family of contacts of one indenter and material.
@@ -421,6 +424,7 @@ impl Family {
             indentation_number: d,
             indentation_number_error: v.indentation_error(a),
             unknowns: if count { self.unknowns_at(l, s) } else { 0 },
+            coarse: None,
         }))
     }
 
@@ -446,6 +450,7 @@ impl Family {
             indentation_number: sol.indentation(),
             indentation_number_error: err.height,
             unknowns: sol.unknowns(),
+            coarse: sol.coarse_reference().map(|c| (c.load, c.indentation())),
         })
     }
 
@@ -516,6 +521,7 @@ impl Family {
             indentation_number: sol.indentation(),
             indentation_number_error: 0.0,
             unknowns: sol.unknowns(),
+            coarse: None,
         };
         let load = sol.load * self.material.load_scale(self.indenter, l);
         Ok((load, self.indentation(l, &p).0))

@@ -26,6 +26,23 @@
 //! and in `tests/physical_layer.rs` (`layered_curves_from_the_table_hold_their_estimates`,
 //! `layered_force_curves_from_the_table_hold_their_estimates`): the table's contacts against
 //! solves at the same sizes and against references solved finer and wider.
+//!
+//! **Minima** ([`FamilyTable::optimum`]: a load curve's pull-offs). The physical value
+//! `g = G(t)u(t)` (`G` = `F` or `δ̂`, `u ∝ e^{pt}` its unit) of the fine grid's interpolant has
+//! its minimum at `t_f`, the coarse grid's (the nodes' coarse references, interpolated alike)
+//! at `t_c`; the location error is
+//!
+//! $$ \Delta t = |t_f - t_c| + \frac{(2E_f + E_c)\,(B_1 \tfrac{2}{b-a} + p)\,u}{g'' - E_f''} + 10^{-12}, $$
+//!
+//! the two grids' optima as the searched pull-off's estimate (`physical::pull_off`), and the
+//! interpolation error of the slope of both interpolants (`B_1 = Σ_j 2^{−(j+1)} min(k², k/√(1−x²))`,
+//! `k = n + j`, under the decay the value bound assumes; the rounding of the values is in the
+//! tails), over the curvature less its own interpolation bound. The minimised value carries
+//! the pointwise estimate (the minima of two functions within `σ` of each other are within
+//! `σ`), the other value adds its slope times `Δt`. Tested on a synthetic family with known
+//! minima (`the_minimum_of_the_interpolant_and_its_error`: estimate twice the true error) and on
+//! five films against the minimum of a finer grid
+//! (`layered_curve_pull_offs_from_the_table_hold_their_estimates`).
 
 use super::family::{Family, Point};
 use crate::error::Result;
@@ -281,7 +298,276 @@ impl FamilyTable {
             indentation_number: depth,
             indentation_number_error: depth_error,
             unknowns: family.unknowns_at(l, tension),
+            coarse: None,
         }
+    }
+}
+
+/// Which of a table's two numbers: the load number `F` or the indentation number `δ̂`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Number {
+    Load,
+    Indentation,
+}
+
+/// The minimum in `t = ln ℓ` of a physical value of a family read from its table (the load
+/// `f = F·f_u(ℓ)` or the indentation `δ = δ̂·ℓ²/R`; [`FamilyTable::optimum`]): where it lies,
+/// with a bound of its distance to the exact family's minimum, and the load and indentation
+/// there with their estimates.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct TableOptimum {
+    /// `t` of the minimum of the fine grid's interpolant.
+    pub(super) t: f64,
+    /// Bound of `|t − t_exact|`.
+    pub(super) location_error: f64,
+    /// The physical load (N or N/m) and indentation (m) at `t`, each with its estimate: the
+    /// table's pointwise estimate, and where the value is not stationary at the minimum its
+    /// slope times the location error.
+    pub(super) load: (f64, f64),
+    pub(super) indentation: (f64, f64),
+}
+
+/// `d/dx` of the Chebyshev series `Σ c_k T_k(x)` (the convention of
+/// `chebyshev_coefficients`: `c_0` unhalved), as a series of the same convention:
+/// `c'_{k−1} = c'_{k+1} + 2k c_k`, with the first coefficient halved.
+fn derivative_coefficients(c: &[f64]) -> Vec<f64> {
+    let n = c.len();
+    if n < 2 {
+        return vec![0.0];
+    }
+    let mut d = vec![0.0; n + 1];
+    for k in (1..n).rev() {
+        d[k - 1] = d[k + 1] + 2.0 * k as f64 * c[k];
+    }
+    d[0] *= 0.5;
+    d.truncate(n - 1);
+    d
+}
+
+/// The value and first two derivatives in `x` of a Chebyshev series.
+fn series_derivatives(c: &[f64], x: f64) -> [f64; 3] {
+    let d1 = derivative_coefficients(c);
+    let d2 = derivative_coefficients(&d1);
+    [
+        crate::numerics::roots::clenshaw(c, x),
+        crate::numerics::roots::clenshaw(&d1, x),
+        crate::numerics::roots::clenshaw(&d2, x),
+    ]
+}
+
+/// The bound of the `m`-th `x`-derivative (`m` ≤ 2) at `x` of a panel's interpolation error
+/// per unit of its value bound `E`, under the decay the value bound assumes (module docs:
+/// `|a_{n+j}| ≤ 2^{−(j+1)} E/2` beyond the last coefficient, the interpolant's aliased terms no
+/// larger): `Σ_j 2^{−(j+1)} B_m(n + j, x)`, with `B_m(k, x)` the bound of `|T_k^{(m)}(x)|`:
+/// `B_0 = 1`; `B_1 = min(k², k/√(1 − x²))` (Bernstein's inequality inside); `B_2 =
+/// min(k²(k² − 1)/3, (k|x|/√(1 − x²) + k²)/(1 − x²))` (from `(1 − x²)T_k'' = xT_k' − k²T_k`).
+/// At `x = 0` the slope's factor is `n + 1`, at the ends `n² + 2n + 3`.
+fn tail_derivative_factor(m: usize, x: f64) -> f64 {
+    let root = (1.0 - x * x).max(0.0).sqrt();
+    (0..400)
+        .map(|j| {
+            let k = (NODES + j) as f64;
+            let b = match m {
+                0 => 1.0,
+                1 => (k * k).min(k / root),
+                _ => {
+                    (k * k * (k * k - 1.0) / 3.0).min((k * x.abs() / root + k * k) / (root * root))
+                }
+            };
+            b * 0.5f64.powi(j as i32 + 1)
+        })
+        .sum()
+}
+
+impl Panel {
+    /// The fine (or coarse) values of one number at the nodes (`None` where a node has no
+    /// coarse reference).
+    fn values(&self, number: Number, coarse: bool) -> Option<Vec<f64>> {
+        self.points
+            .iter()
+            .map(|p| match (coarse, number) {
+                (false, Number::Load) => Some(p.load_number),
+                (false, Number::Indentation) => Some(p.indentation_number),
+                (true, Number::Load) => p.coarse.map(|c| c.0),
+                (true, Number::Indentation) => p.coarse.map(|c| c.1),
+            })
+            .collect()
+    }
+
+    fn tail(&self, number: Number) -> f64 {
+        match number {
+            Number::Load => self.load_tail,
+            Number::Indentation => self.indentation_tail,
+        }
+    }
+
+    fn x(&self, t: f64) -> f64 {
+        ((2.0 * t - self.a - self.b) / (self.b - self.a)).clamp(-1.0, 1.0)
+    }
+}
+
+impl FamilyTable {
+    fn panel_at(&self, t: f64) -> &Panel {
+        self.panels
+            .iter()
+            .find(|p| t <= p.b)
+            .unwrap_or(&self.panels[self.panels.len() - 1])
+    }
+
+    /// `(g, g', g'')` in `t` of the physical value `g = G(t) u(t)` of a number at `t` on the
+    /// fine (or coarse) interpolant, `u = e^{pt}·const` its unit (`p` = [`unit_power`]).
+    fn physical(&self, family: &Family, number: Number, coarse: bool, t: f64) -> Option<[f64; 3]> {
+        let panel = self.panel_at(t);
+        let c = crate::numerics::roots::chebyshev_coefficients(&panel.values(number, coarse)?);
+        let [g0, g1, g2] = series_derivatives(&c, panel.x(t));
+        let dx = 2.0 / (panel.b - panel.a);
+        let (g1, g2) = (g1 * dx, g2 * dx * dx);
+        let p = unit_power(family, number);
+        let u = unit(family, number, t.exp());
+        Some([
+            g0 * u,
+            (g1 + p * g0) * u,
+            (g2 + 2.0 * p * g1 + p * p * g0) * u,
+        ])
+    }
+
+    /// The minimum of the physical value of `number` over the table on the fine (or coarse)
+    /// interpolant: the lowest of the roots of its slope where the slope turns from negative
+    /// to positive inside a panel (64 samples per panel, then Brent's root finder on the
+    /// polynomial), `None` where there is none, or where an end of the table or a panel's edge
+    /// is lower (the minimum is not interior to one panel).
+    fn minimum(&self, family: &Family, number: Number, coarse: bool) -> Option<f64> {
+        const SAMPLES: usize = 64;
+        let p = unit_power(family, number);
+        let mut best: Option<(f64, f64)> = None;
+        let mut lowest_edge = f64::INFINITY;
+        for panel in &self.panels {
+            let c = crate::numerics::roots::chebyshev_coefficients(&panel.values(number, coarse)?);
+            let d = derivative_coefficients(&c);
+            let dx = 2.0 / (panel.b - panel.a);
+            // `(g, g')` at `t`, read from this panel
+            let at = |t: f64| -> (f64, f64) {
+                let x = panel.x(t);
+                let (g0, g1) = (
+                    crate::numerics::roots::clenshaw(&c, x),
+                    crate::numerics::roots::clenshaw(&d, x),
+                );
+                let u = unit(family, number, t.exp());
+                (g0 * u, (g1 * dx + p * g0) * u)
+            };
+            let samples: Vec<(f64, (f64, f64))> = (0..=SAMPLES)
+                .map(|k| {
+                    let t = panel.a + (panel.b - panel.a) * k as f64 / SAMPLES as f64;
+                    (t, at(t))
+                })
+                .collect();
+            lowest_edge = lowest_edge.min(samples[0].1 .0).min(samples[SAMPLES].1 .0);
+            for w in samples.windows(2) {
+                let ((ta, (_, da)), (tb, (_, db))) = (w[0], w[1]);
+                if !(da < 0.0 && db >= 0.0) {
+                    continue;
+                }
+                let mut slope = |t: f64| -> Result<f64> { Ok(at(t).1) };
+                let root = if db == 0.0 {
+                    tb
+                } else {
+                    crate::numerics::roots::brent_root(&mut slope, ta, tb, da, db, 1e-14).ok()?
+                };
+                let v = at(root).0;
+                if best.is_none_or(|(_, bv)| v < bv) {
+                    best = Some((root, v));
+                }
+            }
+        }
+        best.filter(|&(_, v)| v < lowest_edge).map(|(t, _)| t)
+    }
+
+    /// The minimum of the physical load (`control`: load) or indentation (displacement) of the
+    /// family over the table ([`TableOptimum`]), `None` where it is not interior to a panel of
+    /// the table (on the fine or the coarse interpolant), or the nodes have no coarse
+    /// references. The location error is the distance of the fine and coarse interpolants'
+    /// minima (the error of the fine grid's, as [`super::pull_off`] estimates it from the two
+    /// grids' optima), plus the panel's interpolation error in the slope of both
+    /// interpolants (twice the fine's and the coarse's, [`tail_derivative_factor`]) and the
+    /// nodes' round-off floors carried through the basis' slope, over the curvature (less its
+    /// own interpolation bound), plus the root finder's `1e-12`. The value that is stationary
+    /// there (the load under load control) carries the table's pointwise estimate at the
+    /// larger of its values at `t` and `t ± Δt` (the exact minimum lies within `Δt`: the
+    /// minima of two functions that differ by at most `σ` differ by at most `σ`); the other
+    /// adds its slope times `Δt` and its curvature times `Δt²`.
+    pub(super) fn optimum(&self, family: &Family, number: Number) -> Option<TableOptimum> {
+        let t = self.minimum(family, number, false)?;
+        let tc = self.minimum(family, number, true)?;
+        let panel = self.panel_at(t);
+        if self.panel_at(tc).a != panel.a {
+            return None;
+        }
+        let x = panel.x(t);
+        let dx = 2.0 / (panel.b - panel.a);
+        let p = unit_power(family, number).abs();
+        let u = unit(family, number, t.exp());
+        let [_, _, curvature] = self.physical(family, number, false, t)?;
+        let coarse_panel_tail = tail(&panel.values(number, true)?);
+        let tails = 2.0 * panel.tail(number) + coarse_panel_tail;
+        let slope_tail = tails * (tail_derivative_factor(1, x) * dx + p) * u;
+        let curvature_tail = panel.tail(number)
+            * (tail_derivative_factor(2, x) * dx * dx
+                + 2.0 * p * tail_derivative_factor(1, x) * dx
+                + p * p)
+            * u;
+        let bent = curvature - curvature_tail;
+        if bent.is_nan() || bent <= 0.0 {
+            return None;
+        }
+        let location_error = (t - tc).abs() + slope_tail / bent + 1e-12;
+        let value_at = |which: Number| -> Option<(f64, f64)> {
+            let [v, slope, curv] = self.physical(family, which, false, t)?;
+            let estimate = [t - location_error, t, t + location_error]
+                .iter()
+                .map(|&s| self.estimate(family, which, s))
+                .fold(0.0f64, f64::max);
+            // the minimised value is stationary at the minimum; the other moves with `t`
+            let moved = if which == number {
+                0.0
+            } else {
+                slope.abs() * location_error + curv.abs() * location_error * location_error
+            };
+            Some((v, estimate + moved))
+        };
+        Some(TableOptimum {
+            t,
+            location_error,
+            load: value_at(Number::Load)?,
+            indentation: value_at(Number::Indentation)?,
+        })
+    }
+
+    /// The table's pointwise estimate of the physical value of a number at `t` (module docs).
+    fn estimate(&self, family: &Family, number: Number, t: f64) -> f64 {
+        let (_, _, load_error, depth_error) = self.interpolate(t);
+        let e = match number {
+            Number::Load => load_error,
+            Number::Indentation => depth_error,
+        };
+        e * unit(family, number, t.exp())
+    }
+}
+
+/// The exponent `p` of a number's unit, `u ∝ ℓ^p = e^{pt}`: the load scale `∝ ℓ³` (sphere) or
+/// `ℓ²` (cylinder), the indentation's `ℓ²/R`.
+fn unit_power(family: &Family, number: Number) -> f64 {
+    match (number, family.indenter) {
+        (Number::Load, super::Indenter::Sphere) => 3.0,
+        _ => 2.0,
+    }
+}
+
+/// A number's physical unit at `ℓ`: the load scale, or `ℓ²/R` for the indentation (on a layer
+/// the indentation has no reference length: `δ = δ̂ ℓ²/R`).
+fn unit(family: &Family, number: Number, l: f64) -> f64 {
+    match number {
+        Number::Load => family.material.load_scale(family.indenter, l),
+        Number::Indentation => l * l / family.material.radius,
     }
 }
 
@@ -302,6 +588,7 @@ mod tests {
             indentation_number: (10.0 * t).cos() + noise * u,
             indentation_number_error: sigma,
             unknowns: 0,
+            coarse: None,
         }
     }
 
@@ -357,6 +644,91 @@ mod tests {
             let t = 5.0 * i as f64 / 400.0;
             let (f, _, ef, _) = table.interpolate(t);
             assert!((f - (-t).exp() * t.sin()).abs() <= ef, "t = {t}");
+        }
+    }
+
+    /// The minimum of a table's interpolant and its error ([`FamilyTable::optimum`]) on a
+    /// synthetic family whose physical load `f = K((t − 1)² + 0.5)` (sphere units, `K` the load
+    /// scale's factor) and indentation `δ = ((t − 1.4)² + 0.3)/R` have known minima at
+    /// `t = 1` and `1.4`: the fine values carry a smooth error `ε sin 2t` (in the units of each),
+    /// the coarse ones three times it, and each node's estimate is their difference. Under both
+    /// controls the located minimum lies within its location error of the exact one, and that
+    /// error is not far above the true one (here the fine minimum moves by `ε|cos 2t₀|` and the
+    /// coarse one by three times that: the estimate is twice the true error plus the
+    /// interpolation bounds); the load at the load's minimum is within its estimate of the
+    /// exact minimum, and the force at the indentation's minimum within its estimate of the
+    /// exact force there.
+    #[test]
+    fn the_minimum_of_the_interpolant_and_its_error() {
+        use crate::physical::{Indenter, Material, Options};
+        let m = Material::new(1e-3, 1e3, 0.02, 0.002).unwrap();
+        let family = Family::new(Indenter::Sphere, &m, &Options::default()).unwrap();
+        let eps = 1e-7;
+        let exact = |t: f64| {
+            let f = (t - 1.0).powi(2) + 0.5;
+            let d = (t - 1.4).powi(2) + 0.3;
+            (f, d)
+        };
+        let point = |t: f64, k: f64| {
+            let (f, d) = exact(t);
+            // numbers: F = f e^{−3t}, δ̂ = δ e^{−2t} (units ∝ e^{3t}, e^{2t}: the
+            // constants cancel in the locations and are checked in the values below)
+            (
+                (f + k * eps * (2.0 * t).sin()) * (-3.0 * t).exp(),
+                (d + k * eps * (2.0 * t).sin()) * (-2.0 * t).exp(),
+            )
+        };
+        let table = FamilyTable::build_with(0.0, 2.4, 1, &|_, _| {}, &|l| {
+            let t = l.ln();
+            let (f, d) = point(t, 1.0);
+            let (fc, dc) = point(t, 3.0);
+            let floor = 1e-15;
+            Ok(Point {
+                tension: 1.0,
+                adhesion: 1.0,
+                load_number: f,
+                load_number_error: (f - fc).abs() + floor * f.abs(),
+                indentation_number: d,
+                indentation_number_error: (d - dc).abs() + floor * d.abs(),
+                unknowns: 0,
+                coarse: Some((fc, dc)),
+            })
+        })
+        .unwrap();
+        let load_unit = |t: f64| unit(&family, Number::Load, t.exp()) * (-3.0 * t).exp();
+        let depth_unit = |t: f64| unit(&family, Number::Indentation, t.exp()) * (-2.0 * t).exp();
+        for (number, t0) in [(Number::Load, 1.0), (Number::Indentation, 1.4)] {
+            let o = table.optimum(&family, number).unwrap();
+            let error = (o.t - t0).abs();
+            // the fine interpolant's minimum moves by ε|cos 2t₀| (g = (t − t₀)² + c + ε sin 2t
+            // in the units of each)
+            let shift = eps * (2.0 * t0).cos().abs();
+            assert!(
+                error <= o.location_error,
+                "{number:?}: {error:e} > {:e}",
+                o.location_error
+            );
+            assert!(
+                (error - shift).abs() < 0.1 * shift,
+                "{number:?}: moved by {error:e}, expected {shift:e}"
+            );
+            assert!(
+                o.location_error < 3.0 * error,
+                "{number:?}: location error {:e} for a true {error:e}",
+                o.location_error
+            );
+            let (f_exact, d_exact) = exact(t0);
+            let (force, depth) = (f_exact * load_unit(t0), d_exact * depth_unit(t0));
+            let (f, fe) = o.load;
+            let (d, de) = o.indentation;
+            assert!(
+                (f - force).abs() <= fe,
+                "{number:?}: load {f:e} against {force:e} ± {fe:e}"
+            );
+            assert!(
+                (d - depth).abs() <= de,
+                "{number:?}: depth {d:e} against {depth:e} ± {de:e}"
+            );
         }
     }
 

@@ -261,6 +261,44 @@ pub fn pull_off(
     })
 }
 
+/// The pull-off read from the interpolants of a family's table (a layered load curve's,
+/// `physical::family_table`) instead of searched with solves: the minimum of the physical load
+/// (load control) or indentation (displacement control) on the fine grid's interpolant, with
+/// its location error from the coarse grid's interpolant (the same two grids' optima as
+/// [`pull_off`]'s estimate) and the interpolation bounds ([`FamilyTable::optimum`]); the
+/// force, the contact size and the indentation with their estimates, `S`, `A`, `F` there.
+/// `None` where the table does not hold the minimum inside one panel.
+pub(super) fn from_table(
+    family: &Family,
+    table: &super::family_table::FamilyTable,
+    control: Control,
+) -> Option<PullOff> {
+    use super::family_table::Number;
+    let number = match control {
+        Control::Load => Number::Load,
+        Control::Displacement => Number::Indentation,
+    };
+    let o = table.optimum(family, number)?;
+    let l = o.t.exp();
+    let m = &family.material;
+    let (tension, adhesion) = family.numbers(l);
+    Some(PullOff {
+        control,
+        force: o.load.0,
+        force_error: o.load.1,
+        contact_size: l,
+        contact_size_error: l * o.location_error.exp_m1(),
+        indentation: Some(o.indentation.0),
+        indentation_error: Some(o.indentation.1),
+        tension_number: tension,
+        adhesion_number: adhesion,
+        load_number: o.load.0 / m.load_scale(family.indenter, l),
+        omega: omega(family.indenter, m),
+        jkr_force: m.jkr_pull_off_force(family.indenter),
+        liquid_asymptote: false,
+    })
+}
+
 /// The fine grid's numbers at its pull-off: the indentation (m) with its pointwise estimate,
 /// and `S`, `A`, `F` there.
 #[derive(Clone, Copy, Debug)]
@@ -739,31 +777,9 @@ fn search_with(
     hint: Option<f64>,
     scan_location: bool,
 ) -> Result<Search> {
-    let m = family.material;
-    let ind = family.indenter;
-    let (lo, hi) = family.size_range();
-    let l_star = m.reference_size(ind);
-    // the liquid asymptote beyond S = 1e6 is the half-space's: not on a layer
-    let liquid = control == Control::Load && family.options.layer.is_none();
-    // JKR estimates of the pull-off size: load control ℓ_c/ℓ_* = 1/2 (sphere), 32^{-1/3}
-    // (cylinder); displacement control smaller by 3^{-2/3} (sphere).
-    let jkr = ind.jkr_pull_off_size_ratio(control == Control::Displacement) * l_star;
-    // liquid estimate: ℓ_c = (R/2)(2W/γ)^{1/2} = a/2 (sphere)
-    let liq = 0.5 * m.adhesion_length();
-    // the smallest size reachable: the solver's, or for the sphere under load control the
-    // liquid asymptote (down to S = 1e3/α beyond its minimum)
-    let l_floor = if liquid && ind == Indenter::Sphere {
-        (liq * 1e-3).min(lo)
-    } else {
-        lo
-    };
+    let limits = Limits::of(family, control);
+    let (liquid, t_floor, t_ceil) = (limits.liquid, limits.t_floor, limits.t_ceil);
     let mut g = |t: f64| objective(family, control, liquid, t);
-    let t_floor = l_floor.ln();
-    let t_ceil = match (control, family.options.reference_length) {
-        (Control::Displacement, Some(big_l)) => (big_l * REFERENCE_RATIO_MIN.recip()).min(hi),
-        _ => hi,
-    }
-    .ln();
     if let Some(t) = hint {
         if !family.load_value(t.exp(), liquid)?.liquid {
             let w = HINT_HALF_WIDTH;
@@ -773,6 +789,103 @@ fn search_with(
             return refine(family, control, &mut g, t, t_floor, t_ceil);
         }
     }
+    let scanner = family.scan_family();
+    let located = scan_location && scanner.is_some();
+    let (a, c) = match bracket(family, control, &limits, scanner.as_ref(), located)? {
+        Bracket::Interior(a, c) => (a, c),
+        Bracket::Liquid(s) => return Ok(s),
+    };
+    if let Some(scanner) = scanner.as_ref().filter(|_| scan_location) {
+        if let Some(s) = scan_located(family, scanner, control, liquid, (a, c), t_ceil)? {
+            return Ok(s);
+        }
+    }
+    if let Some(s) = interpolated(family, control, &mut g, (a, c), t_ceil)? {
+        return Ok(s);
+    }
+    let (t_min, _) = brent_min(&mut g, a, c, 1e-9)?;
+    refine(family, control, &mut g, t_min, t_floor, t_ceil)
+}
+
+/// The range a pull-off search runs in, and whether it may use the liquid asymptote.
+#[derive(Clone, Copy)]
+struct Limits {
+    liquid: bool,
+    /// The JKR and liquid estimates of the pull-off size (m).
+    jkr: f64,
+    liq: f64,
+    /// The smallest size reachable (m) and the range in `ln ℓ`.
+    l_floor: f64,
+    t_floor: f64,
+    t_ceil: f64,
+}
+
+impl Limits {
+    fn of(family: &Family, control: Control) -> Limits {
+        let m = family.material;
+        let ind = family.indenter;
+        let (lo, hi) = family.size_range();
+        let l_star = m.reference_size(ind);
+        // the liquid asymptote beyond S = 1e6 is the half-space's: not on a layer
+        let liquid = control == Control::Load && family.options.layer.is_none();
+        // JKR estimates of the pull-off size: load control ℓ_c/ℓ_* = 1/2 (sphere), 32^{-1/3}
+        // (cylinder); displacement control smaller by 3^{-2/3} (sphere).
+        let jkr = ind.jkr_pull_off_size_ratio(control == Control::Displacement) * l_star;
+        // liquid estimate: ℓ_c = (R/2)(2W/γ)^{1/2} = a/2 (sphere)
+        let liq = 0.5 * m.adhesion_length();
+        // the smallest size reachable: the solver's, or for the sphere under load control the
+        // liquid asymptote (down to S = 1e3/α beyond its minimum)
+        let l_floor = if liquid && ind == Indenter::Sphere {
+            (liq * 1e-3).min(lo)
+        } else {
+            lo
+        };
+        let t_floor = l_floor.ln();
+        let t_ceil = match (control, family.options.reference_length) {
+            (Control::Displacement, Some(big_l)) => (big_l * REFERENCE_RATIO_MIN.recip()).min(hi),
+            _ => hi,
+        }
+        .ln();
+        Limits {
+            liquid,
+            jkr,
+            liq,
+            l_floor,
+            t_floor,
+            t_ceil,
+        }
+    }
+}
+
+/// How a search's scan ended: with the bracket `(a, c)` of its lowest sample, or at the
+/// cylinder's liquid pull-off (below the solver's range).
+enum Bracket {
+    Interior(f64, f64),
+    Liquid(Search),
+}
+
+/// The scan of a search (module docs of [`pull_off`]): log-spaced samples on the scan grid
+/// (`scanner`, where it evaluates; the solver's otherwise) around the JKR and liquid estimates,
+/// extended until the lowest is interior; `located`: the sparser scan whose bracket the scan
+/// grid's interpolant then locates in ([`scan_located`]).
+fn bracket(
+    family: &Family,
+    control: Control,
+    limits: &Limits,
+    scanner: Option<&Family>,
+    located: bool,
+) -> Result<Bracket> {
+    let m = family.material;
+    let ind = family.indenter;
+    let Limits {
+        liquid,
+        jkr,
+        liq,
+        l_floor,
+        t_floor,
+        t_ceil,
+    } = *limits;
+    let (_, hi) = family.size_range();
     let mut t_lo = (jkr.min(liq).ln() - 1.5).clamp(t_floor, t_ceil);
     let mut t_hi = (jkr.max(liq).ln() + 1.5).clamp(t_floor, t_ceil);
     if t_hi - t_lo < 1.0 {
@@ -780,7 +893,7 @@ fn search_with(
         t_hi = (t_hi + 1.0).min(t_ceil);
     }
     // the scan (which only brackets the minimum) on the cheaper scan grid where it evaluates
-    let scanner = family.scan_family();
+    let g = |t: f64| objective(family, control, liquid, t);
     let mut g_scan = |t: f64| -> Result<f64> {
         let v = scanner
             .as_ref()
@@ -791,7 +904,6 @@ fn search_with(
     // interpolant over the bracket of two samples half an e-fold apart resolves the shape of
     // the broad minimum), 1 per e-fold and the two neighbours of the lowest sample at half
     // that spacing: the bracket that 2 per e-fold gave, from fewer samples
-    let located = scan_location && scanner.is_some();
     let mut samples = if located {
         let mut samples = scan(t_lo, t_hi, 1.0, &mut g_scan)?;
         let i = lowest(&samples);
@@ -816,7 +928,7 @@ fn search_with(
             let t0 = samples[0].0;
             if t0 <= t_floor + 1e-12 {
                 if liquid && ind == Indenter::Cylinder {
-                    return cylinder_liquid_pull_off(family);
+                    return cylinder_liquid_pull_off(family).map(Bracket::Liquid);
                 }
                 // on a layer the floor is S = 1e6 or T = t/l = 1e4, whichever is reached first
                 let why = match family.options.layer {
@@ -864,17 +976,23 @@ fn search_with(
         }
     }
     let i = lowest(&samples);
-    let (a, c) = (samples[i - 1].0, samples[i + 1].0);
-    if let Some(scanner) = scanner.as_ref().filter(|_| scan_location) {
-        if let Some(s) = scan_located(family, scanner, control, liquid, (a, c), t_ceil)? {
-            return Ok(s);
-        }
-    }
-    if let Some(s) = interpolated(family, control, &mut g, (a, c), t_ceil)? {
-        return Ok(s);
-    }
-    let (t_min, _) = brent_min(&mut g, a, c, 1e-9)?;
-    refine(family, control, &mut g, t_min, t_floor, t_ceil)
+    Ok(Bracket::Interior(samples[i - 1].0, samples[i + 1].0))
+}
+
+/// The scan grid's location of a pull-off (`t = ln ℓ`): the minimum of the scan grid's
+/// interpolant over the scan's bracket, as [`scan_located`] finds it before the solver's
+/// Newton step (within ~1e-5 of the solver's minimum); `None` where the family has no scan
+/// grid, the scan ends at the liquid pull-off or the interpolant does not locate it.
+pub(super) fn scan_location(family: &Family, control: Control) -> Result<Option<f64>> {
+    let Some(scanner) = family.scan_family() else {
+        return Ok(None);
+    };
+    let limits = Limits::of(family, control);
+    let Bracket::Interior(a, c) = bracket(family, control, &limits, Some(&scanner), true)? else {
+        return Ok(None);
+    };
+    let mut h = |t: f64| objective(&scanner, control, limits.liquid, t);
+    interpolant_minimum(family, &mut h, (a, c), limits.t_ceil, SCAN_TAIL_MAX)
 }
 
 /// The index of the lowest of the scan's samples `(t, g)`.
