@@ -657,3 +657,50 @@ fn layered_curve_pull_offs_from_the_table_hold_their_estimates() {
         );
     }
 }
+
+/// Issue 11/12: the searched load-controlled pull-off on a layer locates the root of the
+/// solver's five-point derivative, which the truncation `η⁴f⁽⁵⁾/30` moves off the minimum (by
+/// 5.5e-11 in `ln ℓ` on the 20 µm film, 3.2e-11 on the 200 µm sliding one, when the location
+/// tolerance was 1.6e-11 and 1.3e-11): on the five films of
+/// [`layered_curve_pull_offs_from_the_table_hold_their_estimates`], the contact size within its
+/// estimate of the finer grid's minimum ([`finer_minimum`]), and the indentation there within
+/// its estimate, under both controls (the force too).
+#[test]
+fn searched_pull_offs_hold_their_location_estimates() {
+    let readme = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+    for (m, indenter, t, base, nu) in [
+        (readme, Indenter::Sphere, 100e-6, Base::Bonded, 0.5),
+        (gel(), Indenter::Sphere, 50e-6, Base::Bonded, 0.5),
+        (gel(), Indenter::Sphere, 200e-6, Base::Sliding, 0.3),
+        (gel(), Indenter::Sphere, 20e-6, Base::Bonded, 0.3),
+        (gel(), Indenter::Cylinder, 50e-6, Base::Bonded, 0.3),
+    ] {
+        let o = on_layer(t, base, nu);
+        let controls: &[Control] = if indenter == Indenter::Sphere {
+            &[Control::Load, Control::Displacement]
+        } else {
+            &[Control::Load]
+        };
+        for &control in controls {
+            let p = pull_off(indenter, &m, control, &o).unwrap();
+            let (l, f, d) = finer_minimum(indenter, &m, &o, control, p.contact_size.ln());
+            let ratios = [
+                (p.force - f).abs() / p.force_error,
+                (p.contact_size - l).abs() / p.contact_size_error,
+                (p.indentation.unwrap() - d).abs() / p.indentation_error.unwrap(),
+            ];
+            let at = format!("{indenter:?} t = {t:e} {base} nu {nu} {control:?}");
+            eprintln!(
+                "{at}: against the finer minimum {:.3} {:.3} {:.3} of the estimates (force, size, \
+                 indentation); size estimate {:.1e} relative",
+                ratios[0],
+                ratios[1],
+                ratios[2],
+                p.contact_size_error / p.contact_size
+            );
+            for (r, what) in ratios.iter().zip(["force", "contact size", "indentation"]) {
+                assert!(*r <= 1.0, "{at}: {what} off by {r:.3} of its estimate");
+            }
+        }
+    }
+}

@@ -236,9 +236,18 @@ pub fn pull_off(
                     .into(),
             ));
         }
+        // under load control δ is not stationary at the minimum: its slope times the location
+        // tolerance
+        let moved = match &fine.stencil {
+            Some(stencil) if control == Control::Load => {
+                stencil.derivatives_at_minimum(&stencil.indentation)[0].abs()
+                    * (fine.size_tolerance + noise)
+            }
+            _ => 0.0,
+        };
         (
             Some(d),
-            Some(e + (d - d_coarse).abs() + coarse.indentation_remainder),
+            Some(e + (d - d_coarse).abs() + coarse.indentation_remainder + moved),
             p.tension,
             p.adhesion,
             p.load_number,
@@ -543,8 +552,9 @@ fn newton_from([g1, g2, g3]: [f64; 3]) -> Option<NewtonStep> {
 /// is [`LOCATION_TOLERANCE`] plus the step's residual bound ([`NewtonStep::residual`]: 1e-11 …
 /// 7e-11 on a bonded film, where `Δ₁` = 3e-7 … 6e-5). The force at the minimum is the quartic
 /// through the five values ([`Stencil::at_minimum`]), which are kept ([`Search::stencil`]).
-/// Five factorisations of the solver's grid (six under displacement control: the midpoint
-/// that measures the noise of `δ`, [`Stencil::midpoint_residual`]) and twelve of the scan
+/// Six factorisations of the solver's grid (the five and the midpoint that measures the noise
+/// of `δ`, [`Stencil::midpoint_residual`], and the truncation of `f`'s five-point derivative,
+/// [`FIVE_POINT_TRUNCATION`]) and twelve of the scan
 /// grid's, instead of the twenty of the solver's that [`interpolated`] takes and the one more
 /// at the minimum.
 /// `None` (the caller searches on the solver's grid) where the padded bracket leaves the
@@ -581,16 +591,11 @@ fn scan_located(
         };
         (load[k], indentation[k]) = v;
     }
-    // under displacement control one more value, at `t_s + η/2` (before the centre): its
-    // difference to the quartic of the five measures the noise of `δ`
-    // ([`Stencil::midpoint_residual`])
-    let midpoint = if control == Control::Displacement {
-        let Some((_, d)) = at(0.5)? else {
-            return Ok(None);
-        };
-        Some(d)
-    } else {
-        None
+    // one more value, at `t_s + η/2` (before the centre): its difference to the quartic of the
+    // five measures the noise of `δ` ([`Stencil::midpoint_residual`]) and the fifth derivative
+    // of `f` ([`FIVE_POINT_TRUNCATION`])
+    let Some(midpoint) = at(0.5)? else {
+        return Ok(None);
     };
     let Some(v) = at(0.0)? else {
         return Ok(None);
@@ -604,7 +609,21 @@ fn scan_located(
     let Some(n) = newton_step(v, eta) else {
         return Ok(None);
     };
-    let midpoint_residual = midpoint.map_or(0.0, |d| (d - quartic_at(&indentation, 0.5)).abs());
+    let midpoint_residual = if control == Control::Displacement {
+        (midpoint.1 - quartic_at(&indentation, 0.5)).abs()
+    } else {
+        0.0
+    };
+    // under load control the root of the five-point derivative lies `η⁴ f⁽⁵⁾/(30 f'')` from the
+    // minimum (5e-11 in `ln ℓ` on a 20 µm film, above the location tolerance): bounded from
+    // the load's own midpoint residual (under displacement control the noise term of `δ`'s,
+    // [`pull_off`], bounds it)
+    let truncation = if control == Control::Load {
+        MIDPOINT_NOISE_FACTOR * FIVE_POINT_TRUNCATION * (midpoint.0 - quartic_at(&load, 0.5)).abs()
+            / (eta * n.curvature)
+    } else {
+        0.0
+    };
     let stencil = Stencil {
         centre: t_s,
         step: n.step,
@@ -622,7 +641,7 @@ fn scan_located(
     Ok(Some(Search {
         force,
         contact_size: (t_s + n.step).exp(),
-        size_tolerance: LOCATION_TOLERANCE + n.residual,
+        size_tolerance: LOCATION_TOLERANCE + n.residual + truncation,
         bound: 1.5 * floor + remainder,
         liquid: false,
         stencil: Some(stencil),
@@ -687,6 +706,16 @@ struct Stencil {
 /// 100 µm film the residual is ~1e-15 of `|δ|` (the quartic's own remainder), and the term
 /// ~1e-11 in `ln ℓ`.
 const MIDPOINT_NOISE_FACTOR: f64 = 10.0;
+
+/// From a midpoint residual `r = |g(t_s + η/2) − Q(1/2)|` to the shift of the root of the
+/// five-point derivative: the quartic's remainder at `x = 1/2` is `g⁽⁵⁾η⁵ Π_k(1/2 − k)/120`
+/// (`Π = 1.40625`), and the five-point derivative's truncation `−η⁴g⁽⁵⁾/30` moves its root by
+/// `η⁴|g⁽⁵⁾|/(30 g'')`, i.e. by `(120/(1.40625·30)) r/(η g'')`; with the residual's factor
+/// [`MIDPOINT_NOISE_FACTOR`] (a single residual bounds the fifth derivative only from below).
+/// Measured: the searched load-controlled pull-off of a 20 µm bonded ν = 0.3 film lay 5.5e-11
+/// (in `ln ℓ`) from the finer grid's minimum, its location tolerance then 1.6e-11
+/// (`tests/physical_layer.rs`, `searched_pull_offs_hold_their_location_estimates`).
+const FIVE_POINT_TRUNCATION: f64 = 120.0 / (1.40625 * 30.0);
 
 /// The shortest scale (in `ln ℓ`) on which a pull-off's `f` and `δ` vary, for the bounds of
 /// the interpolation remainders of [`Stencil`] (as [`NewtonStep::residual`]'s: measured
