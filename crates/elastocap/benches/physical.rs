@@ -16,7 +16,8 @@ use common::allocator;
 use elastocap::fit::{fit, model_curve, FitData, FitOptions};
 use elastocap::physical::{
     contact_at_load, contact_at_size, force_curve, load_curve, pull_off, pull_off_against_omega,
-    Control, CurveOptions, ForceCurveOptions, Indenter, Layer, Material, Options,
+    pull_off_against_omega_on, Control, CurveOptions, ForceCurveOptions, Indenter, Layer, Material,
+    Options, ScaledLayer,
 };
 use std::hint::black_box;
 use std::time::Duration;
@@ -183,32 +184,64 @@ fn layer_commands(c: &mut Criterion) {
         group.bench_function(id("pulloff_load"), |b| {
             b.iter(|| pull_off(indenter, black_box(&m), Control::Load, &o).unwrap())
         });
-        let curve = CurveOptions {
-            points: 50,
-            ..CurveOptions::default()
-        };
-        group.bench_function(id("curve_50"), |b| {
-            b.iter(|| load_curve(indenter, black_box(&m), &curve, &o).unwrap())
+        group.bench_function(id("pulloff_displacement"), |b| {
+            b.iter(|| pull_off(indenter, black_box(&m), Control::Displacement, &o).unwrap())
         });
+        // 50 points: a solve per contact; 200: the family's table (`physical::family_table`)
+        for points in [50, 200] {
+            let curve = CurveOptions {
+                points,
+                ..CurveOptions::default()
+            };
+            group.bench_function(id(&format!("curve_{points}")), |b| {
+                b.iter(|| load_curve(indenter, black_box(&m), &curve, &o).unwrap())
+            });
+        }
+    }
+    // the universal pull-off curve on a layer of t = l*/2 (`pulloff-sweep --thickness-ratio
+    // 0.5 --points 50`, its default ω range), both geometries and controls
+    let layer = ScaledLayer {
+        thickness_ratio: 0.5,
+        base: elastocap::model::layer::Base::Bonded,
+        poisson: 0.5,
+    };
+    let omegas = elastocap::log_space(1e-4, 1e4, 50);
+    for indenter in [Indenter::Cylinder, Indenter::Sphere] {
+        for control in [Control::Load, Control::Displacement] {
+            let id = format!("pulloff_sweep_50/{}/{}", indenter.name(), control.name());
+            group.bench_function(id, |b| {
+                b.iter(|| {
+                    omegas
+                        .iter()
+                        .map(|&w| {
+                            pull_off_against_omega_on(indenter, control, w, None, None, Some(layer))
+                        })
+                        .filter(|r| r.is_ok())
+                        .count()
+                })
+            });
+        }
     }
     // fit: 9 noise-free loads of the direct contact on the film (ℓ = 35–300 µm, T = 2.9–0.33),
-    // γ free, sphere; each iteration builds its table from scratch
-    let sizes = elastocap::log_space(35e-6, 300e-6, 9);
-    let data = FitData {
-        load: sizes
-            .iter()
-            .map(|&l| contact_at_size(Indenter::Sphere, &m, l, &o).unwrap().load)
-            .collect(),
-        contact_size: sizes,
-        indentation: None,
-    };
+    // γ free, both geometries; each iteration builds its table from scratch
     let fit_options = FitOptions {
         layer: o.layer,
         ..FitOptions::default()
     };
-    group.bench_function("fit/sphere", |b| {
-        b.iter(|| fit(Indenter::Sphere, 1e-3, black_box(&data), &fit_options).unwrap())
-    });
+    for indenter in [Indenter::Cylinder, Indenter::Sphere] {
+        let sizes = elastocap::log_space(35e-6, 300e-6, 9);
+        let data = FitData {
+            load: sizes
+                .iter()
+                .map(|&l| contact_at_size(indenter, &m, l, &o).unwrap().load)
+                .collect(),
+            contact_size: sizes,
+            indentation: None,
+        };
+        group.bench_function(format!("fit/{}", indenter.name()), |b| {
+            b.iter(|| fit(indenter, 1e-3, black_box(&data), &fit_options).unwrap())
+        });
+    }
     group.finish();
 }
 

@@ -565,6 +565,20 @@ fn finer_minimum(
     ((t0 + w * x).exp(), eval(&load, x), eval(&depth, x))
 }
 
+/// The films of the pull-off tests: the README's (R = 1 mm, μ = 1 kPa, γ = 30 mN/m,
+/// W = 1 mJ/m², 100 µm bonded incompressible) and the four of
+/// [`layered_curves_from_the_table_hold_their_estimates`] ([`gel`]).
+fn pull_off_films() -> [(Material, Indenter, f64, Base, f64); 5] {
+    let readme = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+    [
+        (readme, Indenter::Sphere, 100e-6, Base::Bonded, 0.5),
+        (gel(), Indenter::Sphere, 50e-6, Base::Bonded, 0.5),
+        (gel(), Indenter::Sphere, 200e-6, Base::Sliding, 0.3),
+        (gel(), Indenter::Sphere, 20e-6, Base::Bonded, 0.3),
+        (gel(), Indenter::Cylinder, 50e-6, Base::Bonded, 0.3),
+    ]
+}
+
 /// Issue 13: a layered load curve read from its table takes its pull-offs from the table's
 /// interpolants too (`physical::pull_off::from_table`): the minimum of the fine grid's
 /// interpolant, its location error from the coarse grid's. On the four films of
@@ -576,18 +590,11 @@ fn finer_minimum(
 /// pull-off out (`size_min` above it) gives the searched pull-off itself.
 #[test]
 fn layered_curve_pull_offs_from_the_table_hold_their_estimates() {
-    let readme = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
     let curve = CurveOptions {
         points: 200,
         ..CurveOptions::default()
     };
-    for (m, indenter, t, base, nu) in [
-        (readme, Indenter::Sphere, 100e-6, Base::Bonded, 0.5),
-        (gel(), Indenter::Sphere, 50e-6, Base::Bonded, 0.5),
-        (gel(), Indenter::Sphere, 200e-6, Base::Sliding, 0.3),
-        (gel(), Indenter::Sphere, 20e-6, Base::Bonded, 0.3),
-        (gel(), Indenter::Cylinder, 50e-6, Base::Bonded, 0.3),
-    ] {
+    for (m, indenter, t, base, nu) in pull_off_films() {
         let o = on_layer(t, base, nu);
         let c = load_curve(indenter, &m, &curve, &o).unwrap();
         let mut controls = vec![(Control::Load, c.pull_off_load.unwrap())];
@@ -667,14 +674,7 @@ fn layered_curve_pull_offs_from_the_table_hold_their_estimates() {
 /// its estimate, under both controls (the force too).
 #[test]
 fn searched_pull_offs_hold_their_location_estimates() {
-    let readme = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
-    for (m, indenter, t, base, nu) in [
-        (readme, Indenter::Sphere, 100e-6, Base::Bonded, 0.5),
-        (gel(), Indenter::Sphere, 50e-6, Base::Bonded, 0.5),
-        (gel(), Indenter::Sphere, 200e-6, Base::Sliding, 0.3),
-        (gel(), Indenter::Sphere, 20e-6, Base::Bonded, 0.3),
-        (gel(), Indenter::Cylinder, 50e-6, Base::Bonded, 0.3),
-    ] {
+    for (m, indenter, t, base, nu) in pull_off_films() {
         let o = on_layer(t, base, nu);
         let controls: &[Control] = if indenter == Indenter::Sphere {
             &[Control::Load, Control::Displacement]
