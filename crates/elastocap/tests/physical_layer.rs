@@ -704,3 +704,49 @@ fn searched_pull_offs_hold_their_location_estimates() {
         }
     }
 }
+
+/// Issue 13: a layered load curve with at least [`CURVE_TABLE_MIN_POINTS`] contacts but too
+/// few for its table to pay (100 on the README film, whose range takes two panels: 112) solves
+/// its contacts and searches its pull-offs ([`pull_off`] itself), on the same range as a
+/// tabulated curve of the same family: both start from the scan grid's location of the
+/// load-controlled pull-off and end at twice the zero-load size.
+#[test]
+fn layered_curves_share_their_range_with_or_without_the_table() {
+    let m = Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap();
+    let o = on_layer(100e-6, Base::Bonded, 0.5);
+    let curve = |points| {
+        load_curve(
+            Indenter::Sphere,
+            &m,
+            &CurveOptions {
+                points,
+                ..CurveOptions::default()
+            },
+            &o,
+        )
+        .unwrap()
+    };
+    let (solved, tabulated) = (curve(100), curve(200));
+    for (a, b) in [
+        (&solved.points[0], &tabulated.points[0]),
+        (
+            solved.points.last().unwrap(),
+            tabulated.points.last().unwrap(),
+        ),
+    ] {
+        assert_eq!(a.contact_size, b.contact_size);
+    }
+    for (p, control) in [
+        (solved.pull_off_load, Control::Load),
+        (solved.pull_off_displacement, Control::Displacement),
+    ] {
+        assert_eq!(
+            p.unwrap(),
+            pull_off(Indenter::Sphere, &m, control, &o).unwrap()
+        );
+    }
+    // a solve per contact: the solver's own values at the sizes
+    let c = &solved.points[37];
+    let direct = contact_at_size(Indenter::Sphere, &m, c.contact_size, &o).unwrap();
+    assert_eq!((c.load, c.load_error), (direct.load, direct.load_error));
+}

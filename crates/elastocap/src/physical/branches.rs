@@ -288,7 +288,7 @@ pub const CURVE_TABLE_MIN_POINTS: usize = 80;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CurveOptions {
     /// Smallest contact size (m); default `max(ℓ_min, ℓ_c/30)` with `ℓ_c` the load-controlled
-    /// pull-off size (where the curve is read from a layered family's table, as the scan grid
+    /// pull-off size (on a layer, from [`CURVE_TABLE_MIN_POINTS`] contacts on, as the scan grid
     /// locates it: within ~1e-5 of the pull-off's, whose own size the curve marks).
     pub size_min: Option<f64>,
     /// Largest contact size (m); default `min(ℓ_max, 2 ℓ₀)` with `ℓ₀` the zero-load size (where
@@ -397,18 +397,28 @@ pub fn load_curve_threaded(
         )?;
         tabulated_points(&family, &table, &sizes)?
     } else {
-        // every contact is independent: in the order of the sizes for any number of threads
-        // (the first error in that order, as the serial loop)
-        crate::numerics::parallel::map_in_order(
-            &sizes,
-            threads,
-            |&l| family.contact_with(l, false),
-            &|done| progress(done, total),
-        )
-        .into_iter()
-        .collect::<Result<Vec<_>>>()?
+        solved_points(&family, &sizes, threads, progress)?
     };
     Ok(with_slopes(points, pull_load, pull_disp))
+}
+
+/// The contacts at `sizes`, each solved: independent, in the order of the sizes for any number
+/// of threads (the first error in that order, as the serial loop).
+fn solved_points(
+    family: &Family,
+    sizes: &[f64],
+    threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Vec<Contact>> {
+    let total = sizes.len();
+    crate::numerics::parallel::map_in_order(
+        sizes,
+        threads,
+        |&l| family.contact_with(l, false),
+        &|done| progress(done, total),
+    )
+    .into_iter()
+    .collect()
 }
 
 /// The pull-offs a load curve marks: under load control, and under displacement control where
@@ -482,16 +492,16 @@ fn tabulated_points(
         .collect()
 }
 
-/// A layered load curve read from the family's table, its pull-offs too (issue 13): the range
-/// starts from the load-controlled pull-off size as the scan grid locates it
-/// ([`super::pull_off::scan_location`], within ~1e-5 of the solver's), the table is built over
-/// it, and the pull-offs are the minima of its interpolants
-/// ([`super::pull_off::from_table`]: the coarse grid's interpolant gives their error, as the
-/// coarse grid's search does for [`pull_off`]), instead of two searches with their ~25 solves
-/// each; a pull-off the table does not hold is searched as before. `None` (the caller solves
-/// the pull-offs, then the curve) where the family is not tabulated this way (the half-space,
-/// fewer than [`CURVE_TABLE_MIN_POINTS`] contacts, a table that does not pay) or the scan
-/// grid does not locate the pull-off.
+/// A load curve on a layer of at least [`CURVE_TABLE_MIN_POINTS`] contacts (issue 13): the
+/// range starts from the load-controlled pull-off size as the scan grid locates it
+/// ([`super::pull_off::scan_location`], within ~1e-5 of the pull-off's); where the table pays
+/// ([`super::family_table::pays`]) it is built over the range and gives the contacts and the
+/// pull-offs, the minima of its interpolants ([`super::pull_off::from_table`]: the coarse
+/// grid's interpolant gives their error, as the coarse grid's search does for [`pull_off`])
+/// instead of two searches of ~25 solves each; a pull-off the table does not hold, and every
+/// pull-off and contact where it does not pay, is searched and solved as before. `None` (the
+/// caller searches the pull-offs, then takes the range from them) on the half-space, for fewer
+/// contacts, or where the scan grid does not locate the pull-off.
 fn tabulated_curve(
     family: &Family,
     curve: &CurveOptions,
@@ -511,28 +521,33 @@ fn tabulated_curve(
     let l_c = Some(t_c.exp()).filter(|&l| l >= lo);
     let (l_min, l_max) = curve_range(family, curve, l_c)?;
     let controls = curve_controls(family);
-    if !super::family_table::pays(
+    let table = super::family_table::pays(
         family,
         l_min.ln(),
         l_max.ln(),
         curve.points + controls.len(),
         CURVE_TABLE_MIN_POINTS,
-    ) {
-        return Ok(None);
-    }
-    let table =
-        super::family_table::FamilyTable::build(family, l_min.ln(), l_max.ln(), threads, progress)?;
+    )
+    .then(|| {
+        super::family_table::FamilyTable::build(family, l_min.ln(), l_max.ln(), threads, progress)
+    })
+    .transpose()?;
     let pulls: Vec<Option<PullOff>> = controls
         .iter()
         .map(|&c| {
-            super::pull_off::from_table(family, &table, c)
+            table
+                .as_ref()
+                .and_then(|t| super::pull_off::from_table(family, t, c))
                 .or_else(|| pull_off(family.indenter, &family.material, c, &family.options).ok())
         })
         .collect();
     let pull_load = pulls[0].filter(|p| !p.liquid_asymptote && p.contact_size >= lo);
     let pull_disp = pulls.get(1).copied().flatten();
     let sizes = curve_sizes(l_min, l_max, curve.points, &[pull_load, pull_disp]);
-    let points = tabulated_points(family, &table, &sizes)?;
+    let points = match &table {
+        Some(table) => tabulated_points(family, table, &sizes)?,
+        None => solved_points(family, &sizes, threads, progress)?,
+    };
     Ok(Some(with_slopes(points, pull_load, pull_disp)))
 }
 
