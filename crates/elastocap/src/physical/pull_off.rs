@@ -53,9 +53,11 @@ pub struct PullOff {
 /// flat to rounding). Where the family has a scan grid (a layer, or a step given), the
 /// minimisation and the derivative root run on the scan grid's Chebyshev interpolant over the
 /// bracket and one third-order Newton step on the solver's five-point derivatives finishes
-/// them (5 solver factorisations, the step's residual bound added to the location tolerance;
-/// docs/physical-units.md); the five values (load and indentation of each) are kept, and give
-/// the force and the indentation at the minimum by quartic interpolation, the slope
+/// them (6 solver factorisations: the five and their midpoint, whose residual bounds the
+/// five-point derivative's truncation, `FIVE_POINT_TRUNCATION`; that bound and the step's
+/// residual bound added to the location tolerance; docs/physical-units.md); the five values
+/// (load and indentation of each) are kept, and give the force and the indentation at the
+/// minimum by quartic interpolation, the slope
 /// `df/d ln ℓ` there, and the coarse grid's optimum below, without solving the minimum or its
 /// neighbours again. Otherwise, or where that step is not possible, they run on a
 /// local Chebyshev interpolant of the solver's `g` over the scan's bracket (only to locate:
