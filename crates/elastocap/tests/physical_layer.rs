@@ -750,3 +750,72 @@ fn layered_curves_share_their_range_with_or_without_the_table() {
     let direct = contact_at_size(Indenter::Sphere, &m, c.contact_size, &o).unwrap();
     assert_eq!((c.load, c.load_error), (direct.load, direct.load_error));
 }
+
+/// Issue 13, the wide check (ignored: about a minute; `--include-ignored`): on 72 films (the
+/// README material and a stiffer one, μ = 100 kPa, W = 10 mJ/m²; both geometries; t = 2 µm …
+/// 1 cm; bonded ν = 0.5 and 0.3, sliding ν = 0), the pull-offs of a 200-point curve, read from
+/// its table where it holds them, agree with the searched ones within the sum of both
+/// estimates (measured: within 0.106 of it over 135 table pull-offs; 9, the thin films'
+/// displacement-controlled cylinder, were searched; the table's estimates 0.1–67× the
+/// searched ones).
+#[test]
+#[ignore]
+fn table_pull_offs_agree_with_the_searched_ones_on_many_films() {
+    let materials = [
+        Material::new(1e-3, 1e3, 0.03, 1e-3).unwrap(),
+        Material::new(1e-3, 1e5, 0.03, 1e-2).unwrap(),
+    ];
+    let curve = CurveOptions {
+        points: 200,
+        ..CurveOptions::default()
+    };
+    let (mut checked, mut tabulated) = (0, 0);
+    for m in materials {
+        for indenter in [Indenter::Sphere, Indenter::Cylinder] {
+            for t in [2e-6, 1e-5, 5e-5, 3e-4, 1e-3, 1e-2] {
+                for (base, nu) in [
+                    (Base::Bonded, 0.5),
+                    (Base::Bonded, 0.3),
+                    (Base::Sliding, 0.0),
+                ] {
+                    let o = on_layer(t, base, nu);
+                    let c = load_curve(indenter, &m, &curve, &o).unwrap();
+                    for (p, control) in [
+                        (c.pull_off_load, Control::Load),
+                        (c.pull_off_displacement, Control::Displacement),
+                    ] {
+                        let at = format!("{indenter:?} t = {t:e} {base} nu {nu} {control:?}");
+                        let p = p.unwrap_or_else(|| panic!("{at}: no pull-off"));
+                        let q = pull_off(indenter, &m, control, &o).unwrap();
+                        let (pd, qd) = (p.indentation.unwrap(), q.indentation.unwrap());
+                        let (pe, qe) = (p.indentation_error.unwrap(), q.indentation_error.unwrap());
+                        for (a, b, ea, eb, what) in [
+                            (p.force, q.force, p.force_error, q.force_error, "force"),
+                            (
+                                p.contact_size,
+                                q.contact_size,
+                                p.contact_size_error,
+                                q.contact_size_error,
+                                "contact size",
+                            ),
+                            (pd, qd, pe, qe, "indentation"),
+                        ] {
+                            assert!(
+                                (a - b).abs() <= ea + eb,
+                                "{at}: {what} {a:e} against the searched {b:e} (estimates {ea:e}, \
+                                 {eb:e})"
+                            );
+                        }
+                        checked += 1;
+                        tabulated += usize::from(p != q);
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("{checked} pull-offs, {tabulated} from the table");
+    assert!(
+        tabulated >= checked * 9 / 10,
+        "{tabulated} of {checked} from the table"
+    );
+}
