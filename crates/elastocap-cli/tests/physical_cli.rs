@@ -802,3 +802,23 @@ fn fit_on_a_layer() {
 fn with_owned<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
     base.iter().chain(extra).copied().collect()
 }
+
+/// A `curve` range the family refuses names the flags the user typed (`--size-min` above the
+/// default end, twice the zero-load size; an inverted pair; `--size-max` beyond the solver's
+/// range), in one line.
+#[test]
+fn curve_range_errors_name_the_size_flags() {
+    let curve = |extra: &[&'static str]| with(&with(&["curve"], SPHERE), extra);
+    fails_with(
+        &curve(&["--size-min", "0.005", "--out", "-"]),
+        "--size-min 0.005: invalid l_min",
+    );
+    fails_with(
+        &curve(&["--size-min", "1e-4", "--size-max", "5e-5", "--out", "-"]),
+        "--size-min 0.0001 --size-max 0.00005: invalid l_min",
+    );
+    fails_with(
+        &curve(&["--size-max", "100", "--out", "-"]),
+        "--size-max 100: invalid l (contact size, m)",
+    );
+}

@@ -74,7 +74,19 @@ pub fn curve(mut args: CurveArgs) -> Result<()> {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let c = c?;
+    // a size range the family refuses: named by the flags the user typed
+    let given: Vec<String> = [("--size-min", args.size_min), ("--size-max", args.size_max)]
+        .iter()
+        .filter_map(|(flag, v)| v.map(|v| format!("{flag} {v}")))
+        .collect();
+    let c = c.map_err(|e| match &e {
+        elastocap::Error::InvalidParameter { name, .. }
+            if name.contains("contact size") && !given.is_empty() =>
+        {
+            anyhow::Error::new(e).context(given.join(" "))
+        }
+        _ => e.into(),
+    })?;
     let largest = c.points.iter().map(|p| p.contact_size).fold(0.0, f64::max);
     if let Some(w) = m.contact_size_warning(largest) {
         crate::output::errln!("warning: at the largest contact of the curve, {w}");
