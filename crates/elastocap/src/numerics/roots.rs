@@ -232,22 +232,27 @@ pub(crate) fn clenshaw(c: &[f64], x: f64) -> f64 {
     x * b1 - b2 + c[0]
 }
 
-/// Value and `d/dt` of the Chebyshev series `c` on `[a, b]` at `t` (Clenshaw on the series and
-/// on its derivative series, `c'_{k−1} = c'_{k+1} + 2k c_k`).
-pub(crate) fn chebyshev_value_and_slope(c: &[f64], a: f64, b: f64, t: f64) -> (f64, f64) {
-    let x = chebyshev_x(a, b, t);
-    let value = clenshaw(c, x);
+/// `d/dx` of the Chebyshev series `Σ c_k T_k(x)` (the convention of [`chebyshev_coefficients`]
+/// and [`clenshaw`]: `c_0` unhalved), as a series of the same convention:
+/// `c'_{k−1} = c'_{k+1} + 2k c_k`, with the first coefficient halved (`[0]` for a constant).
+pub(crate) fn chebyshev_derivative(c: &[f64]) -> Vec<f64> {
     let n = c.len();
+    if n < 2 {
+        return vec![0.0];
+    }
     let mut d = vec![0.0; n + 1];
     for k in (1..n).rev() {
         d[k - 1] = d[k + 1] + 2.0 * k as f64 * c[k];
     }
-    let (mut b1, mut b2) = (0.0, 0.0);
-    for &dk in d[..n.saturating_sub(1)].iter().skip(1).rev() {
-        let b0 = 2.0 * x * b1 - b2 + dk;
-        b2 = b1;
-        b1 = b0;
-    }
-    let dvalue = x * b1 - b2 + 0.5 * d[0];
-    (value, dvalue * 2.0 / (b - a))
+    d[0] *= 0.5;
+    d.truncate(n - 1);
+    d
+}
+
+/// Value and `d/dt` of the Chebyshev series `c` on `[a, b]` at `t` (Clenshaw on the series and
+/// on its derivative series, [`chebyshev_derivative`]).
+pub(crate) fn chebyshev_value_and_slope(c: &[f64], a: f64, b: f64, t: f64) -> (f64, f64) {
+    let x = chebyshev_x(a, b, t);
+    let dvalue = clenshaw(&chebyshev_derivative(c), x);
+    (clenshaw(c, x), dvalue * 2.0 / (b - a))
 }

@@ -327,34 +327,6 @@ pub(super) struct TableOptimum {
     pub(super) indentation: (f64, f64),
 }
 
-/// `d/dx` of the Chebyshev series `Σ c_k T_k(x)` (the convention of
-/// `chebyshev_coefficients`: `c_0` unhalved), as a series of the same convention:
-/// `c'_{k−1} = c'_{k+1} + 2k c_k`, with the first coefficient halved.
-fn derivative_coefficients(c: &[f64]) -> Vec<f64> {
-    let n = c.len();
-    if n < 2 {
-        return vec![0.0];
-    }
-    let mut d = vec![0.0; n + 1];
-    for k in (1..n).rev() {
-        d[k - 1] = d[k + 1] + 2.0 * k as f64 * c[k];
-    }
-    d[0] *= 0.5;
-    d.truncate(n - 1);
-    d
-}
-
-/// The value and first two derivatives in `x` of a Chebyshev series.
-fn series_derivatives(c: &[f64], x: f64) -> [f64; 3] {
-    let d1 = derivative_coefficients(c);
-    let d2 = derivative_coefficients(&d1);
-    [
-        crate::numerics::roots::clenshaw(c, x),
-        crate::numerics::roots::clenshaw(&d1, x),
-        crate::numerics::roots::clenshaw(&d2, x),
-    ]
-}
-
 /// The bound of the `m`-th `x`-derivative (`m` ≤ 2) at `x` of a panel's interpolation error
 /// per unit of its value bound `E`, under the decay the value bound assumes (module docs:
 /// `|a_{n+j}| ≤ 2^{−(j+1)} E/2` beyond the last coefficient, the interpolant's aliased terms no
@@ -377,6 +349,49 @@ fn tail_derivative_factor(m: usize, x: f64) -> f64 {
             b * 0.5f64.powi(j as i32 + 1)
         })
         .sum()
+}
+
+/// One number's interpolant on one panel in physical units, `g = G(t)u(t)` (`G` the number's
+/// Chebyshev series, `u = e^{pt}·const` its unit, `p` = [`unit_power`]), with the series of
+/// `G'` and `G''`.
+struct PanelSeries<'a> {
+    family: &'a Family,
+    panel: &'a Panel,
+    number: Number,
+    series: [Vec<f64>; 3],
+}
+
+impl<'a> PanelSeries<'a> {
+    /// `None` where the coarse values are asked for and a node has none.
+    fn new(family: &'a Family, panel: &'a Panel, number: Number, coarse: bool) -> Option<Self> {
+        let c = crate::numerics::roots::chebyshev_coefficients(&panel.values(number, coarse)?);
+        let d1 = crate::numerics::roots::chebyshev_derivative(&c);
+        let d2 = crate::numerics::roots::chebyshev_derivative(&d1);
+        Some(PanelSeries {
+            family,
+            panel,
+            number,
+            series: [c, d1, d2],
+        })
+    }
+
+    /// `(g, g', g'')` in `t` at `t` (clamped to the panel).
+    fn at(&self, t: f64) -> [f64; 3] {
+        let x = self.panel.x(t);
+        let [g0, g1, g2] = self
+            .series
+            .each_ref()
+            .map(|c| crate::numerics::roots::clenshaw(c, x));
+        let dx = 2.0 / (self.panel.b - self.panel.a);
+        let (g1, g2) = (g1 * dx, g2 * dx * dx);
+        let p = unit_power(self.family, self.number);
+        let u = unit(self.family, self.number, t.exp());
+        [
+            g0 * u,
+            (g1 + p * g0) * u,
+            (g2 + 2.0 * p * g1 + p * p * g0) * u,
+        ]
+    }
 }
 
 impl Panel {
@@ -414,23 +429,6 @@ impl FamilyTable {
             .unwrap_or(&self.panels[self.panels.len() - 1])
     }
 
-    /// `(g, g', g'')` in `t` of the physical value `g = G(t) u(t)` of a number at `t` on the
-    /// fine (or coarse) interpolant, `u = e^{pt}·const` its unit (`p` = [`unit_power`]).
-    fn physical(&self, family: &Family, number: Number, coarse: bool, t: f64) -> Option<[f64; 3]> {
-        let panel = self.panel_at(t);
-        let c = crate::numerics::roots::chebyshev_coefficients(&panel.values(number, coarse)?);
-        let [g0, g1, g2] = series_derivatives(&c, panel.x(t));
-        let dx = 2.0 / (panel.b - panel.a);
-        let (g1, g2) = (g1 * dx, g2 * dx * dx);
-        let p = unit_power(family, number);
-        let u = unit(family, number, t.exp());
-        Some([
-            g0 * u,
-            (g1 + p * g0) * u,
-            (g2 + 2.0 * p * g1 + p * p * g0) * u,
-        ])
-    }
-
     /// The minimum of the physical value of `number` over the table on the fine (or coarse)
     /// interpolant: the lowest of the roots of its slope where the slope turns from negative
     /// to positive inside a panel (64 samples per panel, then Brent's root finder on the
@@ -438,22 +436,14 @@ impl FamilyTable {
     /// is lower (the minimum is not interior to one panel).
     fn minimum(&self, family: &Family, number: Number, coarse: bool) -> Option<f64> {
         const SAMPLES: usize = 64;
-        let p = unit_power(family, number);
         let mut best: Option<(f64, f64)> = None;
         let mut lowest_edge = f64::INFINITY;
         for panel in &self.panels {
-            let c = crate::numerics::roots::chebyshev_coefficients(&panel.values(number, coarse)?);
-            let d = derivative_coefficients(&c);
-            let dx = 2.0 / (panel.b - panel.a);
+            let series = PanelSeries::new(family, panel, number, coarse)?;
             // `(g, g')` at `t`, read from this panel
             let at = |t: f64| -> (f64, f64) {
-                let x = panel.x(t);
-                let (g0, g1) = (
-                    crate::numerics::roots::clenshaw(&c, x),
-                    crate::numerics::roots::clenshaw(&d, x),
-                );
-                let u = unit(family, number, t.exp());
-                (g0 * u, (g1 * dx + p * g0) * u)
+                let [g, slope, _] = series.at(t);
+                (g, slope)
             };
             let samples: Vec<(f64, (f64, f64))> = (0..=SAMPLES)
                 .map(|k| {
@@ -488,9 +478,9 @@ impl FamilyTable {
     /// references. The location error is the distance of the fine and coarse interpolants'
     /// minima (the error of the fine grid's, as [`super::pull_off`] estimates it from the two
     /// grids' optima), plus the panel's interpolation error in the slope of both
-    /// interpolants (twice the fine's and the coarse's, [`tail_derivative_factor`]) and the
-    /// nodes' round-off floors carried through the basis' slope, over the curvature (less its
-    /// own interpolation bound), plus the root finder's `1e-12`. The value that is stationary
+    /// interpolants (twice the fine's and the coarse's, [`tail_derivative_factor`]; the tails
+    /// carry the rounding of the values too), over the curvature (less its own interpolation
+    /// bound), plus the root finder's `1e-12`. The value that is stationary
     /// there (the load under load control) carries the table's pointwise estimate at the
     /// larger of its values at `t` and `t ± Δt` (the exact minimum lies within `Δt`: the
     /// minima of two functions that differ by at most `σ` differ by at most `σ`); the other
@@ -506,7 +496,7 @@ impl FamilyTable {
         let dx = 2.0 / (panel.b - panel.a);
         let p = unit_power(family, number).abs();
         let u = unit(family, number, t.exp());
-        let [_, _, curvature] = self.physical(family, number, false, t)?;
+        let [_, _, curvature] = PanelSeries::new(family, panel, number, false)?.at(t);
         let coarse_panel_tail = tail(&panel.values(number, true)?);
         let tails = 2.0 * panel.tail(number) + coarse_panel_tail;
         let slope_tail = tails * (tail_derivative_factor(1, x) * dx + p) * u;
@@ -521,7 +511,7 @@ impl FamilyTable {
         }
         let location_error = (t - tc).abs() + slope_tail / bent + 1e-12;
         let value_at = |which: Number| -> Option<(f64, f64)> {
-            let [v, slope, curv] = self.physical(family, which, false, t)?;
+            let [v, slope, curv] = PanelSeries::new(family, panel, which, false)?.at(t);
             let estimate = [t - location_error, t, t + location_error]
                 .iter()
                 .map(|&s| self.estimate(family, which, s))
