@@ -532,15 +532,19 @@ fn tabulated_curve(
         super::family_table::FamilyTable::build(family, l_min.ln(), l_max.ln(), threads, progress)
     })
     .transpose()?;
-    let pulls: Vec<Option<PullOff>> = controls
-        .iter()
-        .map(|&c| {
+    // a pull-off the table does not hold is searched: the two independent (on two of the
+    // threads), as in [`load_curve_threaded`]
+    let pulls = crate::numerics::parallel::map_in_order(
+        controls,
+        threads,
+        |&c| {
             table
                 .as_ref()
                 .and_then(|t| super::pull_off::from_table(family, t, c))
                 .or_else(|| pull_off(family.indenter, &family.material, c, &family.options).ok())
-        })
-        .collect();
+        },
+        &|_| {},
+    );
     let pull_load = pulls[0].filter(|p| !p.liquid_asymptote && p.contact_size >= lo);
     let pull_disp = pulls.get(1).copied().flatten();
     let sizes = curve_sizes(l_min, l_max, curve.points, &[pull_load, pull_disp]);

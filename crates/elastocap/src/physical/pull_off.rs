@@ -658,8 +658,11 @@ fn scan_located(
 const SCAN_TAIL_MAX: f64 = 1e-3;
 
 /// The location tolerance (relative in `ℓ`) of the root of the solver's five-point derivative
-/// once bracketed within `±10⁻⁶` (its truncation `η⁴g⁽⁵⁾/30` moves it by ~1e-12; the rounding
-/// of the values, where the minimum is flat, is the separate `location_noise`).
+/// once bracketed within `±10⁻⁶` (the rounding of the values, where the minimum is flat, is the
+/// separate `location_noise`). The root itself lies `η⁴g⁽⁵⁾/(30g'')` from the minimum: up to
+/// 6e-11 on layers, where the stencil's midpoint bounds it ([`FIVE_POINT_TRUNCATION`]); up to
+/// 2.3e-11 on the half-space, within the size estimate there (which carries the coarse grid's
+/// optimum: 1.7e-11 … 3.7e-11).
 const LOCATION_TOLERANCE: f64 = 1e-11;
 
 /// The result of one pull-off search on one grid.
