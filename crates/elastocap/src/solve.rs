@@ -87,16 +87,41 @@ impl SolverOptions {
         o
     }
 
-    /// The grid of the error estimate: coarser by [`Self::coarse_ratio`] and, so that the
-    /// truncation of the grid shows in the estimate too, shorter (tails reaching 4/5 as far).
-    fn coarse(&self) -> GridOptions {
+    /// The grid of the error estimate of a geometry: coarser by [`Self::coarse_ratio`] and, so
+    /// that the truncations of the grid show in the estimate too, shorter (tails reaching 4/5
+    /// as far) and, on a layer, with a window margin [`LAYER_COARSE_MARGIN`] smaller.
+    fn coarse<G: Geometry>(&self, geometry: &G) -> GridOptions {
+        let layered = matches!(geometry.substrate(), crate::model::Substrate::Layer { .. });
         GridOptions {
             step: self.grid.step * self.coarse_ratio,
             reach: 0.8 * self.grid.reach,
+            margin: if layered {
+                self.grid.margin - LAYER_COARSE_MARGIN
+            } else {
+                self.grid.margin
+            },
             ..self.grid
         }
     }
 }
+
+/// How much smaller the window margin of the coarse grid is on a layer ([`GridOptions::margin`]:
+/// the window's left end, `min(ln S, 0, ln T) − margin` in `ln(X − 1)`).
+///
+/// On a layer the error of the window's truncation is of the size of the step's: on the sliding
+/// cylinder at `T = 0.1`, `S = 0.0215`, `A` moves by 1.1e-9 when the margin grows by 3 and by
+/// 1.3e-9 when the step halves (on the half-space the margin's part is 0.001–0.011 of the
+/// estimate). It changes sign with the margin and falls about `e^{−1}` per unit of it. At the
+/// default margin the coarse grid's error happened to be small where the fine one's was not:
+/// with the same margin on both grids (and the far-field envelope of
+/// [`Solution::evaluate_error_parts`]) 22 far-field values of the sliding `T = 1` cylinder at
+/// `S = 0.0215`, `F = F_H/2` lay outside their estimate, up to 1.21× (`tests/error_bars.rs`,
+/// `estimates_hold_in_a_layer_s_far_field`). One unit smaller,
+/// the coarse grid's error is what the step `4h/3` typically gives there (`A` off by 4e-8,
+/// against 9e-11 on the fine grid and 4.9e-10 on the coarse grid at the same margin), so the
+/// layered estimates are more pessimistic: the layered battery's median estimate/true went from
+/// 2.3e3 to 3.2e3, the far-field scan's from 38 to 5.5e2.
+pub const LAYER_COARSE_MARGIN: f64 = 1.0;
 
 /// The discretised problem at one `S`, solved for the two right-hand sides:
 /// the particular response `u_p` (`u(1⁺) = 1`, contact `u = T`) and the homogeneous response
@@ -544,7 +569,7 @@ impl<G: Geometry + 'static> Response<G> {
 pub fn solve<G: Geometry>(problem: &Problem<G>, options: &SolverOptions) -> Result<Solution<G>> {
     let s = problem.tension;
     let fine = Response::new(problem.geometry, s, &options.grid)?;
-    let coarse = Response::new(problem.geometry, s, &options.coarse())?;
+    let coarse = Response::new(problem.geometry, s, &options.coarse(&problem.geometry))?;
     solve_with(problem, fine, coarse)
 }
 
@@ -556,7 +581,7 @@ pub(crate) fn solve_recent<G: Geometry + 'static>(
 ) -> Result<Solution<G>> {
     let s = problem.tension;
     let fine = Response::recent(problem.geometry, s, &options.grid)?;
-    let coarse = Response::recent(problem.geometry, s, &options.coarse())?;
+    let coarse = Response::recent(problem.geometry, s, &options.coarse(&problem.geometry))?;
     solve_with(problem, fine, coarse)
 }
 
@@ -656,7 +681,7 @@ pub(crate) fn universal_sample<G: Geometry>(
     estimate_grid: bool,
 ) -> Result<[f64; 8]> {
     let grid = if estimate_grid {
-        options.coarse()
+        options.coarse(&geometry)
     } else {
         options.grid
     };
@@ -1234,7 +1259,9 @@ impl<G: Geometry> Solution<G> {
     ///   side of it in the computational variable `t`: the coarse interpolation error vanishes at
     ///   the coarse nodes, and a point near one of them would show the fine error only by the
     ///   difference of two nearly equal errors (measured: up to 4× short); a quarter step away
-    ///   the coarse interpolation error is at least `sin(π/4)` of its amplitude;
+    ///   the coarse interpolation error is at least `sin(π/4)` of its amplitude. In the uniform
+    ///   far region of a layered grid also `h` and `2h` either side (`envelope_shifts`: there
+    ///   the two grids' errors are oscillations of their own grid scales, which beat);
     /// - **round-off**: `256 ε` times the magnitudes of the terms each value is summed from, on
     ///   both grids (as for the scalar estimate).
     pub fn evaluate_error_parts(&self, point: &ProfilePoint) -> ProfileErrorParts {
@@ -1272,10 +1299,10 @@ impl<G: Geometry> Solution<G> {
         };
         let mut discretisation = difference(point, &r);
         if let Abscissa::Outside { t, .. } = abscissa(fine_grid, point) {
-            // the same map on both grids (only the step and the reach differ)
-            let quarter = 0.25 * coarse_grid.step;
+            // shifted in the fine grid's `t`; both grids are evaluated at the same gap (their
+            // maps differ in the step, the reach and, on a layer, the left window's end)
             let sampled_h = self.geometry.surface().is_none();
-            for shift in [-quarter, quarter] {
+            for shift in envelope_shifts(fine_grid, coarse_grid, point.gap) {
                 let gap = fine_grid.map.tau(t + shift).exp();
                 if !(gap > 0.0 && gap <= MAX_GAP) {
                     continue;
@@ -1488,6 +1515,39 @@ pub fn sweep<G: Geometry>(
     Ok(rows)
 }
 
+/// The shifts in the computational variable `t` at which [`Solution::evaluate_error_parts`]
+/// samples the fine–coarse difference of a point outside the contact, besides the point itself.
+///
+/// - Everywhere a quarter of a coarse step either side: the coarse interpolation error vanishes
+///   at the coarse nodes, and a quarter step away it is at least `sin(π/4)` of its amplitude.
+/// - In the uniform region of a layered grid (`X − 1 > ℓ_s`, nodes `h ℓ_s` apart in `X`) also
+///   `h` and `2h` either side (`h` the fine step). There the surface has decayed, and what is
+///   left of either grid's error is an oscillation of about its own grid scale, periods `2h`
+///   and `2rh` in `t` (`r` = [`SolverOptions::coarse_ratio`]). Shifted by `h` or `2h`, the fine
+///   one has the magnitude it has at the point, while the coarse one's phase against it moves
+///   by `π(1 − 1/r)` per `h` (π/4 at `r = 4/3`): the five samples see the coarse oscillation
+///   over half its cycle, and at one of them it does not cancel the fine one. At a single point
+///   it can: the difference beats with period `2rh/(r − 1)` (`8h`), and at a node of the beat
+///   it is near zero with the fine error at full amplitude. Measured with the quarter steps
+///   alone: 42 far-field values of the sliding `T = 0.1` cylinder and 120 of the sliding
+///   `T = 1` one outside their estimate and the reference's, up to 6.5× (`tests/error_bars.rs`,
+///   `estimates_hold_in_a_layer_s_far_field`); with these shifts 22, up to 1.21×, which
+///   [`LAYER_COARSE_MARGIN`] accounts for; with that margin but without these shifts 2 of
+///   12 000 values of the bonded incompressible `T = 0.1` cylinder at `S = 0.0215` (a dense
+///   scan), which these shifts bring within.
+fn envelope_shifts(fine: &Grid, coarse: &Grid, gap: f64) -> Vec<f64> {
+    let quarter = 0.25 * coarse.step;
+    let mut shifts = vec![-quarter, quarter];
+    let linear = fine.map.linear;
+    if linear > 0.0 && gap > linear {
+        for k in [1.0, 2.0] {
+            let d = k * fine.step;
+            shifts.extend([-d, d]);
+        }
+    }
+    shifts
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1524,7 +1584,7 @@ mod tests {
         let next = f64::from_bits(0.1f64.to_bits() + 1);
         let other = Response::recent(model, next, &grid).unwrap();
         assert!(same(&other, &Response::new(model, next, &grid).unwrap()));
-        let coarse = SolverOptions::for_geometry(&model).coarse();
+        let coarse = SolverOptions::for_geometry(&model).coarse(&model);
         let c = Response::recent(model, 0.1, &coarse).unwrap();
         assert!(same(&c, &Response::new(model, 0.1, &coarse).unwrap()));
         // the memo holds the last two: 0.1 on the fine grid was pushed out

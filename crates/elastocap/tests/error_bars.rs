@@ -134,12 +134,14 @@ impl Tally {
         let median = self.median();
         format!(
             "{what}: {} checked, {} outside their estimate and the reference's ({} outside their \
-             own), worst true/estimate {:.3} ({}); median estimate/true {:.3e}; {} with the \
+             own), worst true/(estimate + the reference's) {:.3}, worst true/estimate {:.3} ({}); \
+             median estimate/true {:.3e}; {} with the \
              true error above the round-off floor, widest estimate/true among them {:.3e} ({}), \
              {} of them above 100",
             self.checked,
             self.outside,
             self.outside_raw,
+            self.worst_allowing,
             self.worst,
             self.worst_at,
             median,
@@ -338,16 +340,17 @@ fn estimates_hold_on_the_battery() {
 /// whatever the reference's error within the reference's estimate); the count without that
 /// allowance is reported too.
 ///
-/// Measured: the 480 derived numbers within their estimates (worst 0.54); of the 21760 profile
-/// values (13056 cylinder, 8704 sphere) 67 lie outside their own estimate alone (65 cylinder:
-/// the far field at X − 1 = 574 on the bonded T = 10 layer and at 12.7 on T = 0.1, where the
-/// reference's error dominates; 2 sphere), and 2 outside both estimates: the sliding T = 1
-/// cylinder at S = 0.0215, F = F_H/2, X − 1 = 12.7, H'' and σ 1.16× their estimate. There the
-/// error at the default step is not the step's: it changes sign with the margin of the grid's
-/// window (A's error 9e-11 at margin 5, −1e-10 at 4.5, 2e-11 at 6; the node layout, not the
-/// truncation), and the coarse grid, shifted, happens to agree at that point. Not resolved
-/// (a coarse grid with a smaller margin bounds it but overestimates by ~500×); asserted as
-/// measured, so that a regression fails.
+/// Measured: the 480 derived numbers within their estimates (worst 0.18); of the 21760 profile
+/// values (13056 cylinder, 8704 sphere) 7 lie outside their own estimate alone (the far field
+/// at the rounding level, where the reference's error dominates: the worst u of the bonded
+/// incompressible T = 0.1 cylinder at S = 10, X − 1 = 12.7, 7.1×), none outside both. Until
+/// session 16, 17 and 2: the sliding T = 1 cylinder at S = 0.0215, F = F_H/2, X − 1 = 12.7, H''
+/// and σ 1.16× their estimate, where the error at the default step is the window margin's
+/// (it changes sign with the margin: A's error 9e-11 at margin 5, −1e-10 at 4.5, 2e-11 at 6)
+/// and the coarse grid at the same margin happened to agree; the coarse grid of a layer now
+/// has a margin one smaller (`elastocap::solve::LAYER_COARSE_MARGIN`), which bounds it and
+/// makes the layered estimates more pessimistic (median estimate/true 2.3e3 → 3.2e3), and the
+/// far field's difference is sampled wider ([`estimates_hold_in_a_layer_s_far_field`]).
 #[test]
 #[ignore]
 fn estimates_on_a_layer() {
@@ -403,10 +406,75 @@ fn estimates_on_a_layer() {
     let derived = scalar.report("layer derived");
     eprintln!("{derived}");
     assert_eq!(scalar.outside, 0, "{derived}");
-    assert!(
-        profile.outside <= 2 && profile.worst_allowing <= 1.2,
-        "{report}"
-    );
+    assert_eq!(profile.outside, 0, "{report}");
+}
+
+/// A layer's far field sampled densely (the batteries sample 30–43 gaps): the uniform region of
+/// the grid (`X − 1 > ℓ_s = 1.2 T`) out to `30 T`, where the surface has decayed to the
+/// rounding, 600 gaps per case, every profile column within its estimate and the reference's.
+/// Before session 16 (the difference to the coarse grid sampled a quarter coarse step either
+/// side, the same window margin on both grids) 162 of the 9600 values lay outside, up to 6.5×:
+/// 42 of the sliding `T = 0.1` cylinder at `S = 1` and 120 of the sliding `T = 1` cylinder at
+/// `S = 0.0215`, `F = F_H/2` (the case of the two outside in [`estimates_on_a_layer`]); with the
+/// difference also sampled `h` and `2h` either side alone 22, up to 1.21×; with the smaller coarse margin alone none here,
+/// but 2 of 384 000 in a wider scan (`elastocap::solve::LAYER_COARSE_MARGIN`).
+#[test]
+fn estimates_hold_in_a_layer_s_far_field() {
+    use elastocap::model::layer::Base;
+    let cases = [
+        (0.1, Base::Sliding, 0.3, 1.0, Condition::Load(0.0)),
+        (0.1, Base::Sliding, 0.3, 1.0, Condition::Adhesion(1.0)),
+        (0.1, Base::Bonded, 0.5, 1.0, Condition::Load(0.0)),
+        (
+            1.0,
+            Base::Sliding,
+            0.3,
+            2.1544346900318832e-2,
+            Condition::Load(0.7351889506744607),
+        ),
+    ];
+    let mut tally = Tally::default();
+    for (thickness, base, poisson, s, condition) in cases {
+        let model = Model {
+            indenter: Indenter::Cylinder,
+            substrate: elastocap::Substrate::layer(thickness, base, poisson).unwrap(),
+        };
+        let p = Problem::new(model, s, condition).unwrap();
+        let fine = solve(&p, &SolverOptions::for_geometry(&model)).unwrap();
+        let reference = solve(&p, &reference_options(&model)).unwrap();
+        let tag = format!("T = {thickness} {base:?} ν = {poisson} S = {s:e} {condition:?}");
+        // from ℓ_s to where the surface has decayed to the rounding (~30 T)
+        let (lo, hi) = (1.2 * thickness, 30.0 * thickness);
+        for i in 0..600 {
+            let gap = lo + (hi - lo) * i as f64 / 599.0;
+            let q = fine.evaluate_gap(gap).unwrap();
+            let e = fine.evaluate_error_parts(&q);
+            let r = reference.evaluate_gap(gap).unwrap();
+            let re = reference.evaluate_error(&r);
+            let at = format!("{tag} X - 1 = {gap:e}");
+            type Column = fn(&ProfilePoint) -> f64;
+            type Error = fn(&ProfileError) -> f64;
+            let columns: [(&str, Column, Error); 4] = [
+                ("H", |p| p.height, |e| e.height),
+                ("u", |p| p.slope, |e| e.slope),
+                ("H''", |p| p.curvature, |e| e.curvature),
+                ("stress", |p| p.stress, |e| e.stress),
+            ];
+            for (name, value, error) in columns {
+                tally.add_allowing(
+                    value(&q),
+                    value(&r),
+                    parts(&e, error),
+                    error(&re),
+                    &format!("{at} {name}"),
+                );
+            }
+        }
+    }
+    let report = tally.report("layer far field");
+    eprintln!("{report}");
+    assert_eq!(tally.checked, 4 * 600 * 4);
+    assert_eq!(tally.outside, 0, "{report}");
 }
 
 /// Past the representable range (`X²` overflows) `evaluate` and `evaluate_gap` refuse with a
