@@ -81,7 +81,12 @@ pub fn curve(mut args: CurveArgs) -> Result<()> {
         .collect();
     let c = c.map_err(|e| match &e {
         elastocap::Error::InvalidParameter { name, .. }
-            if name.contains("contact size") && !given.is_empty() =>
+            if [
+                elastocap::physical::CONTACT_SIZE,
+                elastocap::physical::SMALLEST_CONTACT_SIZE,
+            ]
+            .contains(name)
+                && !given.is_empty() =>
         {
             anyhow::Error::new(e).context(given.join(" "))
         }

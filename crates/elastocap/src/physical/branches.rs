@@ -4,6 +4,15 @@ use super::family::SCAN_MARGIN;
 use super::*;
 use crate::numerics::roots::Chebyshev;
 
+/// The name of [`Error::InvalidParameter`] for a contact size outside the family's range (a
+/// curve's `size_min` or `size_max`, a contact size given): front ends match it to name the
+/// flag the user typed (the CLI's `curve`).
+pub const CONTACT_SIZE: &str = "l (contact size, m)";
+
+/// The name of [`Error::InvalidParameter`] for a curve whose smallest contact size is not below
+/// its largest.
+pub const SMALLEST_CONTACT_SIZE: &str = "l_min (smallest contact size, m)";
+
 /// Chebyshev nodes of the interpolant that locates an extremum of the load scan.
 const EXTREMUM_NODES: usize = 10;
 
@@ -455,7 +464,7 @@ fn curve_range(family: &Family, curve: &CurveOptions, l_c: Option<f64>) -> Resul
     };
     if l_min >= l_max {
         return Err(Error::InvalidParameter {
-            name: "l_min (smallest contact size, m)",
+            name: SMALLEST_CONTACT_SIZE,
             value: l_min,
             range: format!("below the largest contact size {l_max:e}"),
         });

@@ -330,13 +330,14 @@ impl Family {
         options
     }
 
+    /// `l` if the family solves it, else [`Error::InvalidParameter`] named [`CONTACT_SIZE`].
     pub(super) fn check_size(&self, l: f64) -> Result<f64> {
         let (lo, hi) = self.size_range();
         if l.is_finite() && l >= lo * (1.0 - 1e-12) && l <= hi * (1.0 + 1e-12) {
             Ok(l)
         } else {
             Err(Error::InvalidParameter {
-                name: "l (contact size, m)",
+                name: CONTACT_SIZE,
                 value: l,
                 range: if self.options.layer.is_some() {
                     format!(
