@@ -415,9 +415,10 @@ fn estimates_on_a_layer() {
 /// Before session 16 (the difference to the coarse grid sampled a quarter coarse step either
 /// side, the same window margin on both grids) 162 of the 9600 values lay outside, up to 6.5×:
 /// 42 of the sliding `T = 0.1` cylinder at `S = 1` and 120 of the sliding `T = 1` cylinder at
-/// `S = 0.0215`, `F = F_H/2` (the case of the two outside in [`estimates_on_a_layer`]); with the
-/// difference also sampled `h` and `2h` either side alone 22, up to 1.21×; with the smaller coarse margin alone none here,
-/// but 2 of 384 000 in a wider scan (`elastocap::solve::LAYER_COARSE_MARGIN`).
+/// `S = 0.0215`, `F = F_H/2` (the case of the two outside in [`estimates_on_a_layer`]); with
+/// the difference also sampled `h` and `2h` either side alone 22, up to 1.21×; with the smaller
+/// coarse margin alone none here, but 2 of 384 000 in a wider scan
+/// (`elastocap::solve::LAYER_COARSE_MARGIN`). About 10 s.
 #[test]
 fn estimates_hold_in_a_layer_s_far_field() {
     use elastocap::model::layer::Base;
