@@ -16,26 +16,12 @@
 //! outside (medians 4.7e2 and 7.9e3); about 13 and 12 minutes.
 
 use elastocap::model::layer::Base;
-use elastocap::{solve, Condition, Indenter, Model, Problem, SolverOptions, Substrate};
+use elastocap::{solve, Condition, Model, Problem, SolverOptions, Substrate};
+
+mod scan_args;
 
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: profile_scan cylinder|sphere T1,T2,...";
-    let indenter = match args.get(1).map(String::as_str) {
-        Some("cylinder") => Indenter::Cylinder,
-        Some("sphere") => Indenter::Sphere,
-        _ => {
-            eprintln!("{usage}");
-            std::process::exit(2);
-        }
-    };
-    let thicknesses: Vec<f64> = match args.get(2).map(|a| a.split(',').map(str::parse).collect()) {
-        Some(Ok(v)) => v,
-        _ => {
-            eprintln!("{usage}");
-            std::process::exit(2);
-        }
-    };
+    let (indenter, thicknesses) = scan_args::indenter_and_thicknesses("profile_scan");
     let layers = [
         (Base::Bonded, 0.5),
         (Base::Bonded, 0.45),

@@ -125,6 +125,35 @@ impl Tally {
         }
     }
 
+    /// Every profile column of `value` (H, u, H'', σ) against the reference's, with its
+    /// estimate's two parts and the reference's estimate `allowance` ([`Self::add_allowing`]).
+    fn add_profile(
+        &mut self,
+        value: &ProfilePoint,
+        reference: &ProfilePoint,
+        estimate: &elastocap::ProfileErrorParts,
+        allowance: &ProfileError,
+        at: &str,
+    ) {
+        type Column = fn(&ProfilePoint) -> f64;
+        type Error = fn(&ProfileError) -> f64;
+        let columns: [(&str, Column, Error); 4] = [
+            ("H", |p| p.height, |e| e.height),
+            ("u", |p| p.slope, |e| e.slope),
+            ("H''", |p| p.curvature, |e| e.curvature),
+            ("stress", |p| p.stress, |e| e.stress),
+        ];
+        for (name, v, e) in columns {
+            self.add_allowing(
+                v(value),
+                v(reference),
+                parts(estimate, e),
+                e(allowance),
+                &format!("{at} {name}"),
+            );
+        }
+    }
+
     fn median(&mut self) -> f64 {
         self.ratios.sort_by(f64::total_cmp);
         self.ratios[self.ratios.len() / 2]
@@ -239,35 +268,7 @@ fn battery(
                         stress: 0.0,
                     }
                 };
-                profile.add_allowing(
-                    q.height,
-                    r.height,
-                    parts(&e, |e| e.height),
-                    re.height,
-                    &format!("{at} H"),
-                );
-                profile.add_allowing(
-                    q.slope,
-                    r.slope,
-                    parts(&e, |e| e.slope),
-                    re.slope,
-                    &format!("{at} u"),
-                );
-                let curvature = parts(&e, |e| e.curvature);
-                profile.add_allowing(
-                    q.curvature,
-                    r.curvature,
-                    curvature,
-                    re.curvature,
-                    &format!("{at} H''"),
-                );
-                profile.add_allowing(
-                    q.stress,
-                    r.stress,
-                    parts(&e, |e| e.stress),
-                    re.stress,
-                    &format!("{at} stress"),
-                );
+                profile.add_profile(&q, &r, &e, &re, &at);
             }
         }
     }
@@ -453,23 +454,7 @@ fn estimates_hold_in_a_layer_s_far_field() {
             let r = reference.evaluate_gap(gap).unwrap();
             let re = reference.evaluate_error(&r);
             let at = format!("{tag} X - 1 = {gap:e}");
-            type Column = fn(&ProfilePoint) -> f64;
-            type Error = fn(&ProfileError) -> f64;
-            let columns: [(&str, Column, Error); 4] = [
-                ("H", |p| p.height, |e| e.height),
-                ("u", |p| p.slope, |e| e.slope),
-                ("H''", |p| p.curvature, |e| e.curvature),
-                ("stress", |p| p.stress, |e| e.stress),
-            ];
-            for (name, value, error) in columns {
-                tally.add_allowing(
-                    value(&q),
-                    value(&r),
-                    parts(&e, error),
-                    error(&re),
-                    &format!("{at} {name}"),
-                );
-            }
+            tally.add_profile(&q, &r, &e, &re, &at);
         }
     }
     let report = tally.report("layer far field");
